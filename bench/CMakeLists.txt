@@ -1,0 +1,2 @@
+add_executable(bench_light_pass bench_light_pass.cpp)
+target_link_libraries(bench_light_pass PRIVATE sciagraph::sciagraph)

@@ -1,0 +1,19 @@
+file(GLOB SCIAGRAPH_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+
+add_library(sciagraph ${SCIAGRAPH_SOURCES})
+add_library(sciagraph::sciagraph ALIAS sciagraph)
+target_include_directories(sciagraph
+  PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# mpq_class as CGAL::Exact_rational makes Epeck safe to read from several threads (CGAL >= 5.4).
+target_compile_definitions(sciagraph PUBLIC CGAL_USE_GMPXX=1)
+if(SCIAGRAPH_PARANOID)
+  target_compile_definitions(sciagraph PUBLIC SCIAGRAPH_PARANOID=1)
+endif()
+target_link_libraries(sciagraph
+  PUBLIC  CGAL::CGAL gmpxx gmp
+  PRIVATE OpenMeshCore nlohmann_json::nlohmann_json TBB::tbb
+          VTK::CommonCore VTK::CommonDataModel VTK::IOXML PNG::PNG Eigen3::Eigen)
+target_compile_options(sciagraph PRIVATE -Wall -Wextra -Wno-unused-parameter)

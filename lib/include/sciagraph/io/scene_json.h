@@ -1,0 +1,34 @@
+// io/scene_json.h — the scene file (JSON, nlohmann-json); format in docs/formats.md.
+//
+// Input: a path. Output: a Scene (meshes converted exactly through add_mesh, lights, camera) and
+// the output options it names. Mesh paths are relative to the scene file. Every key is checked:
+// an unknown key, a wrong type, a value out of range (m outside [1,200], kp outside [0,1], …), a
+// missing mesh file or a NaN throws InputError naming the file and the JSON path of the element
+// (e.g. "meshes[2].material.kz").
+#pragma once
+
+#include "sciagraph/scene.h"
+
+#include <string>
+
+namespace sciagraph::io {
+
+struct SceneOutput {
+  std::string view = "plan";  ///< SVG view of the shadow map: plan | front | back | left | right | oblique
+  double scale = 0;           ///< SVG pixels per scene unit; 0 = fit into `width`
+  int width = 1000;           ///< SVG width in pixels when scale = 0
+};
+
+struct SceneFile {
+  Scene scene;
+  SceneOutput output;
+};
+
+/// Read and validate a scene file. \throws InputError.
+SceneFile read_scene(const std::string& path);
+
+/// Parse a scene from JSON text; `origin` names it in messages and mesh paths are resolved
+/// against `base_dir`. \throws InputError.
+SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir);
+
+}  // namespace sciagraph::io

@@ -1,0 +1,58 @@
+#include "sciagraph/kernel.h"
+
+#include <gmpxx.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sciagraph {
+
+FT exact(double x) {
+  if (!std::isfinite(x)) throw std::invalid_argument("non-finite coordinate");
+  return FT(x);
+}
+
+std::string rational_string(const FT& x) {
+  const mpq_class& q = CGAL::exact(x);
+  if (q.get_den() == 1) return q.get_num().get_str();
+  return q.get_num().get_str() + "/" + q.get_den().get_str();
+}
+
+double to_double(const FT& x) { return CGAL::to_double(x); }
+
+static bool rational_sqrt(const mpq_class& q, mpq_class& root) {
+  if (q < 0) return false;
+  if (!mpz_perfect_square_p(q.get_num().get_mpz_t()) || !mpz_perfect_square_p(q.get_den().get_mpz_t()))
+    return false;
+  mpz_class n, d;
+  mpz_sqrt(n.get_mpz_t(), q.get_num().get_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), q.get_den().get_mpz_t());
+  root = mpq_class(n, d);
+  root.canonicalize();
+  return true;
+}
+
+double ExactArea::value() const {
+  return CGAL::to_double(planar) * std::sqrt(CGAL::to_double(scale_sq));
+}
+
+std::string ExactArea::exact_string() const {
+  mpq_class root;
+  const mpq_class& s = CGAL::exact(scale_sq);
+  if (rational_sqrt(s, root)) return rational_string(FT(mpq_class(CGAL::exact(planar) * root)));
+  return rational_string(planar) + "*sqrt(" + rational_string(scale_sq) + ")";
+}
+
+FT area(const PolygonWithHoles2& p) {
+  FT a = p.outer_boundary().area();
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a += h->area();  // holes are clockwise
+  return a;
+}
+
+FT area(const std::vector<PolygonWithHoles2>& ps) {
+  FT a = 0;
+  for (const auto& p : ps) a += area(p);
+  return a;
+}
+
+}  // namespace sciagraph

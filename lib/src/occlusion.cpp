@@ -1,0 +1,204 @@
+// Exact occluding parts, projections and overlap tests (see occlusion.h).
+#include "occlusion.h"
+
+#include <CGAL/convex_hull_2.h>
+
+namespace sciagraph::detail {
+
+namespace {
+
+CGAL::Bbox_2 bbox(const Polygon2& p) { return p.bbox(); }
+
+bool boxes_strictly_apart(const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
+  return a.xmax() < b.xmin() || b.xmax() < a.xmin() || a.ymax() < b.ymin() || b.ymax() < a.ymin();
+}
+
+// Sutherland–Hodgman: the part of convex polygon `in` on the non-negative side of `pl`.
+std::vector<Point3> clip(const std::vector<Point3>& in, const Plane3& pl) {
+  std::vector<Point3> out;
+  const std::size_t n = in.size();
+  if (n == 0) return out;
+  std::vector<CGAL::Oriented_side> s(n);
+  for (std::size_t i = 0; i < n; ++i) s[i] = pl.oriented_side(in[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    if (s[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(in[i]);
+    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
+        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
+      const Point3& a = in[i];
+      const Point3& b = in[k];
+      const FT ha = pl.a() * a.x() + pl.b() * a.y() + pl.c() * a.z() + pl.d();
+      const FT hb = pl.a() * b.x() + pl.b() * b.y() + pl.c() * b.z() + pl.d();
+      const FT t = ha / (ha - hb);
+      out.push_back(a + t * (b - a));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
+  auto separated_by_edges_of = [](const Polygon2& p, const Polygon2& q) {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& s = p[i];
+      const Point2& t = p[(i + 1) % n];
+      bool all_right = true;
+      for (const auto& v : q.container())
+        if (CGAL::orientation(s, t, v) == CGAL::LEFT_TURN) { all_right = false; break; }
+      if (all_right) return true;
+    }
+    return false;
+  };
+  return !separated_by_edges_of(a, b) && !separated_by_edges_of(b, a);
+}
+
+Receiver::Receiver(const Face& face, const Light& light, bool back)
+    : R_(face), L_(light), sun_(light.is_sun()), P_(back ? face.plane.opposite() : face.plane) {
+  if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
+  box_ = face.polygon.bbox();
+  if (face.convex) {
+    convex_parts_.push_back(face.polygon);
+  } else {
+    for (const auto& t : face.triangles) {
+      Point2 p[3] = {face.polygon[t[0]], face.polygon[t[1]], face.polygon[t[2]]};
+      convex_parts_.emplace_back(p, p + 3);
+    }
+  }
+}
+
+Point2 Receiver::project(const Point3& q) const {
+  const Plane3& pl = R_.plane;
+  const int a = R_.ua, b = R_.ub;
+  const FT hq = pl.a() * q.x() + pl.b() * q.y() + pl.c() * q.z() + pl.d();
+  if (sun_) {
+    const Vector3& d = L_.direction;
+    const FT t = hq / (R_.normal * d);
+    return Point2(q.cartesian(a) - t * d.cartesian(a), q.cartesian(b) - t * d.cartesian(b));
+  }
+  const Point3& l = L_.position;
+  const FT hl = pl.a() * l.x() + pl.b() * l.y() + pl.c() * l.z() + pl.d();
+  const FT s = hl / (hl - hq);
+  return Point2(l.cartesian(a) + s * (q.cartesian(a) - l.cartesian(a)),
+                l.cartesian(b) + s * (q.cartesian(b) - l.cartesian(b)));
+}
+
+bool Receiver::overlaps(const Polygon2& cast) const {
+  if (boxes_strictly_apart(bbox(cast), box_)) return false;
+  for (const auto& part : convex_parts_)
+    if (convex_interiors_meet(cast, part)) return true;
+  return false;
+}
+
+const std::vector<Plane3>& Receiver::pyramid() const {
+  if (!pyramid_.empty()) return pyramid_;
+  // Planes through the light and each edge of the receiver's convex hull, interior positive.
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(R_.polygon.vertices_begin(), R_.polygon.vertices_end(), std::back_inserter(hull));
+  std::vector<Point3> w;
+  FT cx = 0, cy = 0;
+  for (const auto& p : hull) {
+    w.push_back(R_.lift(p));
+    cx += p.x();
+    cy += p.y();
+  }
+  const FT n = static_cast<int>(hull.size());
+  const Point3 inside = R_.lift(Point2(cx / n, cy / n));
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    Plane3 pl(L_.position, w[k], w[(k + 1) % w.size()]);
+    if (pl.oriented_side(inside) == CGAL::ON_NEGATIVE_SIDE) pl = pl.opposite();
+    pyramid_.push_back(pl);
+  }
+  return pyramid_;
+}
+
+void Receiver::cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q,
+                          std::vector<Polygon2>& casts, bool& any) const {
+  if (clip_q) {
+    // Parts at or above the light's level: keep only what lies in the pyramid over the receiver,
+    // where the light's level is reached at the light alone (see docs/pipeline.md).
+    for (const auto& pl : pyramid()) {
+      piece = clip(piece, pl);
+      if (piece.size() < 3) return;
+    }
+    bool above = false;
+    for (const auto& p : piece)
+      if (Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) { above = true; break; }
+    if (above) {
+      piece = clip(piece, Q_);
+      for (const auto& p : piece)
+        if (Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return;  // touches the light: no area
+      if (piece.size() < 3) return;
+    }
+  }
+  if (clip_p) {
+    piece = clip(piece, P_);
+    if (piece.size() < 3) return;
+  }
+  std::vector<Point2> proj;
+  proj.reserve(piece.size());
+  for (const auto& p : piece) proj.push_back(project(p));
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(proj.begin(), proj.end(), std::back_inserter(hull));
+  if (hull.size() < 3) return;  // edge-on to the light: a segment, no area
+  Polygon2 cast(hull.begin(), hull.end());
+  if (!overlaps(cast)) return;
+  casts.push_back(std::move(cast));
+  any = true;
+}
+
+void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const {
+  // Predicates first: which side of P (and of Q) each vertex is on.
+  bool any_pos = false, any_neg = false, q_pos = false, q_nonpos = false;
+  for (const auto& p : F.vertices) {
+    const auto s = P_.oriented_side(p);
+    any_pos |= s == CGAL::ON_POSITIVE_SIDE;
+    any_neg |= s == CGAL::ON_NEGATIVE_SIDE;
+    if (!sun_) {
+      const auto q = Q_.oriented_side(p);
+      q_pos |= q == CGAL::ON_POSITIVE_SIDE;
+      q_nonpos |= q != CGAL::ON_POSITIVE_SIDE;
+    }
+  }
+  if (!any_pos) return;              // nothing strictly on the light's side
+  if (!sun_ && !q_pos) return;       // wholly at or above the light's level
+  if (!sun_ && F.plane.has_on(L_.position)) return;  // edge-on to the light
+  bool any = false;
+  if (F.convex) {
+    cast_piece(F.vertices, any_neg, q_nonpos, casts, any);
+  } else {
+    for (const auto& t : F.triangles)
+      cast_piece({F.vertices[t[0]], F.vertices[t[1]], F.vertices[t[2]]}, any_neg, q_nonpos, casts, any);
+  }
+  if (any) occ.push_back(j);
+}
+
+bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
+                                const std::vector<CGAL::Sign>& sgn, std::vector<Polygon2>& casts,
+                                std::vector<int>& occ, bool lists) const {
+  for (const auto& p : M.vertices) {
+    if (P_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
+    if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
+  }
+  std::vector<Point2> proj;
+  proj.reserve(M.vertices.size());
+  for (const auto& p : M.vertices) proj.push_back(project(p));
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(proj.begin(), proj.end(), std::back_inserter(hull));
+  if (hull.size() < 3) return true;
+  Polygon2 cast(hull.begin(), hull.end());
+  if (!overlaps(cast)) return true;
+  casts.push_back(std::move(cast));
+  if (!lists) return true;
+  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+    if (sgn[j] != CGAL::POSITIVE) continue;
+    std::vector<Point2> fp, fh;
+    for (int v : faces[j].vidx) fp.push_back(proj[v]);
+    CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
+    if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
+  }
+  return true;
+}
+
+}  // namespace sciagraph::detail

@@ -1,0 +1,57 @@
+// occlusion.h (private) — the exact per-receiver steps of the light pass.
+//
+// A Receiver holds one face i and one light. `cast_face` / `cast_convex_mesh` turn an occluder
+// into convex polygons in i's chart: the occluding part (strictly on the light's side of plane(i);
+// for a point light also strictly below the light's level, after clipping to the pyramid from the
+// light over i), projected exactly (parallel along the sun direction, or centrally from the
+// light), as the convex hull of the projected vertices; pieces whose interior does not meet i's
+// interior (exact separating-axis test) are dropped. `shadow_booleans` does the one aggregated
+// join, one intersection and one difference. All exact.
+#pragma once
+
+#include "sciagraph/kernel.h"
+#include "sciagraph/scene.h"
+
+#include <vector>
+
+namespace sciagraph::detail {
+
+class Receiver {
+ public:
+  /// \pre face faces the light (or is two-sided and lit from behind: back = true).
+  Receiver(const Face& face, const Light& light, bool back);
+
+  /// Append the cast of face F (index j) to `casts` and j to `occ` when it overlaps.
+  void cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
+
+  /// A closed convex mesh wholly inside the occluding region casts the hull of its projected
+  /// vertices: appended, its overlapping front faces appended to `occ` (if `lists`), returns true.
+  /// Returns false (nothing appended) when the mesh is not wholly inside; cast its faces instead.
+  bool cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
+                        std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const;
+
+ private:
+  Point2 project(const Point3& q) const;
+  bool overlaps(const Polygon2& convex_cast) const;
+  void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
+                  bool& any) const;
+  const std::vector<Plane3>& pyramid() const;
+
+  const Face& R_;
+  const Light& L_;
+  bool sun_;
+  Plane3 P_;  // receiver plane, light on its positive side
+  Plane3 Q_;  // point light: parallel through the light, receiver on its positive side
+  CGAL::Bbox_2 box_;
+  std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
+  mutable std::vector<Plane3> pyramid_;
+};
+
+/// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate.
+void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
+                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow);
+
+/// Exact: do the interiors of two convex counter-clockwise polygons meet?
+bool convex_interiors_meet(const Polygon2& a, const Polygon2& b);
+
+}  // namespace sciagraph::detail

@@ -1,0 +1,254 @@
+// The light pass. See shadows.h for the contract and docs/pipeline.md for the outline.
+#include "sciagraph/shadows.h"
+
+#include "occlusion.h"
+
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/Interval_nt.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+
+namespace sciagraph {
+
+const char* to_string(FaceState s) {
+  switch (s) {
+    case FaceState::Lit: return "lit";
+    case FaceState::Attached: return "attached";
+    case FaceState::EdgeOn: return "edge-on";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Sign of n·l for face f: l = sun direction, or (light - a point of f).
+CGAL::Sign facing(const Face& f, const Light& light) {
+  if (light.is_sun()) return CGAL::sign(f.normal * light.direction);
+  switch (f.plane.oriented_side(light.position)) {
+    case CGAL::ON_POSITIVE_SIDE: return CGAL::POSITIVE;
+    case CGAL::ON_NEGATIVE_SIDE: return CGAL::NEGATIVE;
+    default: return CGAL::ZERO;
+  }
+}
+
+// An occluder unit of the broad phase: one face, or a whole closed convex mesh (cast as a hull).
+struct Unit {
+  int face = -1;  // >= 0: a face
+  int mesh = -1;  // >= 0: a convex mesh
+};
+
+using Interval = CGAL::Interval_nt<false>;
+using Box2 = CGAL::Box_intersection_d::Box_with_info_d<double, 2, int>;
+using Box3 = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
+
+// Interval enclosure of the parallel projection of p along d onto the plane x_k = 0.
+std::pair<Interval, Interval> sun_ref(const Point3& p, const Interval d[3], int k) {
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  Interval pk = CGAL::to_interval(p.cartesian(k));
+  Interval s = pk / d[k];
+  return {Interval(CGAL::to_interval(p.cartesian(a))) - s * d[a],
+          Interval(CGAL::to_interval(p.cartesian(b))) - s * d[b]};
+}
+
+}  // namespace
+
+ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptions& opt) {
+  const auto t0 = Clock::now();
+  const Light& light = scene.lights.at(static_cast<std::size_t>(light_index));
+  const int nf = static_cast<int>(scene.faces.size());
+  ShadowMap map;
+  map.light = light_index;
+  map.faces.resize(static_cast<std::size_t>(nf));
+  ShadowStats& st = map.stats;
+
+  // 1. Facing: attached shadow and edge-on faces need no Boolean; receivers face the light.
+  std::vector<CGAL::Sign> sgn(static_cast<std::size_t>(nf));
+  std::vector<int> receivers;
+  for (int i = 0; i < nf; ++i) {
+    const Face& f = scene.faces[i];
+    FaceShadow& out = map.faces[i];
+    out.area = f.area();
+    CGAL::Sign s = facing(f, light);
+    sgn[i] = s;
+    const bool two = scene.meshes[f.mesh_id].material.two_sided;
+    if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) {
+      out.state = s == CGAL::ZERO ? FaceState::EdgeOn : FaceState::Attached;
+      out.shadow.emplace_back(f.polygon);
+      out.shadow_area = out.area;
+      out.lit_area = ExactArea{0, out.area.scale_sq};
+      st.attached++;
+    } else {
+      receivers.push_back(i);
+    }
+  }
+  st.receivers = static_cast<long long>(receivers.size());
+
+  // 2. Occluder units. Edge-on faces cast nothing of area; back faces of closed meshes are hidden
+  //    behind their front faces; a closed convex mesh is cast as one hull.
+  //    Both shortcuts assume the light outside the solid: for a point light inside a closed
+  //    mesh's bounding box the mesh is treated as open (every face occludes).
+  std::vector<Unit> units;
+  std::vector<char> mesh_unit(scene.meshes.size(), 0), solid(scene.meshes.size(), 0);
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& M = scene.meshes[m];
+    solid[m] = M.closed;
+    if (M.closed && !light.is_sun()) {
+      CGAL::Bbox_3 b = M.vertices.front().bbox();
+      for (const auto& p : M.vertices) b += p.bbox();
+      if (CGAL::do_overlap(b, light.position.bbox())) solid[m] = 0;
+    }
+  }
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+    if (opt.convex_hulls && scene.meshes[m].convex && solid[m]) {
+      units.push_back({-1, static_cast<int>(m)});
+      mesh_unit[m] = 1;
+    }
+  for (int j = 0; j < nf; ++j) {
+    const Face& f = scene.faces[j];
+    if (mesh_unit[f.mesh_id]) continue;
+    if (sgn[j] == CGAL::ZERO) continue;
+    if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id]) continue;
+    units.push_back({j, -1});
+  }
+
+  // 3. Broad phase: conservative boxes (interval arithmetic), CGAL::box_intersection_d.
+  const auto tb = Clock::now();
+  std::vector<std::vector<int>> cand(static_cast<std::size_t>(nf));
+  auto unit_points = [&](const Unit& u) -> const std::vector<Point3>& {
+    return u.face >= 0 ? scene.faces[u.face].vertices : scene.meshes[u.mesh].vertices;
+  };
+  std::mutex cand_mutex;
+  if (light.is_sun()) {
+    Interval d[3];
+    for (int i = 0; i < 3; ++i) d[i] = CGAL::to_interval(light.direction.cartesian(i));
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (CGAL::abs(light.direction.cartesian(i)) > CGAL::abs(light.direction.cartesian(k))) k = i;
+    auto box_of = [&](const std::vector<Point3>& pts, int info) {
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (const auto& p : pts) {
+        auto uv = sun_ref(p, d, k);
+        lo[0] = std::min(lo[0], uv.first.inf());
+        hi[0] = std::max(hi[0], uv.first.sup());
+        lo[1] = std::min(lo[1], uv.second.inf());
+        hi[1] = std::max(hi[1], uv.second.sup());
+      }
+      return Box2(lo, hi, info);
+    };
+    std::vector<Box2> rb, ub;
+    for (int i : receivers) rb.push_back(box_of(scene.faces[i].vertices, i));
+    for (std::size_t u = 0; u < units.size(); ++u) ub.push_back(box_of(unit_points(units[u]), static_cast<int>(u)));
+    CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
+                             [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); });
+  } else {
+    const CGAL::Bbox_3 lb = light.position.bbox();
+    auto box_of = [&](const std::vector<Point3>& pts, int info, bool with_light) {
+      CGAL::Bbox_3 b = pts.front().bbox();
+      for (const auto& p : pts) b += p.bbox();
+      if (with_light) b += lb;
+      return Box3(b, info);
+    };
+    std::vector<Box3> rb, ub;
+    for (int i : receivers) rb.push_back(box_of(scene.faces[i].vertices, i, true));
+    for (std::size_t u = 0; u < units.size(); ++u)
+      ub.push_back(box_of(unit_points(units[u]), static_cast<int>(u), false));
+    CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
+                             [&](const Box3& r, const Box3& u) { cand[r.info()].push_back(u.info()); });
+  }
+  (void)cand_mutex;
+  for (int i : receivers) {
+    std::sort(cand[i].begin(), cand[i].end());
+    st.candidate_pairs += static_cast<long long>(cand[i].size());
+  }
+  st.seconds_broad = since(tb);
+
+  // 4. Exact work per receiver.
+  const auto te = Clock::now();
+  std::atomic<long long> done{0}, exact_pairs{0}, no_cand{0}, booleans{0}, hulls{0};
+  std::mutex progress_mutex;
+  const long long total = static_cast<long long>(receivers.size());
+  const long long step = std::max<long long>(1, total / 100);
+
+  auto work = [&](int i) {
+    const Face& R = scene.faces[i];
+    FaceShadow& out = map.faces[i];
+    out.state = FaceState::Lit;
+    const bool back = sgn[i] == CGAL::NEGATIVE;  // a two-sided face lit from behind
+    detail::Receiver rec(R, light, back);
+    std::vector<Polygon2> casts;
+    std::vector<int> occ;
+    long long hull_count = 0;
+    for (int u : cand[i]) {
+      const Unit& unit = units[u];
+      if (unit.mesh >= 0) {
+        if (unit.mesh == R.mesh_id) continue;  // a convex solid does not shadow its own front faces
+        const Mesh& M = scene.meshes[unit.mesh];
+        if (rec.cast_convex_mesh(M, scene.faces, sgn, casts, occ, opt.occluder_lists)) {
+          ++hull_count;
+          continue;
+        }
+        for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+          if (sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
+      } else if (unit.face != i) {
+        rec.cast_face(unit.face, scene.faces[unit.face], casts, occ);
+      }
+    }
+    if (casts.empty()) {
+      out.lit.emplace_back(R.polygon);
+      out.lit_area = out.area;
+      out.shadow_area = ExactArea{0, out.area.scale_sq};
+      no_cand++;
+    } else {
+      detail::shadow_booleans(R.polygon, casts, out.lit, out.shadow);
+      out.shadow_area = ExactArea{area(out.shadow), out.area.scale_sq};
+      out.lit_area = ExactArea{area(out.lit), out.area.scale_sq};
+      booleans++;
+    }
+    std::sort(occ.begin(), occ.end());
+    occ.erase(std::unique(occ.begin(), occ.end()), occ.end());
+    exact_pairs += static_cast<long long>(occ.size());
+    if (opt.occluder_lists) out.occluders = std::move(occ);
+    hulls += hull_count;
+    long long d = ++done;
+    if (opt.progress && (d % step == 0 || d == total)) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      opt.progress(d, total);
+    }
+  };
+
+  if (opt.parallel) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, receivers.size(), 4),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t k = r.begin(); k != r.end(); ++k) work(receivers[k]);
+                      });
+  } else {
+    for (int i : receivers) work(i);
+  }
+  st.exact_pairs = exact_pairs;
+  st.no_candidates = no_cand;
+  st.booleans = booleans;
+  st.hull_casts = hulls;
+  st.seconds_exact = since(te);
+  st.seconds_total = since(t0);
+  return map;
+}
+
+std::vector<ShadowMap> compute_all_shadows(const Scene& scene, const ShadowOptions& opt) {
+  std::vector<ShadowMap> maps;
+  for (std::size_t l = 0; l < scene.lights.size(); ++l)
+    maps.push_back(compute_shadows(scene, static_cast<int>(l), opt));
+  return maps;
+}
+
+}  // namespace sciagraph

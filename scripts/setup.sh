@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Install the Debian packages sciagraph needs (idempotent, --no-install-recommends), then
+# configure (Ninja, ccache) and build into ./build. Usage: scripts/setup.sh [build-dir]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build}
+packages=(
+  g++ cmake ninja-build ccache pkg-config
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libopenmesh-dev
+  libvtk9-dev libboost-test-dev nlohmann-json3-dev libcli11-dev libpng-dev libtbb-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "setup: all Debian packages present"
+fi
+jobs=$(nproc)
+start=$(date +%s)
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+ninja -C "$build" -j "$jobs"
+echo "setup: built sciagraph in $build in $(( $(date +%s) - start )) s"

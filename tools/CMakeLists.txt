@@ -1,0 +1,8 @@
+file(GLOB SCIAGRAPH_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(sciagraph_cli ${SCIAGRAPH_TOOL_SOURCES})
+set_target_properties(sciagraph_cli PROPERTIES OUTPUT_NAME sciagraph)
+target_link_libraries(sciagraph_cli PRIVATE sciagraph::sciagraph)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(sciagraph_cli PRIVATE CLI11::CLI11)
+endif()
+install(TARGETS sciagraph_cli RUNTIME DESTINATION bin)

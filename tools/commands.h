@@ -1,0 +1,14 @@
+// The sciagraph command: one thin file per subcommand; each parses into an options struct, calls
+// the library, writes, and prints a one-line summary.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace sciagraph::tools {
+
+/// Registers `sciagraph shadows`; the returned function runs it after parsing.
+std::function<int()> add_shadows_command(CLI::App& app);
+
+}  // namespace sciagraph::tools

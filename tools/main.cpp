@@ -1,0 +1,26 @@
+#include "commands.h"
+
+#include "sciagraph/error.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"sciagraph — exact shadows and visibility for polyhedral scenes"};
+  app.require_subcommand(1);
+  auto run_shadows = sciagraph::tools::add_shadows_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("shadows")) return run_shadows();
+  } catch (const sciagraph::InputError& e) {
+    std::cerr << "sciagraph: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sciagraph: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 1;
+}
