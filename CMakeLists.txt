@@ -12,6 +12,7 @@ string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" SCIAGRAPH_TOP
 option(SCIAGRAPH_BUILD_TOOLS "Build the sciagraph command" ${SCIAGRAPH_TOP_LEVEL})
 option(SCIAGRAPH_BUILD_TESTS "Build the test suite" ${SCIAGRAPH_TOP_LEVEL})
 option(SCIAGRAPH_BUILD_BENCH "Build the benchmarks" ${SCIAGRAPH_TOP_LEVEL})
+option(SCIAGRAPH_THREADS "Thread-safe Epeck and receivers in parallel (TBB); measured slower, see docs/benchmarks.md" OFF)
 option(SCIAGRAPH_PARANOID "Expensive internal checks (polygon validity, partition properties)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

@@ -1,1 +1,72 @@
-int main() { return 0; }
+// Light-pass benchmark: generated cities of N boxes (roof + 4 walls) on a ground quad, one sun.
+// Prints faces, candidate pairs, exact pairs and times for each configuration; no assertions.
+// Usage: bench_light_pass [N ...] [--sun X,Y,Z] [--point X,Y,Z] [--repeat K] [--naive]
+#include "sciagraph/generate.h"
+#include "sciagraph/shadows.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace sciagraph;
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes;
+  Vec3d sun{0.4, -0.6, 0.7};
+  bool point = false, naive = false;
+  Vec3d lamp{};
+  int repeat = 3;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if ((a == "--sun" || a == "--point") && i + 1 < argc) {
+      Vec3d v{};
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf", &v[0], &v[1], &v[2]) != 3) {
+        std::fprintf(stderr, "bench: %s wants X,Y,Z\n", a.c_str());
+        return 2;
+      }
+      if (a == "--sun") sun = v; else { lamp = v; point = true; }
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--naive") {
+      naive = true;
+    } else {
+      sizes.push_back(std::atoi(a.c_str()));
+    }
+  }
+  if (sizes.empty()) sizes = {1000, 4000, 10000};
+  std::printf("%-7s %-8s %-9s %-10s %-9s %-9s %-9s %-9s %-9s\n", "boxes", "faces", "threads",
+              "mode", "cand", "exact", "broad_s", "exact_s", "total_s");
+  double grand = 0;
+  for (int n : sizes) {
+    const auto tg = std::chrono::steady_clock::now();
+    Scene s = generate_city(n, 1);
+    if (point) s.lights.push_back(point_light(lamp));
+    else s.lights.push_back(sun_from_direction(sun));
+    const double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - tg).count();
+    std::fprintf(stderr, "bench: city of %d boxes built in %.2f s\n", n, gen);
+    for (int par = 0; par < 2; ++par) {
+      for (int mode = naive ? 0 : 1; mode < 2; ++mode) {
+        ShadowOptions opt;
+        opt.parallel = par == 1;
+        opt.convex_hulls = mode == 1;
+        double best = 1e300;
+        ShadowStats st;
+        for (int r = 0; r < repeat; ++r) {
+          ShadowMap m = compute_shadows(s, 0, opt);
+          if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; }
+        }
+        grand += best;
+        std::printf("%-7d %-8zu %-9s %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f\n", n, s.faces.size(),
+                    par ? "tbb" : "1", mode ? "hulls" : "per-face", st.candidate_pairs, st.exact_pairs,
+                    st.seconds_broad, st.seconds_exact, st.seconds_total);
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::printf("bench_light_pass: %zu city sizes, best of %d runs each, %.2f s of light passes\n",
+              sizes.size(), repeat, grand);
+  return 0;
+}

@@ -9,6 +9,10 @@ target_include_directories(sciagraph
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # mpq_class as CGAL::Exact_rational makes Epeck safe to read from several threads (CGAL >= 5.4).
 target_compile_definitions(sciagraph PUBLIC CGAL_USE_GMPXX=1)
+if(NOT SCIAGRAPH_THREADS)
+  # Epeck without call_once guards (each first exact evaluation is a futex syscall otherwise).
+  target_compile_definitions(sciagraph PUBLIC CGAL_HAS_NO_THREADS=1 SCIAGRAPH_NO_THREADS=1)
+endif()
 if(SCIAGRAPH_PARANOID)
   target_compile_definitions(sciagraph PUBLIC SCIAGRAPH_PARANOID=1)
 endif()

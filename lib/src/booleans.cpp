@@ -1,5 +1,6 @@
 // The one translation unit that instantiates CGAL's 2D Boolean operations (slow to compile).
 #include "occlusion.h"
+#include "sciagraph/polygons.h"
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Polygon_set_2.h>
@@ -48,3 +49,39 @@ void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
 }
 
 }  // namespace sciagraph::detail
+
+namespace sciagraph {
+
+namespace {
+using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+PolygonSet make_set(const Region& r) {
+  PolygonSet s;
+  if (!r.empty()) s.join(r.begin(), r.end());
+  return s;
+}
+FT set_area(const PolygonSet& s) {
+  Region out;
+  s.polygons_with_holes(std::back_inserter(out));
+  return area(out);
+}
+}  // namespace
+
+FT union_area(const std::vector<Region>& regions) {
+  Region all;
+  for (const auto& r : regions) all.insert(all.end(), r.begin(), r.end());
+  return set_area(make_set(all));
+}
+
+FT intersection_area(const Region& a, const Region& b) {
+  PolygonSet s = make_set(a);
+  s.intersection(make_set(b));
+  return set_area(s);
+}
+
+FT symmetric_difference_area(const Region& a, const Region& b) {
+  PolygonSet s = make_set(a);
+  s.symmetric_difference(make_set(b));
+  return set_area(s);
+}
+
+}  // namespace sciagraph

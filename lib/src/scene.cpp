@@ -1,6 +1,7 @@
 #include "sciagraph/scene.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace sciagraph {
@@ -103,6 +104,55 @@ bool make_face(Face& f) {
   bbox_of(f);
   if (!f.convex && f.polygon.is_simple()) ear_clip(c, f.triangles);
   return true;
+}
+
+// Closedness from the faces' index lists: every directed edge used once and its reverse used
+// once. Otherwise, when the boundary edges form loops that are planar with non-zero area and the
+// mesh lies behind each loop's plane, the mesh is "capped": closed once those loops are capped.
+void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : faces)
+    for (std::size_t k = 0; k < f.vidx.size(); ++k)
+      directed[{f.vidx[k], f.vidx[(k + 1) % f.vidx.size()]}]++;
+  std::map<int, int> next;  // boundary edge a -> b, keyed by a
+  bool manifold = true;
+  for (const auto& [e, n] : directed) {
+    if (n != 1) manifold = false;
+    if (!directed.count({e.second, e.first})) {
+      if (next.count(e.first)) manifold = false;
+      next[e.first] = e.second;
+    }
+  }
+  if (!manifold) return;
+  if (next.empty()) {
+    mesh.closed = true;
+    return;
+  }
+  // Chain the boundary edges into loops; each cap runs against the boundary direction.
+  while (!next.empty()) {
+    std::vector<int> loop;
+    int start = next.begin()->first, v = start;
+    do {
+      auto it = next.find(v);
+      if (it == next.end()) return;  // open chain: not cappable
+      loop.push_back(v);
+      v = it->second;
+      next.erase(it);
+    } while (v != start && loop.size() <= mesh.vertices.size());
+    if (v != start) return;
+    std::vector<Point3> cap;
+    for (auto it = loop.rbegin(); it != loop.rend(); ++it) cap.push_back(mesh.vertices[*it]);
+    const Vector3 n = newell(cap);
+    if (n == CGAL::NULL_VECTOR) return;
+    const Plane3 pl(cap[0], n);
+    for (const auto& p : cap)
+      if (!pl.has_on(p)) return;
+    for (const auto& p : mesh.vertices)
+      if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) return;
+    mesh.caps.push_back(n);
+    mesh.cap_planes.push_back(pl);
+  }
+  mesh.capped = true;
 }
 
 }  // namespace
@@ -237,10 +287,10 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   scene.input_faces += static_cast<int>(raw.faces.size());
   if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
 
-  mesh.closed = raw.closed;
   mesh.face_count = static_cast<int>(faces.size());
-  // Convexity (exact): closed, and every vertex on or behind every face's plane. Bounded cost.
-  if (mesh.closed && faces.size() * mesh.vertices.size() <= 4000000) {
+  analyse_topology(mesh, faces);
+  // Convexity (exact): every vertex on or behind every face's plane. Bounded cost.
+  if ((mesh.closed || mesh.capped) && faces.size() * mesh.vertices.size() <= 4000000) {
     bool convex = true;
     for (const auto& f : faces) {
       for (const auto& p : mesh.vertices)

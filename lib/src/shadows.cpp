@@ -103,7 +103,14 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const Mesh& M = scene.meshes[m];
     solid[m] = M.closed;
-    if (M.closed && !light.is_sun()) {
+    if (M.capped) {
+      bool away = true;
+      for (std::size_t c = 0; c < M.caps.size() && away; ++c)
+        away = light.is_sun() ? !CGAL::is_positive(M.caps[c] * light.direction)
+                              : M.cap_planes[c].oriented_side(light.position) != CGAL::ON_POSITIVE_SIDE;
+      solid[m] = away;
+    }
+    if (solid[m] && !light.is_sun()) {
       CGAL::Bbox_3 b = M.vertices.front().bbox();
       for (const auto& p : M.vertices) b += p.bbox();
       if (CGAL::do_overlap(b, light.position.bbox())) solid[m] = 0;
@@ -227,7 +234,12 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
     }
   };
 
-  if (opt.parallel) {
+#ifdef SCIAGRAPH_NO_THREADS
+  const bool parallel = false;  // Epeck built without thread safety
+#else
+  const bool parallel = opt.parallel;
+#endif
+  if (parallel) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, receivers.size(), 4),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t k = r.begin(); k != r.end(); ++k) work(receivers[k]);

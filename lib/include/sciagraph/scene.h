@@ -86,8 +86,17 @@ struct Face {
 struct Mesh {
   std::string name, source;
   Material material;
-  bool closed = false;  ///< watertight and consistently oriented: back faces never occlude
-  bool convex = false;  ///< closed and convex (exact test): casts the hull of its projection
+  /// Watertight and consistently oriented: back faces never occlude (for a light outside it).
+  bool closed = false;
+  /// Closed once its planar boundary loops are capped (a box without its bottom): `caps` holds
+  /// the outward normals of those caps. Back faces never occlude for a light that every cap
+  /// faces away from (or is edge-on to). Empty and false for a closed mesh.
+  bool capped = false;
+  std::vector<Vector3> caps;
+  std::vector<Plane3> cap_planes;
+  /// Every vertex on or behind every face's plane (exact), closed or capped: for a light that the
+  /// caps face away from, the mesh casts the hull of its projected vertices.
+  bool convex = false;
   int first_face = 0, face_count = 0;  ///< range in Scene::faces
   int first_face_id = 0, input_face_count = 0;  ///< range of input face ids
   std::vector<Point3> vertices;  ///< exact, transformed (used for hulls)

@@ -1,35 +1,31 @@
 // io/mesh.cpp — OBJ, OFF, PLY and STL into a RawMesh (see io/mesh.h).
 //
-// What OpenMesh 9 does, checked in its headers and sources, and why the reader is split:
-//  * Its OBJ, OFF (ASCII) and ASCII STL readers parse coordinates as `float`. The exact pipeline
-//    takes every input double as an exact rational, so a float-rounded 0.1 would be a different
-//    point (and city coordinates around 1e6 would move by up to 6 cm). OBJ and ASCII OFF are
-//    therefore parsed here, completely: the "pre-scan" that gives line numbers is the parser.
+// What OpenMesh 9 does, checked in its headers and sources and measured here, and why most
+// parsing is ours:
+//  * Its OBJ, ASCII OFF and ASCII STL readers parse coordinates as `float`, and its PLY reader
+//    rounds `double` properties to float (measured: 0.30901699437494745 -> 0.30901700258255005).
+//    The exact pipeline takes every input double as an exact rational, so a float-rounded 0.1
+//    would be a different point (and city coordinates around 1e6 would move by up to 6 cm).
 //  * Faces in file order: ImporterT::add_face adds a face it cannot add to the connectivity
 //    (non-manifold, wrongly oriented) on duplicated vertices, so order is kept; but it silently
-//    drops a face with an invalid index or with a repeated vertex, the OBJ reader removes repeated
+//    drops a face with an invalid index or a repeated vertex, the OBJ reader removes repeated
 //    face vertices, and the STL reader drops triangles with two equal corners. Any drop shifts
-//    every later face id. So:
-//      - PLY and binary OFF go through OpenMesh's readers with a recording importer that keeps
-//        every vertex (as a double; a float input converts exactly) and every face exactly as the
-//        reader hands it over, before ImporterT can drop it; counts are checked against the header;
-//      - STL (ASCII and binary) is read here: ASCII coordinates as doubles, binary as the float32
-//        the format stores; corners are merged by exact coordinate equality (the triangle soup
-//        needs that for closedness) and no triangle is dropped (add_mesh drops zero-area faces
-//        with a Diagnostic, keeping the face ids).
-//  * Closedness is OpenMesh's: the RawMesh's faces are added to a PolyMesh in order; the mesh is
-//    closed iff every face was accepted (no face would need duplicated vertices, which also means
-//    consistently oriented and manifold) and no halfedge is on the boundary.
+//    every later face id.
+// So OBJ, ASCII OFF, PLY (ASCII and binary) and STL (ASCII and binary) are parsed here: exact
+// doubles, every face in file order as written (repeated vertices and degenerate triangles
+// included: add_mesh removes repeats and drops zero-area faces with a Diagnostic, keeping face
+// ids), line numbers for messages. Binary OFF is parsed here too (OpenMesh's reader threw
+// std::bad_alloc on a malformed file).
+// Closedness is OpenMesh's: the faces are added to a PolyMesh in order; the mesh is closed iff
+// every face is accepted (none would need duplicated vertices: manifold and consistently
+// oriented) and no halfedge is on the boundary. STL corners are merged by exact coordinate
+// equality first (a triangle soup has no shared vertices otherwise).
 #include "sciagraph/io/mesh.h"
 
 // OpenMesh's property containers default-construct VectorT (uninitialised by design); GCC 12
 // warns inside OpenMesh's templates. Not ours to fix.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
-// MeshIO.hh must come before the mesh kernel header (it registers the readers).
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/IO/IOManager.hh>
-#include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
@@ -82,6 +78,13 @@ class QuietOpenMesh {
 };
 
 std::string line_el(int line) { return "line " + std::to_string(line); }
+
+std::string fmt_index(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -250,107 +253,282 @@ void read_obj(const std::string& path, const std::string& text, RawMesh& m) {
   }
 }
 
-// ------------------------------------------------------------------- OpenMesh (PLY, OFF binary)
+// ---------------------------------------------------------------------------------------- PLY
+//
+// Parsed here: OpenMesh 9's PLY reader rounds `double` properties to float (measured: 0.30901699437494745
+// came back as 0.30901700258255005). ASCII, binary_little_endian and binary_big_endian; the
+// "vertex" element's x, y, z (any scalar type) and the "face" element's vertex_indices (or
+// vertex_index) list; every other element and property is skipped by its declared size.
 
-// Records vertices and faces exactly as OpenMesh's reader delivers them, before ImporterT can
-// drop a face (invalid index, repeated vertex) or append duplicated vertices.
-class RecordingImporter : public OpenMesh::IO::ImporterT<OMesh> {
- public:
-  using Base = OpenMesh::IO::ImporterT<OMesh>;
-  explicit RecordingImporter(OMesh& mesh) : Base(mesh) {}
+enum class PlyType { I8, U8, I16, U16, I32, U32, F32, F64 };
 
-  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
-    vertices.push_back({double(p[0]), double(p[1]), double(p[2])});
-    return Base::add_vertex(p);
-  }
-  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
-    vertices.push_back({p[0], p[1], p[2]});
-    return Base::add_vertex(p);
-  }
-  OpenMesh::VertexHandle add_vertex() override {
-    vertices.push_back({0, 0, 0});
-    return Base::add_vertex();
-  }
-  void set_point(OpenMesh::VertexHandle vh, const OpenMesh::Vec3f& p) override {
-    if (vh.is_valid() && static_cast<std::size_t>(vh.idx()) < vertices.size())
-      vertices[vh.idx()] = {double(p[0]), double(p[1]), double(p[2])};
-    Base::set_point(vh, p);
-  }
-  OpenMesh::FaceHandle add_face(const VHandles& idx) override {
-    std::vector<int> f;
-    f.reserve(idx.size());
-    for (const auto& h : idx) f.push_back(h.idx());
-    faces.push_back(std::move(f));
-    return Base::add_face(idx);
-  }
-
-  std::vector<Vec3d> vertices;
-  std::vector<std::vector<int>> faces;
-};
-
-// "element vertex N" / "element face N" from a PLY header (ASCII up to end_header, also in
-// binary files). Returns false when the header is not recognisable.
-bool ply_header_counts(const std::string& text, long long& nv, long long& nf) {
-  nv = nf = -1;
-  auto end = text.find("end_header");
-  if (text.compare(0, 3, "ply") != 0 || end == std::string::npos) return false;
-  std::istringstream in(text.substr(0, end));
-  std::string line;
-  while (std::getline(in, line)) {
-    auto t = split_ws(line);
-    if (t.size() == 3 && t[0] == "element") {
-      long long n = 0;
-      if (!parse_int(t[2], n)) return false;
-      if (t[1] == "vertex") nv = n;
-      if (t[1] == "face") nf = n;
-    }
-  }
-  return true;
+bool ply_type(std::string_view t, PlyType& out) {
+  static const std::pair<const char*, PlyType> names[] = {
+      {"char", PlyType::I8},    {"int8", PlyType::I8},     {"uchar", PlyType::U8},
+      {"uint8", PlyType::U8},   {"short", PlyType::I16},   {"int16", PlyType::I16},
+      {"ushort", PlyType::U16}, {"uint16", PlyType::U16},  {"int", PlyType::I32},
+      {"int32", PlyType::I32},  {"uint", PlyType::U32},    {"uint32", PlyType::U32},
+      {"float", PlyType::F32},  {"float32", PlyType::F32}, {"double", PlyType::F64},
+      {"float64", PlyType::F64}};
+  for (const auto& n : names)
+    if (t == n.first) { out = n.second; return true; }
+  return false;
 }
 
-void read_openmesh(const std::string& path, const std::string& text, const std::string& ext,
-                   RawMesh& m) {
-  OMesh mesh;
-  RecordingImporter imp(mesh);
-  OpenMesh::IO::Options opt;  // no attributes requested: geometry and connectivity only
-  bool ok = false;
-  try {
-    ok = OpenMesh::IO::IOManager().read(path, imp, opt);
-  } catch (const std::exception& e) {
-    throw InputError(path, "", std::string("OpenMesh failed to read the file: ") + e.what());
+std::size_t ply_size(PlyType t) {
+  switch (t) {
+    case PlyType::I8: case PlyType::U8: return 1;
+    case PlyType::I16: case PlyType::U16: return 2;
+    case PlyType::I32: case PlyType::U32: case PlyType::F32: return 4;
+    case PlyType::F64: return 8;
   }
-  if (!ok)
-    throw InputError(path, "", "OpenMesh could not read the file (malformed or unsupported " +
-                                   ext + ")");
-  long long nv = -1, nf = -1;
-  if (ext == "ply") {
-    if (!ply_header_counts(text, nv, nf)) throw InputError(path, "line 1", "bad PLY header");
-    if (nv >= 0 && nv != static_cast<long long>(imp.vertices.size()))
-      throw InputError(path, "header", "truncated or malformed PLY: the header declares " +
-                                           std::to_string(nv) + " vertices, " +
-                                           std::to_string(imp.vertices.size()) + " were read");
-    if (nf >= 0 && nf != static_cast<long long>(imp.faces.size()))
-      throw InputError(path, "header", "truncated or malformed PLY: the header declares " +
-                                           std::to_string(nf) + " faces, " +
-                                           std::to_string(imp.faces.size()) + " were read");
+  return 0;
+}
+
+bool ply_is_float(PlyType t) { return t == PlyType::F32 || t == PlyType::F64; }
+
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+  PlyType count_type = PlyType::U8, type = PlyType::F32;
+};
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  int line = 0;
+  std::vector<PlyProperty> props;
+};
+
+// Binary cursor over the body.
+class PlyBinary {
+ public:
+  PlyBinary(const std::string& text, std::size_t pos, bool big_endian)
+      : s_(text), pos_(pos), big_(big_endian) {}
+  bool read(PlyType t, double& out) {
+    const std::size_t n = ply_size(t);
+    if (pos_ + n > s_.size()) return false;
+    unsigned char b[8];
+    for (std::size_t i = 0; i < n; ++i)
+      b[i] = static_cast<unsigned char>(s_[pos_ + (big_ ? n - 1 - i : i)]);  // to little endian
+    pos_ += n;
+    std::uint64_t u = 0;
+    for (std::size_t i = 0; i < n; ++i) u |= std::uint64_t(b[i]) << (8 * i);
+    switch (t) {
+      case PlyType::I8: out = static_cast<std::int8_t>(u); break;
+      case PlyType::U8: out = static_cast<std::uint8_t>(u); break;
+      case PlyType::I16: out = static_cast<std::int16_t>(u); break;
+      case PlyType::U16: out = static_cast<std::uint16_t>(u); break;
+      case PlyType::I32: out = static_cast<std::int32_t>(u); break;
+      case PlyType::U32: out = static_cast<std::uint32_t>(u); break;
+      case PlyType::F32: {
+        std::uint32_t v = static_cast<std::uint32_t>(u);
+        float f;
+        std::memcpy(&f, &v, 4);
+        out = f;
+        break;
+      }
+      case PlyType::F64: {
+        double d;
+        std::memcpy(&d, &u, 8);
+        out = d;
+        break;
+      }
+    }
+    return true;
   }
-  m.vertices = std::move(imp.vertices);
-  m.faces = std::move(imp.faces);
-  for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    for (double c : m.vertices[i])
-      if (!std::isfinite(c))
-        throw InputError(path, "vertex " + std::to_string(i), "non-finite coordinate");
-  const long long n = static_cast<long long>(m.vertices.size());
-  for (std::size_t f = 0; f < m.faces.size(); ++f) {
-    const auto& face = m.faces[f];
-    if (face.size() < 3)
-      throw InputError(path, "face " + std::to_string(f),
-                       "face has " + std::to_string(face.size()) + " vertices (at least 3 needed)");
-    for (int v : face)
-      if (v < 0 || v >= n)
-        throw InputError(path, "face " + std::to_string(f),
-                         "vertex index " + std::to_string(v) + " out of range (" +
-                             std::to_string(n) + " vertices)");
+
+ private:
+  const std::string& s_;
+  std::size_t pos_;
+  bool big_;
+};
+
+void read_ply(const std::string& path, const std::string& text, RawMesh& m) {
+  // Header.
+  std::vector<Line> lines = lines_of(text);
+  if (lines.empty() || split_ws(lines[0].text).size() != 1 || split_ws(lines[0].text)[0] != "ply")
+    throw InputError(path, "line 1", "bad PLY header (the first line must be 'ply')");
+  enum class Format { Ascii, Le, Be } format = Format::Ascii;
+  bool have_format = false;
+  std::vector<PlyElement> elements;
+  std::size_t body = std::string::npos;  // byte offset of the body
+  int body_line = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const Line& ln = lines[i];
+    const std::string el = line_el(ln.number);
+    auto t = split_ws(ln.text);
+    if (t.empty()) continue;
+    if (t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "end_header") {
+      body = static_cast<std::size_t>(ln.text.data() - text.data()) + ln.text.size();
+      if (body < text.size() && text[body] == '\r') ++body;
+      if (body < text.size() && text[body] == '\n') ++body;
+      body_line = ln.number + 1;
+      break;
+    }
+    if (t[0] == "format") {
+      if (t.size() != 3) throw InputError(path, el, "bad PLY format line");
+      if (t[1] == "ascii") format = Format::Ascii;
+      else if (t[1] == "binary_little_endian") format = Format::Le;
+      else if (t[1] == "binary_big_endian") format = Format::Be;
+      else throw InputError(path, el, "unknown PLY format '" + std::string(t[1]) + "'");
+      have_format = true;
+    } else if (t[0] == "element") {
+      long long n = 0;
+      if (t.size() != 3 || !parse_int(t[2], n) || n < 0)
+        throw InputError(path, el, "bad PLY element line (expected: element NAME COUNT)");
+      elements.push_back({std::string(t[1]), n, ln.number, {}});
+    } else if (t[0] == "property") {
+      if (elements.empty()) throw InputError(path, el, "PLY property before any element");
+      PlyProperty p;
+      if (t.size() == 5 && t[1] == "list") {
+        p.list = true;
+        if (!ply_type(t[2], p.count_type) || !ply_type(t[3], p.type) || ply_is_float(p.count_type))
+          throw InputError(path, el, "bad PLY list property types");
+        p.name = std::string(t[4]);
+      } else if (t.size() == 3) {
+        if (!ply_type(t[1], p.type))
+          throw InputError(path, el, "unknown PLY property type '" + std::string(t[1]) + "'");
+        p.name = std::string(t[2]);
+      } else {
+        throw InputError(path, el, "bad PLY property line");
+      }
+      elements.back().props.push_back(p);
+    } else {
+      throw InputError(path, el, "unknown PLY header keyword '" + std::string(t[0]) + "'");
+    }
+  }
+  if (body == std::string::npos) throw InputError(path, "", "truncated PLY header (no end_header)");
+  if (!have_format) throw InputError(path, "", "PLY header without a format line");
+
+  const PlyElement* vertex_el = nullptr;
+  const PlyElement* face_el = nullptr;
+  int xyz[3] = {-1, -1, -1}, face_list = -1;
+  for (const auto& e : elements) {
+    if (e.name == "vertex") {
+      vertex_el = &e;
+      for (std::size_t k = 0; k < e.props.size(); ++k)
+        for (int c = 0; c < 3; ++c)
+          if (!e.props[k].list && e.props[k].name == std::string(1, "xyz"[c])) xyz[c] = static_cast<int>(k);
+    } else if (e.name == "face") {
+      face_el = &e;
+      for (std::size_t k = 0; k < e.props.size(); ++k)
+        if (e.props[k].list && (e.props[k].name == "vertex_indices" || e.props[k].name == "vertex_index"))
+          face_list = static_cast<int>(k);
+    }
+  }
+  if (!vertex_el) throw InputError(path, "header", "PLY without a 'vertex' element");
+  for (int c = 0; c < 3; ++c)
+    if (xyz[c] < 0)
+      throw InputError(path, line_el(vertex_el->line),
+                       std::string("PLY vertex element without property '") + "xyz"[c] + "'");
+  if (!face_el) throw InputError(path, "", "no faces");
+  if (face_list < 0)
+    throw InputError(path, line_el(face_el->line), "PLY face element without a 'vertex_indices' list");
+  if (ply_is_float(face_el->props[face_list].type))
+    throw InputError(path, line_el(face_el->line), "PLY vertex_indices with a floating-point type");
+
+  const long long nv = vertex_el->count;
+  m.vertices.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 24)));
+  auto add_face = [&](std::vector<double>& idx, long long f, const std::string& el) {
+    if (idx.size() < 3)
+      throw InputError(path, el, "face has " + std::to_string(idx.size()) + " vertices (at least 3 needed)");
+    std::vector<int> face;
+    face.reserve(idx.size());
+    for (double v : idx) {
+      if (v < 0 || v >= double(nv))
+        throw InputError(path, el, "vertex index " + fmt_index(v) + " out of range (" +
+                                       std::to_string(nv) + " vertices)");
+      face.push_back(static_cast<int>(v));
+    }
+    m.faces.push_back(std::move(face));
+  };
+
+  if (format == Format::Ascii) {
+    // One element instance per non-empty line, in header order.
+    std::size_t li = 0;
+    while (li < lines.size() && lines[li].number < body_line) ++li;
+    for (const auto& e : elements) {
+      for (long long i = 0; i < e.count; ++i) {
+        while (li < lines.size() && split_ws(lines[li].text).empty()) ++li;
+        if (li >= lines.size())
+          throw InputError(path, line_el(e.line), "truncated file: the header declares " +
+                                                      std::to_string(e.count) + " " + e.name +
+                                                      " elements, found " + std::to_string(i));
+        const Line& ln = lines[li++];
+        auto t = split_ws(ln.text);
+        const std::string el = e.name + " " + std::to_string(i) + " (line " + std::to_string(ln.number) + ")";
+        std::size_t k = 0;
+        Vec3d p{};
+        std::vector<double> idx;
+        for (std::size_t pi = 0; pi < e.props.size(); ++pi) {
+          const PlyProperty& pr = e.props[pi];
+          auto next = [&](const char* what) {
+            if (k >= t.size())
+              throw InputError(path, el, "too few values for the properties of the header");
+            return parse_coord(t[k++], path, el, what);
+          };
+          if (!pr.list) {
+            double v = next(&e == vertex_el ? "coordinate" : "property value");
+            if (&e == vertex_el)
+              for (int c = 0; c < 3; ++c)
+                if (xyz[c] == static_cast<int>(pi)) p[c] = v;
+          } else {
+            double n = next("list count");
+            if (n < 0 || n != std::floor(n)) throw InputError(path, el, "bad list count");
+            for (long long j = 0; j < static_cast<long long>(n); ++j) {
+              double v = next("list value");
+              if (&e == face_el && face_list == static_cast<int>(pi)) {
+                if (v != std::floor(v)) throw InputError(path, el, "non-integer vertex index");
+                idx.push_back(v);
+              }
+            }
+          }
+        }
+        if (&e == vertex_el) m.vertices.push_back(p);
+        if (&e == face_el) {
+          add_face(idx, i, el);
+          m.face_lines.push_back(ln.number);
+        }
+      }
+    }
+  } else {
+    PlyBinary in(text, body, format == Format::Be);
+    for (const auto& e : elements) {
+      for (long long i = 0; i < e.count; ++i) {
+        const std::string el = e.name + " " + std::to_string(i);
+        auto fail_truncated = [&] {
+          throw InputError(path, el, "truncated file: the header declares " + std::to_string(e.count) +
+                                         " " + e.name + " elements, the data ends in element " +
+                                         std::to_string(i));
+        };
+        Vec3d p{};
+        std::vector<double> idx;
+        for (std::size_t pi = 0; pi < e.props.size(); ++pi) {
+          const PlyProperty& pr = e.props[pi];
+          double v = 0;
+          if (!pr.list) {
+            if (!in.read(pr.type, v)) fail_truncated();
+            if (&e == vertex_el)
+              for (int c = 0; c < 3; ++c)
+                if (xyz[c] == static_cast<int>(pi)) {
+                  if (!std::isfinite(v)) throw InputError(path, el, "non-finite coordinate");
+                  p[c] = v;
+                }
+          } else {
+            double n = 0;
+            if (!in.read(pr.count_type, n)) fail_truncated();
+            if (n < 0) throw InputError(path, el, "negative list count");
+            for (long long j = 0; j < static_cast<long long>(n); ++j) {
+              if (!in.read(pr.type, v)) fail_truncated();
+              if (&e == face_el && face_list == static_cast<int>(pi)) idx.push_back(v);
+            }
+          }
+        }
+        if (&e == vertex_el) m.vertices.push_back(p);
+        if (&e == face_el) add_face(idx, i, el);
+      }
+    }
   }
 }
 
@@ -368,6 +546,61 @@ bool off_keyword(std::string_view t, bool& unsupported) {
   if (i < pre.size() && pre[i] == '4') { unsupported = true; ++i; }
   if (i < pre.size() && pre[i] == 'n') { unsupported = true; ++i; }
   return i == pre.size();
+}
+
+// Binary OFF (Geomview): after the "OFF BINARY" line, big-endian int32 counts (vertices, faces,
+// edges), float32 x y z per vertex, then per face int32 n, n int32 indices, int32 colour count
+// and that many float32. OpenMesh's reader was not used: on a malformed file it threw
+// std::bad_alloc (it reserves whatever the counts say).
+void read_off_binary(const std::string& path, const std::string& text, std::size_t pos, RawMesh& m) {
+  auto u32 = [&](const std::string& el, const std::string& what) {
+    if (pos + 4 > text.size()) throw InputError(path, el, "truncated file: missing " + what);
+    const auto* b = reinterpret_cast<const unsigned char*>(text.data() + pos);
+    pos += 4;
+    return std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | std::uint32_t(b[3]);
+  };
+  auto i32 = [&](const std::string& el, const std::string& what) {
+    return static_cast<std::int32_t>(u32(el, what));
+  };
+  const std::int32_t nv = i32("header", "vertex count"), nf = i32("header", "face count");
+  i32("header", "edge count");
+  if (nv < 0 || nf < 0) throw InputError(path, "header", "negative vertex or face count");
+  if (static_cast<std::uint64_t>(nv) * 12 > text.size() - std::min(pos, text.size()))
+    throw InputError(path, "header", "truncated file: the header declares " + std::to_string(nv) +
+                                         " vertices, the file is too short for them");
+  m.vertices.reserve(static_cast<std::size_t>(nv));
+  for (std::int32_t i = 0; i < nv; ++i) {
+    const std::string el = "vertex " + std::to_string(i);
+    Vec3d p{};
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t u = u32(el, "coordinates");
+      float f;
+      std::memcpy(&f, &u, 4);
+      if (!std::isfinite(f)) throw InputError(path, el, "non-finite coordinate");
+      p[k] = f;
+    }
+    m.vertices.push_back(p);
+  }
+  for (std::int32_t i = 0; i < nf; ++i) {
+    const std::string el = "face " + std::to_string(i);
+    const std::int32_t n = i32(el, "vertex count");
+    if (n < 3) throw InputError(path, el, "face has " + std::to_string(n) + " vertices (at least 3 needed)");
+    if (static_cast<std::uint64_t>(n) * 4 > text.size() - std::min(pos, text.size()))
+      throw InputError(path, el, "truncated file: face declares " + std::to_string(n) + " vertices");
+    std::vector<int> f;
+    f.reserve(static_cast<std::size_t>(n));
+    for (std::int32_t k = 0; k < n; ++k) {
+      const std::int32_t v = i32(el, "vertex indices");
+      if (v < 0 || v >= nv)
+        throw InputError(path, el, "vertex index " + std::to_string(v) + " out of range (" +
+                                       std::to_string(nv) + " vertices)");
+      f.push_back(v);
+    }
+    const std::int32_t nc = i32(el, "colour count");
+    if (nc < 0 || nc > 4) throw InputError(path, el, "bad colour count " + std::to_string(nc));
+    for (std::int32_t k = 0; k < nc; ++k) u32(el, "colour");
+    m.faces.push_back(std::move(f));
+  }
 }
 
 void read_off(const std::string& path, const std::string& text, RawMesh& m) {
@@ -390,9 +623,9 @@ void read_off(const std::string& path, const std::string& text, RawMesh& m) {
                      "unsupported OFF variant '" + std::string(head[0]) + "' (only 3D OFF)");
   std::size_t h = 1;
   if (head.size() > 1 && head[1] == "BINARY") {
-    m.face_lines.clear();
-    read_openmesh(path, text, "off", m);
-    return;
+    const std::size_t nl = text.find('\n', static_cast<std::size_t>(recs[0].text.data() - text.data()));
+    if (nl == std::string::npos) throw InputError(path, line_el(recs[0].number), "truncated file: no binary data");
+    return read_off_binary(path, text, nl + 1, m);
   }
   // The counts may follow the keyword on the same line, or be on the next record.
   std::vector<std::string_view> counts(head.begin() + h, head.end());
@@ -582,7 +815,7 @@ void read_stl(const std::string& path, const std::string& text, RawMesh& m) {
 // none would be added on duplicated vertices: manifold and consistently oriented) and no halfedge
 // is on the boundary. A face with a repeated vertex (after removing consecutive repeats, which
 // add_mesh removes too) cannot be added: not closed.
-bool is_closed(const RawMesh& raw) {
+bool closed_topology(const RawMesh& raw) {
   if (raw.faces.empty()) return false;
   OMesh mesh;
   std::vector<OpenMesh::VertexHandle> vh(raw.vertices.size());
@@ -607,23 +840,32 @@ bool is_closed(const RawMesh& raw) {
 
 }  // namespace
 
+namespace detail {
+// Also used by scene_json.cpp to verify an inline mesh declared "closed": true.
+bool is_closed(const RawMesh& raw) {
+  QuietOpenMesh quiet;
+  return closed_topology(raw);
+}
+}  // namespace detail
+
 RawMesh read_mesh(const std::string& path) {
   const fs::path p(path);
   const std::string ext = lower(p.extension().string());
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
     throw InputError(path, "", "unknown mesh extension '" + p.extension().string() +
                                    "' (expected .obj, .off, .ply or .stl)");
-  const std::string text = read_file(path);
-  QuietOpenMesh quiet;
+  std::string text = read_file(path);
+  if ((ext == ".obj" || ext == ".off") && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    text.replace(0, 3, "   ");  // UTF-8 byte order mark: keep columns, drop the bytes
   RawMesh m;
   m.name = p.stem().string();
   m.source = path;
   if (ext == ".obj") read_obj(path, text, m);
   else if (ext == ".off") read_off(path, text, m);
-  else if (ext == ".ply") read_openmesh(path, text, "ply", m);
+  else if (ext == ".ply") read_ply(path, text, m);
   else read_stl(path, text, m);
   if (m.faces.empty()) throw InputError(path, "", "no faces");
-  m.closed = is_closed(m);
+  m.closed = detail::is_closed(m);
   return m;
 }
 

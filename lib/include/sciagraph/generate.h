@@ -1,0 +1,25 @@
+// generate.h — deterministic generated scenes (benchmarks, tests, `sciagraph` demos).
+//
+// Outputs RawMesh / Scene values built from doubles that are exact in binary (the generator
+// draws from std::mt19937 and rounds to multiples of 1/64, so every run on every machine gives the
+// same exact scene). Nothing here is approximate once built.
+#pragma once
+
+#include "sciagraph/scene.h"
+
+namespace sciagraph {
+
+/// Axis-aligned box; faces counter-clockwise seen from outside: bottom (if any), top, then the
+/// walls -y, +x, +y, -x. Without the bottom it is "roof + 4 walls", capped by its base.
+RawMesh make_box(double x0, double y0, double z0, double x1, double y1, double z1,
+                 bool bottom = true, const std::string& name = "box");
+
+/// Quad (x0,y0)-(x1,y1) at height z, normal +z (or -z when `down`).
+RawMesh make_quad(double x0, double y0, double x1, double y1, double z = 0, bool down = false,
+                  const std::string& name = "quad");
+
+/// A city of n random boxes (roof + 4 walls, sizes 4..20, heights 3..40) on one ground quad
+/// (face 0), spread over extent × extent (0: 30·sqrt(n)). 5n + 1 faces. No lights.
+Scene generate_city(int n, unsigned seed = 1, double extent = 0, bool bottoms = false);
+
+}  // namespace sciagraph

@@ -1,0 +1,645 @@
+// io/scene_json.cpp — the scene file (see io/scene_json.h and docs/formats.md).
+//
+// Strict by design: every key of every object is known, every value has its type and range
+// checked, and the first violation throws InputError(file, JSON path, reason), the path written
+// like "meshes[2].material.kz". Duplicate keys (which nlohmann-json would silently resolve to
+// the last one) are errors too. Comments (// and /* */) are allowed in the text.
+#include "sciagraph/io/scene_json.h"
+
+#include "sciagraph/io/mesh.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace sciagraph::io {
+
+namespace detail {
+bool is_closed(const RawMesh& raw);  // io/mesh.cpp: OpenMesh's closedness test
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string key_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+std::string index_path(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+const char* type_name(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+// Shortest text that reads back as x ("0.1", not "0.10000000000000001").
+std::string fmt(double x) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// The checks, all throwing InputError(origin, path, reason).
+class Checker {
+ public:
+  explicit Checker(std::string origin) : origin_(std::move(origin)) {}
+  const std::string& origin() const { return origin_; }
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(origin_, path, what);
+  }
+
+  void keys(const json& obj, const std::string& path,
+            std::initializer_list<const char*> allowed) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || it.key() == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(key_path(path, it.key()), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  const json& object(const json& v, const std::string& path) const {
+    if (!v.is_object()) fail(path, std::string("expected an object, got ") + type_name(v));
+    return v;
+  }
+  const json& array(const json& v, const std::string& path) const {
+    if (!v.is_array()) fail(path, std::string("expected an array, got ") + type_name(v));
+    return v;
+  }
+  std::string string(const json& v, const std::string& path) const {
+    if (!v.is_string()) fail(path, std::string("expected a string, got ") + type_name(v));
+    return v.get<std::string>();
+  }
+  bool boolean(const json& v, const std::string& path) const {
+    if (!v.is_boolean()) fail(path, std::string("expected true or false, got ") + type_name(v));
+    return v.get<bool>();
+  }
+  double number(const json& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, std::string("expected a number, got ") + type_name(v));
+    double x = v.get<double>();
+    if (!std::isfinite(x)) fail(path, "not a finite number (outside the double range)");
+    return x;
+  }
+  // lo <= x <= hi (closed), or open at an end when asked.
+  double number_in(const json& v, const std::string& path, double lo, double hi,
+                   bool lo_open = false, bool hi_open = false) const {
+    double x = number(v, path);
+    bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+    if (!ok)
+      fail(path, "value " + fmt(x) + " out of range " + (lo_open ? "(" : "[") + fmt(lo) + ", " +
+                     fmt(hi) + (hi_open ? ")" : "]"));
+    return x;
+  }
+  double positive(const json& v, const std::string& path) const {
+    double x = number(v, path);
+    if (!(x > 0)) fail(path, "value " + fmt(x) + " out of range: must be > 0");
+    return x;
+  }
+  double non_negative(const json& v, const std::string& path) const {
+    double x = number(v, path);
+    if (!(x >= 0)) fail(path, "value " + fmt(x) + " out of range: must be >= 0");
+    return x;
+  }
+  // An integer (an integral float such as 8e2 is accepted) in [lo, hi].
+  long long integer(const json& v, const std::string& path, long long lo, long long hi) const {
+    long long n = 0;
+    if (v.is_number_integer()) {
+      if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+        fail(path, "value " + v.dump() + " out of range [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+      n = v.get<long long>();
+    } else if (v.is_number_float()) {
+      double x = v.get<double>();
+      if (!std::isfinite(x) || x != std::floor(x)) fail(path, "expected an integer, got " + v.dump());
+      if (x < double(lo) || x > double(hi))
+        fail(path, "value " + v.dump() + " out of range [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+      n = static_cast<long long>(x);
+    } else {
+      fail(path, std::string("expected an integer, got ") + type_name(v));
+    }
+    if (n < lo || n > hi)
+      fail(path, "value " + std::to_string(n) + " out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+    return n;
+  }
+  Vec3d vec3(const json& v, const std::string& path) const {
+    array(v, path);
+    if (v.size() != 3) fail(path, "expected 3 numbers [x, y, z], got " + std::to_string(v.size()));
+    Vec3d r{};
+    for (std::size_t k = 0; k < 3; ++k) r[k] = number(v[k], index_path(path, k));
+    return r;
+  }
+  Vec3d nonzero_vec3(const json& v, const std::string& path) const {
+    Vec3d r = vec3(v, path);
+    if (r[0] == 0 && r[1] == 0 && r[2] == 0) fail(path, "zero vector");
+    return r;
+  }
+  Vec3d color(const json& v, const std::string& path) const {
+    array(v, path);
+    if (v.size() != 3) fail(path, "expected a colour [r, g, b], got " + std::to_string(v.size()) + " values");
+    Vec3d r{};
+    for (std::size_t k = 0; k < 3; ++k) r[k] = number_in(v[k], index_path(path, k), 0, 1);
+    return r;
+  }
+
+ private:
+  std::string origin_;
+};
+
+bool parallel(const Vec3d& a, const Vec3d& b) {
+  // Exact: the cross product of the (exact) inputs is zero.
+  const FT ax = exact(a[0]), ay = exact(a[1]), az = exact(a[2]);
+  const FT bx = exact(b[0]), by = exact(b[1]), bz = exact(b[2]);
+  return ay * bz - az * by == 0 && az * bx - ax * bz == 0 && ax * by - ay * bx == 0;
+}
+
+// ------------------------------------------------------------------------------ materials
+
+Material parse_material(const Checker& c, const json& j, const std::string& path, Material m) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "name", "kt", "kr", "kz", "m", "kp", "refractive_index", "color",
+                   "two_sided"});
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = key_path(path, it.key());
+    const json& v = it.value();
+    const std::string& k = it.key();
+    if (k == "comment") c.string(v, p);
+    else if (k == "name") m.name = c.string(v, p);
+    else if (k == "kt") m.kt = c.number_in(v, p, 0, 1);
+    else if (k == "kr") m.kr = c.number_in(v, p, 0, 1);
+    else if (k == "kz") m.kz = c.number_in(v, p, 0, 1);
+    else if (k == "kp") m.kp = c.number_in(v, p, 0, 1);
+    else if (k == "m") m.m = c.number_in(v, p, 1, 200);
+    else if (k == "refractive_index") m.refractive_index = c.positive(v, p);
+    else if (k == "color") m.color = c.color(v, p);
+    else if (k == "two_sided") m.two_sided = c.boolean(v, p);
+  }
+  return m;
+}
+
+// ------------------------------------------------------------------------------ transform
+
+// x -> translate + Rz · S · M · x, composed exactly, then each entry rounded once to a double.
+// Returns the determinant's sign (exact) through `det_sign`.
+Transform parse_transform(const Checker& c, const json& j, const std::string& path, int& det_sign) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "translate", "scale", "rotate_z_deg", "matrix"});
+  std::array<FT, 9> M = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::array<FT, 3> S = {1, 1, 1};
+  FT cz = 1, sz = 0;
+  Transform xf;
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  if (j.contains("matrix")) {
+    const std::string p = key_path(path, "matrix");
+    const json& a = c.array(j["matrix"], p);
+    if (a.size() != 9)
+      c.fail(p, "expected 9 numbers (row-major 3x3), got " + std::to_string(a.size()));
+    for (std::size_t k = 0; k < 9; ++k) M[k] = exact(c.number(a[k], index_path(p, k)));
+  }
+  if (j.contains("scale")) {
+    const std::string p = key_path(path, "scale");
+    const json& s = j["scale"];
+    if (s.is_array()) {
+      Vec3d v = c.vec3(s, p);
+      for (int k = 0; k < 3; ++k) {
+        if (v[k] == 0) c.fail(index_path(p, k), "zero scale factor");
+        S[k] = exact(v[k]);
+      }
+    } else if (s.is_number()) {
+      double v = c.number(s, p);
+      if (v == 0) c.fail(p, "zero scale factor");
+      S = {exact(v), exact(v), exact(v)};
+    } else {
+      c.fail(p, std::string("expected a number or [sx, sy, sz], got ") + type_name(s));
+    }
+  }
+  if (j.contains("rotate_z_deg")) {
+    const std::string p = key_path(path, "rotate_z_deg");
+    double a = c.number(j["rotate_z_deg"], p);
+    double r = std::fmod(a, 360.0);
+    if (r < 0) r += 360.0;
+    // Quarter turns are exact; any other angle is rounded to doubles once (cos, sin).
+    if (r == 0) { cz = 1; sz = 0; }
+    else if (r == 90) { cz = 0; sz = 1; }
+    else if (r == 180) { cz = -1; sz = 0; }
+    else if (r == 270) { cz = 0; sz = -1; }
+    else {
+      const double rad = a * M_PI / 180.0;
+      cz = exact(std::cos(rad));
+      sz = exact(std::sin(rad));
+    }
+  }
+  if (j.contains("translate")) xf.t = c.vec3(j["translate"], key_path(path, "translate"));
+
+  const std::array<FT, 9> R = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
+  // RS = R · diag(S); A = RS · M.
+  std::array<FT, 9> A;
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) {
+      FT sum = 0;
+      for (int k = 0; k < 3; ++k) sum += R[3 * r + k] * S[k] * M[3 * k + col];
+      A[3 * r + col] = sum;
+    }
+  for (int k = 0; k < 9; ++k) {
+    xf.A[k] = to_double(A[k]);
+    if (!std::isfinite(xf.A[k])) c.fail(path, "composed matrix overflows the double range");
+  }
+  // Determinant of the matrix actually applied (the rounded one), exactly.
+  std::array<FT, 9> D;
+  for (int k = 0; k < 9; ++k) D[k] = exact(xf.A[k]);
+  const FT det = D[0] * (D[4] * D[8] - D[5] * D[7]) - D[1] * (D[3] * D[8] - D[5] * D[6]) +
+                 D[2] * (D[3] * D[7] - D[4] * D[6]);
+  if (det == 0) c.fail(path, "singular transform (determinant 0): it would flatten the mesh");
+  det_sign = det > 0 ? 1 : -1;
+  return xf;
+}
+
+// --------------------------------------------------------------------------------- meshes
+
+RawMesh parse_inline_mesh(const Checker& c, const json& j, const std::string& path) {
+  RawMesh raw;
+  raw.source = c.origin() + "#" + path;
+  const std::string vp = key_path(path, "vertices"), fp = key_path(path, "faces");
+  if (!j.contains("faces")) c.fail(path, "inline mesh without \"faces\"");
+  const json& vs = c.array(j["vertices"], vp);
+  const json& fs = c.array(j["faces"], fp);
+  if (vs.empty()) c.fail(vp, "no vertices");
+  if (fs.empty()) c.fail(fp, "no faces");
+  raw.vertices.reserve(vs.size());
+  for (std::size_t i = 0; i < vs.size(); ++i) raw.vertices.push_back(c.vec3(vs[i], index_path(vp, i)));
+  const long long nv = static_cast<long long>(raw.vertices.size());
+  raw.faces.reserve(fs.size());
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    const std::string p = index_path(fp, f);
+    const json& face = c.array(fs[f], p);
+    if (face.size() < 3)
+      c.fail(p, "face has " + std::to_string(face.size()) + " vertices (at least 3 needed)");
+    std::vector<int> idx;
+    idx.reserve(face.size());
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::string ip = index_path(p, k);
+      if (!face[k].is_number_integer())
+        c.fail(ip, std::string("expected a vertex index (integer), got ") + type_name(face[k]));
+      long long v = face[k].is_number_unsigned() ? static_cast<long long>(std::min<unsigned long long>(
+                                                       face[k].get<unsigned long long>(), 1ull << 62))
+                                                 : face[k].get<long long>();
+      if (v < 0 || v >= nv)
+        c.fail(ip, "vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) +
+                       " vertices, 0-based)");
+      idx.push_back(static_cast<int>(v));
+    }
+    raw.faces.push_back(std::move(idx));
+  }
+  raw.closed = j.contains("closed") ? c.boolean(j["closed"], key_path(path, "closed")) : false;
+  // A wrong claim would let back faces be skipped as occluders: verify it.
+  if (raw.closed && !detail::is_closed(raw))
+    c.fail(key_path(path, "closed"),
+           "mesh is not closed (OpenMesh finds a boundary edge, a non-manifold edge or vertex, or "
+           "inconsistently oriented faces)");
+  return raw;
+}
+
+void parse_mesh(const Checker& c, const json& j, const std::string& path, const std::string& base_dir,
+                const std::map<std::string, Material>& materials, std::size_t index, Scene& scene) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "name", "file", "vertices", "faces", "closed", "transform", "material"});
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  const bool has_file = j.contains("file"), has_inline = j.contains("vertices") || j.contains("faces");
+  if (has_file && has_inline)
+    c.fail(path, "give either \"file\" or inline \"vertices\" and \"faces\", not both");
+  if (!has_file && !has_inline) c.fail(path, "mesh needs \"file\" or inline \"vertices\" and \"faces\"");
+  if (has_file && j.contains("closed"))
+    c.fail(key_path(path, "closed"), "only for inline meshes (a mesh file's closedness is computed)");
+  if (has_inline && !j.contains("vertices")) c.fail(path, "inline mesh without \"vertices\"");
+
+  // Material and transform first: their errors do not depend on reading a file.
+  Material mat;
+  if (j.contains("material")) {
+    const std::string p = key_path(path, "material");
+    const json& mj = j["material"];
+    if (mj.is_string()) {
+      auto it = materials.find(mj.get<std::string>());
+      if (it == materials.end())
+        c.fail(p, "unknown material '" + mj.get<std::string>() + "' (not in \"materials\")");
+      mat = it->second;
+    } else if (mj.is_object()) {
+      mat = parse_material(c, mj, p, Material{});
+    } else {
+      c.fail(p, std::string("expected a material object or the name of one in \"materials\", got ") +
+                    type_name(mj));
+    }
+  }
+  Transform xf;
+  int det_sign = 1;
+  if (j.contains("transform")) xf = parse_transform(c, j["transform"], key_path(path, "transform"), det_sign);
+
+  RawMesh raw;
+  if (has_file) {
+    const std::string p = key_path(path, "file");
+    const std::string file = c.string(j["file"], p);
+    if (file.empty()) c.fail(p, "empty file name");
+    fs::path mp(file);
+    if (mp.is_relative() && !base_dir.empty()) mp = fs::path(base_dir) / mp;
+    mp = mp.lexically_normal();
+    std::error_code ec;
+    if (!fs::exists(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' not found");
+    if (!fs::is_regular_file(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' is not a regular file");
+    raw = read_mesh(mp.string());  // its errors name the mesh file and line
+  } else {
+    raw = parse_inline_mesh(c, j, path);
+    raw.name = "mesh" + std::to_string(index);
+  }
+  if (j.contains("name")) raw.name = c.string(j["name"], key_path(path, "name"));
+  if (det_sign < 0) {
+    // A mirroring transform would turn every face inside out; reversing the vertex order keeps
+    // the fronts where they were (a mirrored solid keeps outward normals). Face ids unchanged.
+    for (auto& f : raw.faces) std::reverse(f.begin(), f.end());
+  }
+  add_mesh(scene, raw, mat, xf);
+}
+
+// --------------------------------------------------------------------------------- lights
+
+Light parse_light(const Checker& c, const json& j, const std::string& path, std::size_t index) {
+  c.object(j, path);
+  if (!j.contains("type")) c.fail(path, "light without \"type\" (\"sun\" or \"point\")");
+  const std::string type = c.string(j["type"], key_path(path, "type"));
+  std::string name = j.contains("name") ? c.string(j["name"], key_path(path, "name"))
+                                        : type + std::to_string(index);
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  Light light;
+  try {
+    if (type == "sun") {
+      c.keys(j, path, {"comment", "type", "name", "direction", "azimuth_deg", "altitude_deg",
+                       "intensity", "color"});
+      const bool dir = j.contains("direction");
+      const bool az = j.contains("azimuth_deg"), alt = j.contains("altitude_deg");
+      if (dir && (az || alt))
+        c.fail(path, "give either \"direction\" or \"azimuth_deg\" and \"altitude_deg\", not both");
+      if (dir) {
+        const std::string p = key_path(path, "direction");
+        Vec3d d = c.vec3(j["direction"], p);
+        if (d[0] == 0 && d[1] == 0 && d[2] == 0) c.fail(p, "zero sun direction");
+        light = sun_from_direction(d, name);
+      } else if (az && alt) {
+        double a = c.number(j["azimuth_deg"], key_path(path, "azimuth_deg"));
+        double h = c.number_in(j["altitude_deg"], key_path(path, "altitude_deg"), -90, 90);
+        light = sun_from_angles(a, h, name);
+      } else if (az || alt) {
+        c.fail(path, std::string("sun needs both \"azimuth_deg\" and \"altitude_deg\" (missing \"") +
+                         (az ? "altitude_deg" : "azimuth_deg") + "\")");
+      } else {
+        c.fail(path, "sun needs \"direction\" or \"azimuth_deg\" and \"altitude_deg\"");
+      }
+    } else if (type == "point") {
+      c.keys(j, path, {"comment", "type", "name", "position", "intensity", "color"});
+      if (!j.contains("position")) c.fail(path, "point light without \"position\"");
+      Vec3d pos = c.vec3(j["position"], key_path(path, "position"));
+      double intensity =
+          j.contains("intensity") ? c.non_negative(j["intensity"], key_path(path, "intensity")) : 1.0;
+      light = point_light(pos, intensity, name);
+    } else {
+      c.fail(key_path(path, "type"), "unknown light type '" + type + "' (expected \"sun\" or \"point\")");
+    }
+  } catch (const InputError& e) {
+    if (e.file() == c.origin()) throw;
+    // An error from scene.cpp's constructors: re-anchor it at the JSON path.
+    c.fail(path, e.what());
+  }
+  if (light.is_sun() && j.contains("intensity"))
+    light.intensity = c.non_negative(j["intensity"], key_path(path, "intensity"));
+  if (j.contains("color")) light.color = c.color(j["color"], key_path(path, "color"));
+  light.name = name;
+  return light;
+}
+
+// --------------------------------------------------------------------------------- camera
+
+Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "type", "eye", "target", "up", "fov_deg", "width", "height", "direction"});
+  Camera cam;
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  if (j.contains("type")) {
+    const std::string p = key_path(path, "type");
+    const std::string t = c.string(j["type"], p);
+    if (t == "perspective") cam.type = Camera::Type::Perspective;
+    else if (t == "parallel") cam.type = Camera::Type::Parallel;
+    else c.fail(p, "unknown camera type '" + t + "' (expected \"perspective\" or \"parallel\")");
+  }
+  if (j.contains("eye")) cam.eye = c.vec3(j["eye"], key_path(path, "eye"));
+  if (j.contains("target")) cam.target = c.vec3(j["target"], key_path(path, "target"));
+  if (j.contains("up")) cam.up = c.nonzero_vec3(j["up"], key_path(path, "up"));
+  if (j.contains("fov_deg")) cam.fov_deg = c.number_in(j["fov_deg"], key_path(path, "fov_deg"), 0, 180, true, true);
+  if (j.contains("width")) cam.width = static_cast<int>(c.integer(j["width"], key_path(path, "width"), 1, 100000));
+  if (j.contains("height")) cam.height = static_cast<int>(c.integer(j["height"], key_path(path, "height"), 1, 100000));
+  const Vec3d view{cam.target[0] - cam.eye[0], cam.target[1] - cam.eye[1], cam.target[2] - cam.eye[2]};
+  if (cam.type == Camera::Type::Perspective) {
+    if (j.contains("direction"))
+      c.fail(key_path(path, "direction"), "only for a parallel camera (a perspective camera looks from eye to target)");
+    if (cam.eye == cam.target) c.fail(path, "eye and target coincide");
+    if (parallel(view, cam.up)) c.fail(key_path(path, "up"), "up is parallel to the view direction");
+  } else {
+    if (j.contains("direction")) {
+      cam.direction = c.nonzero_vec3(j["direction"], key_path(path, "direction"));
+    } else if (j.contains("eye") || j.contains("target")) {
+      if (cam.eye == cam.target) c.fail(path, "parallel camera: eye and target coincide and no direction given");
+      cam.direction = view;
+    }
+    if (parallel(cam.direction, cam.up)) c.fail(key_path(path, "up"), "up is parallel to the view direction");
+  }
+  return cam;
+}
+
+SceneOutput parse_output(const Checker& c, const json& j, const std::string& path) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "view", "scale", "width"});
+  SceneOutput out;
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  if (j.contains("view")) {
+    const std::string p = key_path(path, "view");
+    out.view = c.string(j["view"], p);
+    static const char* views[] = {"plan", "front", "back", "left", "right", "oblique"};
+    if (std::find(std::begin(views), std::end(views), out.view) == std::end(views))
+      c.fail(p, "unknown view '" + out.view + "' (expected plan, front, back, left, right or oblique)");
+  }
+  if (j.contains("scale")) out.scale = c.non_negative(j["scale"], key_path(path, "scale"));
+  if (j.contains("width")) out.width = static_cast<int>(c.integer(j["width"], key_path(path, "width"), 1, 100000));
+  return out;
+}
+
+// ------------------------------------------------------------------------------- parsing
+
+// Tracks the JSON path during parsing to report duplicate keys, which nlohmann-json would
+// otherwise resolve silently to the last value.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const Checker& c) : c_(c) {}
+  bool operator()(int /*depth*/, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+        stack_.push_back({ev == json::parse_event_t::array_start, -1, {}, {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!stack_.empty()) stack_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = stack_.back();
+        const std::string k = parsed.get<std::string>();
+        if (!f.keys.insert(k).second) c_.fail(key_path(path(), k), "duplicate key");
+        f.key = k;
+        break;
+      }
+      case json::parse_event_t::value:
+        if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+        break;
+    }
+    return true;
+  }
+
+  struct Frame {
+    bool array;
+    long index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  // Path of the value being parsed when the parser stopped (the next array element, or the
+  // value of the last key read).
+  std::string pending_path() const {
+    if (stack_.empty()) return "";
+    const Frame& top = stack_.back();
+    return top.array ? index_path(path(), static_cast<std::size_t>(top.index + 1))
+                     : key_path(path(), top.key);
+  }
+
+ private:
+  // Path of the innermost open container.
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
+      p = stack_[i].array ? index_path(p, static_cast<std::size_t>(stack_[i].index))
+                          : key_path(p, stack_[i].key);
+    return p;
+  }
+  const Checker& c_;
+  std::vector<Frame> stack_;
+};
+
+json parse_text(const Checker& c, const std::string& text) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) c.fail("", "empty scene file");
+  DuplicateKeyCheck dup(c);
+  try {
+    return json::parse(text, std::ref(dup), /*allow_exceptions=*/true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    // Position: e.byte is the 1-based count of bytes read when the error was found.
+    std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
+    byte = std::min(byte, text.size());
+    int line = 1, col = 1;
+    for (std::size_t i = 0; i < byte; ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    std::string msg = e.what();
+    const auto at = msg.find(": ", msg.find("parse error"));
+    if (at != std::string::npos) msg = msg.substr(at + 2);
+    c.fail("line " + std::to_string(line) + ", column " + std::to_string(col) + " (byte " +
+               std::to_string(e.byte) + ")",
+           "invalid JSON: " + msg);
+  } catch (const json::out_of_range& e) {
+    // nlohmann-json rejects a number literal that overflows a double (e.g. 1e999).
+    std::string msg = e.what();
+    const auto at = msg.find("] ");
+    if (at != std::string::npos) msg = msg.substr(at + 2);
+    c.fail(dup.pending_path(), "not a finite number (" + msg + ")");
+  } catch (const json::exception& e) {
+    c.fail("", std::string("invalid JSON: ") + e.what());
+  }
+}
+
+}  // namespace
+
+SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir) {
+  const Checker c(origin);
+  const json root = parse_text(c, text);
+  c.object(root, "");
+  c.keys(root, "", {"comment", "version", "materials", "meshes", "lights", "camera", "output"});
+  SceneFile out;
+  if (root.contains("comment")) c.string(root["comment"], "comment");
+  if (root.contains("version")) c.integer(root["version"], "version", 1, 1);
+
+  std::map<std::string, Material> materials;
+  if (root.contains("materials")) {
+    const json& ms = c.object(root["materials"], "materials");
+    for (auto it = ms.begin(); it != ms.end(); ++it) {
+      Material base;
+      base.name = it.key();
+      materials[it.key()] = parse_material(c, it.value(), key_path("materials", it.key()), base);
+    }
+  }
+
+  // Lights, camera and output before the meshes: cheap checks first, then the exact conversion.
+  if (root.contains("lights")) {
+    const json& ls = c.array(root["lights"], "lights");
+    std::size_t suns = 0, points = 0;
+    for (const auto& l : ls)
+      if (l.is_object() && l.contains("type") && l["type"].is_string())
+        (l["type"] == "sun" ? suns : points) += 1;
+    for (std::size_t i = 0; i < ls.size(); ++i) {
+      Light light = parse_light(c, ls[i], index_path("lights", i), i);
+      // Default names: "sun"/"point" when the scene has one of that type, else "sun<i>" etc.
+      if (!ls[i].contains("name") && (light.is_sun() ? suns : points) == 1)
+        light.name = light.is_sun() ? "sun" : "point";
+      out.scene.lights.push_back(light);
+    }
+  }
+  if (root.contains("camera")) out.scene.camera = parse_camera(c, root["camera"], "camera");
+  if (root.contains("output")) out.output = parse_output(c, root["output"], "output");
+
+  if (!root.contains("meshes")) c.fail("meshes", "scene has no meshes (\"meshes\" is missing)");
+  const json& ms = c.array(root["meshes"], "meshes");
+  if (ms.empty()) c.fail("meshes", "scene has no meshes (\"meshes\" is empty)");
+  for (std::size_t i = 0; i < ms.size(); ++i)
+    parse_mesh(c, ms[i], index_path("meshes", i), base_dir, materials, i, out.scene);
+  return out;
+}
+
+SceneFile read_scene(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
+  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string base = fs::path(path).parent_path().string();
+  return parse_scene(ss.str(), path, base);
+}
+
+}  // namespace sciagraph::io

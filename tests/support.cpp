@@ -1,0 +1,105 @@
+#include "support.h"
+
+#include "sciagraph/generate.h"
+
+#include <boost/test/unit_test.hpp>
+
+namespace sciagraph::test {
+
+RawMesh box(double x0, double y0, double z0, double x1, double y1, double z1, std::string name) {
+  return make_box(x0, y0, z0, x1, y1, z1, true, name);
+}
+
+RawMesh ground(double x0, double y0, double x1, double y1, double z, bool down) {
+  return make_quad(x0, y0, x1, y1, z, down, "ground");
+}
+
+RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name) {
+  RawMesh m;
+  m.name = std::move(name);
+  m.source = m.name;
+  for (const auto& f : faces) {
+    std::vector<int> idx;
+    for (const auto& v : f) {
+      idx.push_back(static_cast<int>(m.vertices.size()));
+      m.vertices.push_back(v);
+    }
+    m.faces.push_back(idx);
+  }
+  return m;
+}
+
+Scene random_city(int n, unsigned seed, double extent) { return generate_city(n, seed, extent); }
+
+std::vector<Point2> sample_face(const Face& f, int count, std::mt19937& rng) {
+  std::vector<std::array<int, 3>> tris = f.triangles;
+  if (tris.empty())
+    for (int k = 1; k + 1 < static_cast<int>(f.polygon.size()); ++k) tris.push_back({0, k, k + 1});
+  std::uniform_int_distribution<int> w(1, 1000003), pick(0, static_cast<int>(tris.size()) - 1);
+  std::vector<Point2> out;
+  for (int c = 0; c < count; ++c) {
+    const auto& t = tris[pick(rng)];
+    const FT a = w(rng), b = w(rng), d = w(rng);
+    const Point2& p = f.polygon[t[0]];
+    const Point2& q = f.polygon[t[1]];
+    const Point2& r = f.polygon[t[2]];
+    const FT s = a + b + d;
+    out.emplace_back((a * p.x() + b * q.x() + d * r.x()) / s, (a * p.y() + b * q.y() + d * r.y()) / s);
+  }
+  return out;
+}
+
+void check_partition(const Scene& scene, const ShadowMap& map) {
+  BOOST_REQUIRE_EQUAL(map.faces.size(), scene.faces.size());
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+    const Face& f = scene.faces[i];
+    const FaceShadow& fs = map.faces[i];
+    const FT fa = f.polygon.area();
+    BOOST_TEST_CONTEXT("face " << i << " (id " << f.face_id << ")") {
+      BOOST_CHECK(fs.area.planar == fa);
+      BOOST_CHECK(fs.lit_area.planar + fs.shadow_area.planar == fa);
+      BOOST_CHECK(fs.lit_area.planar == area(fs.lit));
+      BOOST_CHECK(fs.shadow_area.planar == area(fs.shadow));
+      BOOST_CHECK(CGAL::is_positive(area(fs.lit)) || fs.lit.empty());
+      const Region face{PolygonWithHoles2(f.polygon)};
+      BOOST_CHECK(union_area({fs.lit, fs.shadow, face}) == fa);  // nothing outside the face
+      BOOST_CHECK(intersection_area(fs.lit, fs.shadow) == 0);
+      if (fs.state != FaceState::Lit) BOOST_CHECK(fs.lit.empty());
+    }
+  }
+}
+
+CheckCounts check_oracle(const Scene& scene, const ShadowMap& map, int per_face, unsigned seed) {
+  std::mt19937 rng(seed);
+  CheckCounts c;
+  const Light& light = scene.lights[map.light];
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+    for (const Point2& p : sample_face(scene.faces[i], per_face, rng)) {
+      ++c.points;
+      const int in_shadow = locate(map.faces[i].shadow, p);
+      const int in_lit = locate(map.faces[i].lit, p);
+      if (in_shadow == 0 || in_lit == 0) { ++c.on_boundary; continue; }
+      BOOST_TEST_CONTEXT("face " << i << " point " << p) {
+        BOOST_CHECK((in_shadow == 1) != (in_lit == 1));  // exactly one of the two
+        const bool oracle = oracle_in_shadow(scene, static_cast<int>(i), p, light);
+        if (oracle != (in_shadow == 1)) ++c.disagreements;
+        BOOST_CHECK_EQUAL(oracle, in_shadow == 1);
+      }
+    }
+  }
+  return c;
+}
+
+std::vector<ShadowMap> check_scene(const Scene& scene, int per_face, unsigned seed) {
+  std::vector<ShadowMap> maps;
+  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+    maps.push_back(compute_shadows(scene, static_cast<int>(l)));
+    check_partition(scene, maps.back());
+    const CheckCounts c = check_oracle(scene, maps.back(), per_face, seed + static_cast<unsigned>(l));
+    BOOST_CHECK_EQUAL(c.disagreements, 0);
+    BOOST_CHECK_LT(c.on_boundary, c.points / 10 + 1);
+  }
+  return maps;
+}
+
+}  // namespace sciagraph::test
