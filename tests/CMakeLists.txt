@@ -10,8 +10,8 @@ target_compile_definitions(sciagraph_tests PRIVATE
   SCIAGRAPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data" BOOST_TEST_DYN_LINK)
 
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
-set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers shadows_analytic shadows_invariants
-    shadows_oracle shadows_degenerate)
+set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
+    shadows_invariants shadows_oracle shadows_degenerate)
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

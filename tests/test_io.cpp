@@ -604,6 +604,42 @@ BOOST_AUTO_TEST_CASE(inline_closed_claim_is_verified) {
   CHECK_CONTAINS(parse_error("{\"meshes\": [{" + flipped + "}]}"), "meshes[0].closed: mesh is not closed");
 }
 
+BOOST_AUTO_TEST_CASE(documented_example_parses) {
+  // The complete example of docs/formats.md must stay valid.
+  std::ifstream in(kData + "/../docs/formats.md");
+  BOOST_REQUIRE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const auto marker = doc.find("<!-- example-scene");
+  BOOST_REQUIRE(marker != std::string::npos);
+  const auto begin = doc.find("```json\n", marker);
+  BOOST_REQUIRE(begin != std::string::npos);
+  const auto end = doc.find("\n```", begin + 8);
+  BOOST_REQUIRE(end != std::string::npos);
+  io::SceneFile sf = io::parse_scene(doc.substr(begin + 8, end - begin - 8), "formats.md", kData);
+  const Scene& s = sf.scene;
+  BOOST_REQUIRE_EQUAL(s.meshes.size(), 4u);
+  BOOST_CHECK_EQUAL(s.meshes[0].name, "block");
+  BOOST_CHECK_EQUAL(s.meshes[0].material.name, "concrete");
+  BOOST_CHECK(s.meshes[0].closed);
+  BOOST_CHECK(s.meshes[2].material.two_sided);
+  BOOST_CHECK_EQUAL(s.meshes[3].material.kp, 0.85);
+  BOOST_REQUIRE_EQUAL(s.lights.size(), 3u);
+  BOOST_CHECK_EQUAL(s.lights[2].name, "lamp");
+  BOOST_CHECK_EQUAL(s.lights[2].intensity, 50);
+  BOOST_REQUIRE(s.camera.has_value());
+  BOOST_CHECK_EQUAL(s.camera->width, 1200);
+  BOOST_CHECK_EQUAL(sf.output.view, "plan");
+  // block: unit cube scaled (4,3,10), turned 90 degrees, moved by (10,0,0): x in [7,10], y in [0,4].
+  for (int i = 0; i < s.meshes[0].face_count; ++i)
+    for (const auto& p : s.faces[s.meshes[0].first_face + i].vertices) {
+      BOOST_CHECK(p.x() >= 7 && p.x() <= 10);
+      BOOST_CHECK(p.y() >= 0 && p.y() <= 4);
+      BOOST_CHECK(p.z() >= 0 && p.z() <= 10);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(unknown_keys_name_the_json_path) {
   std::string m = parse_error(tri_scene(R"(, "material": {"kzz": 0.3})"));
   CHECK_CONTAINS(m, "test.json: meshes[0].material.kzz: unknown key");

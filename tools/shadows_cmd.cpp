@@ -1,11 +1,13 @@
-// `sciagraph shadows` — the light pass on a scene file or a mesh, written as SVG, VTK and JSON.
+// `sciagraph shadows` — the light pass on a scene file or a mesh, written as SVG, PNG, VTK and JSON.
 #include "commands.h"
 
 #include "sciagraph/io/json.h"
 #include "sciagraph/io/mesh.h"
+#include "sciagraph/io/png.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
+#include "sciagraph/raster.h"
 #include "sciagraph/shadows.h"
 
 #include <chrono>
@@ -24,6 +26,7 @@ struct ShadowsArgs {
   std::string out = "out";
   std::string view;
   double scale = 0;
+  int png_width = 0;  ///< 0: the SVG's width and scale
   bool serial = false, quiet = false;
 };
 
@@ -92,6 +95,7 @@ int run(const ShadowsArgs& a) {
 
   std::filesystem::create_directories(a.out);
   const std::string svg = (std::filesystem::path(a.out) / "shadows.svg").string();
+  const std::string png = (std::filesystem::path(a.out) / "shadows.png").string();
   const std::string vtp = (std::filesystem::path(a.out) / "shadows.vtp").string();
   const std::string json = (std::filesystem::path(a.out) / "summary.json").string();
   io::SvgOptions so;
@@ -100,6 +104,11 @@ int run(const ShadowsArgs& a) {
   so.width = sf.output.width;
   so.title = std::filesystem::path(a.input).filename().string();
   io::write_shadows_svg(svg, scene, maps, so);
+  RasterOptions ro;
+  ro.view = so.view;
+  ro.width = a.png_width > 0 ? a.png_width : so.width;
+  ro.scale = a.png_width > 0 ? 0 : so.scale;  // by default the PNG lines up with the SVG
+  io::write_png(png, rasterize_shadows(scene, maps, ro));
   io::write_shadows_vtp(vtp, scene, maps);
   io::write_summary_json(json, scene, maps);
 
@@ -113,7 +122,8 @@ int run(const ShadowsArgs& a) {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "
             << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; light pass "
-            << light_pass << " s, total " << total << " s; wrote " << svg << ", " << vtp << ", " << json
+            << light_pass << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
+            << ", " << json
             << "\n";
   return 0;
 }
@@ -130,6 +140,9 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");
   sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");
+  sub->add_option("--png-width", args->png_width,
+                  "PNG width in pixels, drawing fitted (default: the SVG's width and scale)")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--serial", args->serial, "one thread");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };

@@ -29,6 +29,47 @@ void validate(const Polygon2& p, const char* what) {
 }
 }  // namespace
 
+// The part of convex polygon `s` inside convex counter-clockwise polygon `r` (exact
+// Sutherland–Hodgman in 2D); empty when it has no area.
+std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r) {
+  std::vector<Point2> cur(s.vertices_begin(), s.vertices_end()), next;
+  const std::size_t m = r.size();
+  for (std::size_t e = 0; e < m && cur.size() >= 3; ++e) {
+    const Point2& a = r[e];
+    const Point2& b = r[(e + 1) % m];
+    next.clear();
+    const std::size_t n = cur.size();
+    std::vector<CGAL::Orientation> o(n);
+    bool all_in = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      o[i] = CGAL::orientation(a, b, cur[i]);
+      all_in &= o[i] != CGAL::RIGHT_TURN;
+    }
+    if (all_in) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      if (o[i] != CGAL::RIGHT_TURN) next.push_back(cur[i]);
+      if ((o[i] == CGAL::LEFT_TURN && o[k] == CGAL::RIGHT_TURN) ||
+          (o[i] == CGAL::RIGHT_TURN && o[k] == CGAL::LEFT_TURN)) {
+        const FT di = CGAL::determinant(b - a, cur[i] - a);
+        const FT dk = CGAL::determinant(b - a, cur[k] - a);
+        next.push_back(cur[i] + (di / (di - dk)) * (cur[k] - cur[i]));
+      }
+    }
+    cur.swap(next);
+  }
+  // Drop repeated and collinear vertices so that the result is a valid polygon.
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i < cur.size(); ++i) {
+    const Point2& p = cur[(i + cur.size() - 1) % cur.size()];
+    const Point2& q = cur[i];
+    const Point2& n = cur[(i + 1) % cur.size()];
+    if (CGAL::orientation(p, q, n) == CGAL::LEFT_TURN) out.push_back(q);
+  }
+  if (out.size() < 3) out.clear();
+  return out;
+}
+
 void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow) {
   validate(R, "receiver");
@@ -40,9 +81,31 @@ void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
     }
   }
   PolygonSet S;
-  S.join(casts.begin(), casts.end());
-  S.intersection(R);
-  S.polygons_with_holes(std::back_inserter(shadow));
+  if (R.is_convex()) {
+    // Clip every cast to the receiver first (exact, no arrangement): then shadow = their union
+    // and lit = receiver − shadow, one Boolean each (none for the union of a single cast).
+    std::vector<Polygon2> clipped;
+    for (const auto& c : casts) {
+      std::vector<Point2> p = clip_convex(c, R);
+      if (!p.empty()) clipped.emplace_back(p.begin(), p.end());
+    }
+    if (clipped.empty()) {
+      lit.emplace_back(R);
+      return;
+    }
+    for (const auto& c : clipped) validate(c, "clipped cast");
+    if (clipped.size() == 1) {
+      shadow.emplace_back(clipped.front());
+      S = PolygonSet(clipped.front());
+    } else {
+      S.join(clipped.begin(), clipped.end());
+      S.polygons_with_holes(std::back_inserter(shadow));
+    }
+  } else {
+    S.join(casts.begin(), casts.end());
+    S.intersection(R);
+    S.polygons_with_holes(std::back_inserter(shadow));
+  }
   PolygonSet Lit(R);
   Lit.difference(S);
   Lit.polygons_with_holes(std::back_inserter(lit));

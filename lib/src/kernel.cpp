@@ -37,6 +37,7 @@ double ExactArea::value() const {
 }
 
 std::string ExactArea::exact_string() const {
+  if (CGAL::is_zero(planar)) return "0";
   mpq_class root;
   const mpq_class& s = CGAL::exact(scale_sq);
   if (rational_sqrt(s, root)) return rational_string(FT(mpq_class(CGAL::exact(planar) * root)));

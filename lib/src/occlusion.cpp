@@ -177,10 +177,17 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
 bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
                                 const std::vector<CGAL::Sign>& sgn, std::vector<Polygon2>& casts,
                                 std::vector<int>& occ, bool lists) const {
+  // Vertices may touch the receiver's plane (a building standing on the ground): the closure of
+  // the part strictly on the light's side is then still the whole convex mesh. They must lie
+  // strictly below a point light's level, where the central projection is defined.
+  bool any_pos = false;
   for (const auto& p : M.vertices) {
-    if (P_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
+    const auto s = P_.oriented_side(p);
+    if (s == CGAL::ON_NEGATIVE_SIDE) return false;
+    any_pos |= s == CGAL::ON_POSITIVE_SIDE;
     if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
   }
+  if (!any_pos) return true;  // flat on the plane: casts nothing of area
   std::vector<Point2> proj;
   proj.reserve(M.vertices.size());
   for (const auto& p : M.vertices) proj.push_back(project(p));

@@ -2,10 +2,12 @@
 //
 // Exact until the last step: every piece vertex is lifted to 3D with Face::lift (exact), then
 // converted to double and projected by the view. Culling of faces turned away from the viewer is
-// an exact sign test on the exact normal; depth sorting and everything after are doubles.
+// an exact sign test on the exact normal; depth sorting and everything after are doubles. The
+// views, the culling, the order and the fit live in view2d.h, shared with the raster writer.
 #include "sciagraph/io/svg.h"
 
 #include "sciagraph/error.h"
+#include "view2d.h"
 
 #include <algorithm>
 #include <array>
@@ -22,80 +24,10 @@ namespace sciagraph::io {
 
 namespace {
 
-constexpr double kCos45 = 0.70710678118654752440;
-
-enum class View { Plan, Front, Back, Left, Right, Oblique };
-
-View parse_view(const std::string& v) {
-  if (v == "plan") return View::Plan;
-  if (v == "front") return View::Front;
-  if (v == "back") return View::Back;
-  if (v == "left") return View::Left;
-  if (v == "right") return View::Right;
-  if (v == "oblique") return View::Oblique;
-  throw InputError("", "view", "unknown view '" + v + "' (plan, front, back, left, right, oblique)");
-}
-
-// Screen coordinates (x right, y down) of a 3D point.
-std::array<double, 2> project(View v, double x, double y, double z) {
-  switch (v) {
-    case View::Plan: return {x, -y};
-    case View::Front: return {x, -z};
-    case View::Back: return {-x, -z};
-    case View::Left: return {-y, -z};
-    case View::Right: return {y, -z};
-    case View::Oblique: return {x + kCos45 * z, -(y + kCos45 * z)};
-  }
-  return {x, -y};
-}
-
-// Distance along the viewing direction (larger = farther from the viewer), up to a positive factor.
-double depth(View v, double x, double y, double z) {
-  switch (v) {
-    case View::Plan: return -z;
-    case View::Front: return y;
-    case View::Back: return -y;
-    case View::Left: return x;
-    case View::Right: return -x;
-    case View::Oblique: return kCos45 * x + kCos45 * y - z;
-  }
-  return -z;
-}
-
-// Exact sign of n·d, d the viewing direction (the viewer looks along d).
-int view_sign(View v, const Vector3& n) {
-  switch (v) {
-    case View::Plan: return -CGAL::sign(n.z());
-    case View::Front: return CGAL::sign(n.y());
-    case View::Back: return -CGAL::sign(n.y());
-    case View::Left: return CGAL::sign(n.x());
-    case View::Right: return -CGAL::sign(n.x());
-    case View::Oblique: {
-      // d = (c, c, -1), c = sqrt(1/2): sign(c s - nz) with s = nx + ny, decided exactly.
-      const FT s = n.x() + n.y();
-      const FT nz = n.z();
-      const int ss = CGAL::sign(s), sz = CGAL::sign(nz);
-      if (ss == 0) return -sz;
-      if (ss > 0 && sz <= 0) return 1;
-      if (ss < 0 && sz >= 0) return -1;
-      const int cmp = CGAL::sign(s * s / 2 - nz * nz);  // c²s² vs nz²
-      return ss > 0 ? cmp : -cmp;
-    }
-  }
-  return 0;
-}
-
-const char* view_caption(View v) {
-  switch (v) {
-    case View::Plan: return "plan (looking down)";
-    case View::Front: return "front elevation (looking north, +y)";
-    case View::Back: return "back elevation (looking south, -y)";
-    case View::Left: return "left elevation (looking east, +x)";
-    case View::Right: return "right elevation (looking west, -x)";
-    case View::Oblique: return "plan oblique (cavalier 45\u00b0, from the south-west)";
-  }
-  return "";
-}
+using view2d::View;
+using view2d::parse_view;
+using view2d::project;
+using view2d::view_caption;
 
 std::string num(double x) {
   if (std::abs(x) < 5e-4) return "0";
@@ -163,11 +95,6 @@ double round_length(double x) {
   return r * e;
 }
 
-struct Projected {
-  int index = 0;
-  double max_depth = 0;
-};
-
 std::string light_caption(const Scene& scene, int l) {
   if (l < 0 || l >= static_cast<int>(scene.lights.size())) return "light " + std::to_string(l);
   const Light& L = scene.lights[l];
@@ -210,48 +137,16 @@ void write_shadows_svg(const std::string& path, const Scene& scene, const std::v
                                   std::to_string(maps[m].faces.size()) + " faces, the scene " +
                                   std::to_string(scene.faces.size()));
 
-  // Screen coordinates (scene units) of every vertex of every visible face.
+  // The faces drawn, back to front, and the fit of the drawing (shared with the raster writer).
   const int nf = static_cast<int>(scene.faces.size());
-  std::vector<Projected> order;
-  double umin = std::numeric_limits<double>::infinity(), umax = -umin, wmin = umin, wmax = -umin;
-  for (int i = 0; i < nf; ++i) {
-    const Face& f = scene.faces[i];
-    const bool two_sided = scene.meshes.at(f.mesh_id).material.two_sided;
-    const int s = view_sign(view, f.normal);
-    if (two_sided ? s == 0 : s >= 0) continue;  // turned away from the viewer, or edge-on
-    Projected p;
-    p.index = i;
-    p.max_depth = -std::numeric_limits<double>::infinity();
-    for (const auto& v : f.vertices) {
-      const double x = to_double(v.x()), y = to_double(v.y()), z = to_double(v.z());
-      const auto q = project(view, x, y, z);
-      umin = std::min(umin, q[0]);
-      umax = std::max(umax, q[0]);
-      wmin = std::min(wmin, q[1]);
-      wmax = std::max(wmax, q[1]);
-      p.max_depth = std::max(p.max_depth, depth(view, x, y, z));
-    }
-    order.push_back(p);
-  }
-  std::stable_sort(order.begin(), order.end(), [](const Projected& a, const Projected& b) {
-    if (a.max_depth != b.max_depth) return a.max_depth > b.max_depth;  // farthest first
-    return a.index < b.index;
-  });
-  if (order.empty()) umin = 0, umax = 1, wmin = 0, wmax = 1;
-  const double ext_u = std::max(umax - umin, 0.0), ext_w = std::max(wmax - wmin, 0.0);
-
-  // Layout (pixels): margin, drawing, scale bar, legend, margin.
-  const double margin = 20;
-  const int width = opt.width > 0 ? opt.width : 1000;
-  double scale = opt.scale;
-  if (!(scale > 0)) {
-    const double avail = std::max(width - 2 * margin, 10.0);
-    scale = ext_u > 0 ? avail / ext_u : (ext_w > 0 ? avail / ext_w : 1.0);
-    if (ext_w * scale > 4.0 * avail && ext_w > 0) scale = 4.0 * avail / ext_w;  // very tall drawings
-  }
-  const double draw_w = ext_u * scale, draw_h = ext_w * scale;
-  auto X = [&](double u) { return margin + (u - umin) * scale; };
-  auto Y = [&](double w) { return margin + (w - wmin) * scale; };
+  const view2d::Layout lay = view2d::layout(scene, view);
+  const std::vector<int>& order = lay.order;
+  const view2d::Fit ft = view2d::fit(lay, opt.scale, opt.width);
+  const double margin = ft.margin;
+  const double scale = ft.scale;
+  const double draw_w = ft.draw_w, draw_h = ft.draw_h;
+  auto X = [&](double u) { return ft.x(u); };
+  auto Y = [&](double w) { return ft.y(w); };
 
   const int nl = static_cast<int>(maps.size());
   std::vector<std::string> legend_lines;
@@ -317,8 +212,7 @@ void write_shadows_svg(const std::string& path, const Scene& scene, const std::v
   };
 
   o << "<g id=\"faces\">\n";
-  for (const auto& pr : order) {
-    const int i = pr.index;
+  for (const int i : order) {
     const Face& f = scene.faces[i];
     const Mesh& mesh = scene.meshes.at(f.mesh_id);
     const Rgb base = mesh.material.color;

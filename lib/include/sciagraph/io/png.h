@@ -1,0 +1,20 @@
+// io/png.h — an Image (raster.h) as a PNG file.
+//
+// Input: an 8-bit RGB image and a path. Output: a PNG file (8-bit RGB, non-interlaced, written
+// by libpng's simplified API); the bytes read back are the image's bytes, exactly (PNG is
+// lossless). Nothing here is approximate. An unwritable path is an InputError naming it; libpng
+// removes a file it could not finish.
+#pragma once
+
+#include "sciagraph/raster.h"
+
+#include <string>
+
+namespace sciagraph::io {
+
+/// Write `image` to `path` as PNG. \throws InputError(path, "", "cannot write PNG: ...") when the
+/// file cannot be written; std::invalid_argument when the image is empty or its buffer does not
+/// hold width · height · 3 bytes.
+void write_png(const std::string& path, const Image& image);
+
+}  // namespace sciagraph::io

@@ -1,0 +1,242 @@
+// raster.cpp — the shadow map as a flat-shaded raster image (see raster.h).
+//
+// Per drawn face, back to front (view2d: the SVG writer's culling, order and fit): every map adds
+// its diffuse term at the pixel centres inside its lit pieces to an accumulation buffer stamped
+// with the face, then the face outline is filled with colour · (ambient + accumulated diffuse).
+// Pixels are filled by a scanline fill at pixel centres, even-odd rule over all rings of a piece
+// (outer and holes), half-open in x and y (a centre on a left or top edge is inside, on a right
+// or bottom edge outside), so two pieces sharing an edge never both take, or both miss, a centre.
+#include "sciagraph/raster.h"
+
+#include "sciagraph/error.h"
+#include "view2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sciagraph {
+
+namespace {
+
+using Pt = std::array<double, 2>;
+using Ring = std::vector<Pt>;
+
+struct Edge {
+  double x0, y0, x1, y1;  // y0 < y1
+  int r0, r1;             // rows whose centre y lies in [y0, y1), clipped
+};
+
+// Calls span(row, c0, c1) for every maximal run of pixel centres (c + 0.5, row + 0.5), c0 <= c < c1,
+// inside the rings by the even-odd rule. Pixel coordinates; the image is W x H.
+template <class Span>
+void fill_even_odd(const std::vector<Ring>& rings, int W, int H, Span&& span) {
+  std::vector<Edge> edges;
+  for (const Ring& r : rings) {
+    const std::size_t n = r.size();
+    if (n < 3) continue;
+    for (std::size_t k = 0; k < n; ++k) {
+      Pt a = r[k], b = r[(k + 1) % n];
+      if (a[1] == b[1]) continue;  // horizontal: never crossed by a centre line (half-open rule)
+      if (a[1] > b[1]) std::swap(a, b);
+      // First and last row with a[1] <= row + 0.5 < b[1].
+      const double f0 = std::ceil(a[1] - 0.5), f1 = std::ceil(b[1] - 0.5) - 1;
+      if (f1 < 0 || f0 > H - 1 || f0 > f1) continue;
+      Edge e{a[0], a[1], b[0], b[1], static_cast<int>(std::max(f0, 0.0)),
+             static_cast<int>(std::min(f1, static_cast<double>(H - 1)))};
+      edges.push_back(e);
+    }
+  }
+  if (edges.empty()) return;
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.r0 < b.r0; });
+  int last = 0;
+  for (const Edge& e : edges) last = std::max(last, e.r1);
+  std::vector<const Edge*> active;
+  std::vector<double> xs;
+  std::size_t next = 0;
+  for (int row = edges.front().r0; row <= last; ++row) {
+    while (next < edges.size() && edges[next].r0 == row) active.push_back(&edges[next++]);
+    active.erase(std::remove_if(active.begin(), active.end(), [row](const Edge* e) { return e->r1 < row; }),
+                 active.end());
+    if (active.empty()) {
+      if (next < edges.size()) row = edges[next].r0 - 1;  // skip empty rows
+      continue;
+    }
+    const double yc = row + 0.5;
+    xs.clear();
+    for (const Edge* e : active) xs.push_back(e->x0 + (yc - e->y0) * (e->x1 - e->x0) / (e->y1 - e->y0));
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      // Centres c + 0.5 in [xa, xb).
+      const double c0 = std::max(std::ceil(xs[k] - 0.5), 0.0);
+      const double c1 = std::min(std::ceil(xs[k + 1] - 0.5), static_cast<double>(W));
+      if (c0 < c1) span(row, static_cast<int>(c0), static_cast<int>(c1));
+    }
+  }
+}
+
+double dot3(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Area centroid of a planar face (doubles; fan triangulation with signed weights).
+Vec3d centroid(const Face& f, const Vec3d& n) {
+  std::vector<Vec3d> v;
+  v.reserve(f.vertices.size());
+  for (const auto& p : f.vertices) v.push_back({to_double(p.x()), to_double(p.y()), to_double(p.z())});
+  Vec3d avg{0, 0, 0};
+  for (const auto& p : v)
+    for (int c = 0; c < 3; ++c) avg[c] += p[c] / static_cast<double>(v.size());
+  Vec3d acc{0, 0, 0};
+  double wsum = 0;
+  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+    const Vec3d a{v[k][0] - v[0][0], v[k][1] - v[0][1], v[k][2] - v[0][2]};
+    const Vec3d b{v[k + 1][0] - v[0][0], v[k + 1][1] - v[0][1], v[k + 1][2] - v[0][2]};
+    const Vec3d cr{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    const double w = dot3(cr, n);
+    wsum += w;
+    for (int c = 0; c < 3; ++c) acc[c] += w * (v[0][c] + v[k][c] + v[k + 1][c]) / 3.0;
+  }
+  if (!(wsum > 0) || !std::isfinite(wsum)) return avg;
+  return {acc[0] / wsum, acc[1] / wsum, acc[2] / wsum};
+}
+
+// The diffuse term kr · IZ · Lc · max(0, n̂·l̂) / a of face f under `light` (see raster.h).
+std::array<double, 3> diffuse(const Scene& scene, const Face& f, const Light& light, double d0) {
+  const Material& mat = scene.meshes.at(f.mesh_id).material;
+  const Vec3d n{to_double(f.normal.x()), to_double(f.normal.y()), to_double(f.normal.z())};
+  const double nn = std::sqrt(dot3(n, n));
+  Vec3d l;
+  double att = 1;
+  if (light.is_sun()) {
+    l = {to_double(light.direction.x()), to_double(light.direction.y()), to_double(light.direction.z())};
+  } else {
+    const Vec3d c = centroid(f, n);
+    l = {to_double(light.position.x()) - c[0], to_double(light.position.y()) - c[1],
+         to_double(light.position.z()) - c[2]};
+    att = std::sqrt(dot3(l, l)) + d0;
+  }
+  const double ll = std::sqrt(dot3(l, l));
+  if (!(nn > 0) || !(ll > 0) || !(att > 0)) return {0, 0, 0};
+  double cosine = dot3(n, l) / (nn * ll);
+  if (mat.two_sided) cosine = std::abs(cosine);
+  const double k = mat.kr * light.intensity * std::max(0.0, cosine) / att;
+  return {k * light.color[0], k * light.color[1], k * light.color[2]};
+}
+
+std::uint8_t to_byte(double v) {
+  if (!(v > 0)) return 0;  // also NaN
+  if (v >= 1) return 255;
+  return static_cast<std::uint8_t>(std::lround(v * 255.0));
+}
+
+}  // namespace
+
+Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, const RasterOptions& opt) {
+  const view2d::View view = view2d::parse_view(opt.view);
+  if (!std::isfinite(opt.ambient) || opt.ambient < 0)
+    throw InputError("", "ambient", "ambient intensity must be finite and >= 0");
+  if (!std::isfinite(opt.d0) || opt.d0 < 0) throw InputError("", "d0", "d0 must be finite and >= 0");
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    if (maps[m].faces.size() != scene.faces.size())
+      throw std::invalid_argument("rasterize_shadows: shadow map " + std::to_string(m) + " has " +
+                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
+                                  std::to_string(scene.faces.size()));
+    if (maps[m].light < 0 || maps[m].light >= static_cast<int>(scene.lights.size()))
+      throw std::invalid_argument("rasterize_shadows: shadow map " + std::to_string(m) + " names light " +
+                                  std::to_string(maps[m].light) + ", the scene has " +
+                                  std::to_string(scene.lights.size()));
+  }
+
+  const view2d::Layout lay = view2d::layout(scene, view);
+  const view2d::Fit ft = view2d::fit(lay, opt.scale, opt.width);
+  // The SVG's drawing area; 1e-6 px of slack so that a fitted width comes out exact.
+  const double wd = std::ceil(2 * ft.margin + ft.draw_w - 1e-6), hd = std::ceil(2 * ft.margin + ft.draw_h - 1e-6);
+  if (!(wd * hd <= static_cast<double>(kMaxRasterPixels)))
+    throw InputError("", "raster size",
+                     "image of " + std::to_string(static_cast<long long>(wd)) + " x " +
+                         std::to_string(static_cast<long long>(hd)) + " pixels is over the limit of " +
+                         std::to_string(kMaxRasterPixels) + " (lower the scale or the width)");
+  Image img;
+  img.width = std::max(1, static_cast<int>(wd));
+  img.height = std::max(1, static_cast<int>(hd));
+  img.scale = ft.scale;
+  img.u0 = ft.umin - ft.margin / ft.scale;
+  img.w0 = ft.wmin - ft.margin / ft.scale;
+  const int W = img.width, H = img.height;
+  const std::size_t npix = static_cast<std::size_t>(W) * H;
+  img.rgb.resize(npix * 3);
+  for (std::size_t p = 0; p < npix; ++p)
+    for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = opt.background[c];
+  if (lay.order.empty()) return img;
+
+  // Diffuse accumulation of the face being drawn; stamp[p] = 1 + its position in the order.
+  std::vector<double> acc(npix * 3);
+  std::vector<int> stamp(npix, 0);
+
+  auto to_pixels = [&](const Face& f, const Polygon2& ring) {
+    Ring r;
+    r.reserve(ring.size());
+    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
+      const auto q = view2d::project(view, f.lift(*v));
+      r.push_back({ft.x(q[0]), ft.y(q[1])});
+    }
+    return r;
+  };
+
+  std::vector<Ring> rings;
+  for (std::size_t k = 0; k < lay.order.size(); ++k) {
+    const int fi = lay.order[k];
+    const int tag = static_cast<int>(k) + 1;
+    const Face& f = scene.faces[fi];
+    const Material& mat = scene.meshes.at(f.mesh_id).material;
+
+    for (const ShadowMap& m : maps) {
+      const FaceShadow& fs = m.faces[fi];
+      if (fs.lit.empty()) continue;
+      const auto d = diffuse(scene, f, scene.lights[m.light], opt.d0);
+      if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+      for (const PolygonWithHoles2& piece : fs.lit) {
+        rings.clear();
+        rings.push_back(to_pixels(f, piece.outer_boundary()));
+        for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) rings.push_back(to_pixels(f, *h));
+        fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
+          for (int c = c0; c < c1; ++c) {
+            const std::size_t p = static_cast<std::size_t>(row) * W + c;
+            if (stamp[p] != tag) {
+              stamp[p] = tag;
+              acc[p * 3] = acc[p * 3 + 1] = acc[p * 3 + 2] = 0;
+            }
+            for (int ch = 0; ch < 3; ++ch) acc[p * 3 + ch] += d[ch];
+          }
+        });
+      }
+    }
+
+    // The face: ambient everywhere, plus the diffuse terms where lit.
+    rings.clear();
+    Ring outline;
+    outline.reserve(f.vertices.size());
+    for (const auto& v : f.vertices) {
+      const auto q = view2d::project(view, v);
+      outline.push_back({ft.x(q[0]), ft.y(q[1])});
+    }
+    rings.push_back(std::move(outline));
+    const double amb = mat.kt * opt.ambient;
+    std::array<std::uint8_t, 3> shadow_rgb;
+    for (int ch = 0; ch < 3; ++ch) shadow_rgb[ch] = to_byte(mat.color[ch] * amb);
+    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
+      for (int c = c0; c < c1; ++c) {
+        const std::size_t p = static_cast<std::size_t>(row) * W + c;
+        std::uint8_t* out = &img.rgb[p * 3];
+        if (stamp[p] == tag) {
+          for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(mat.color[ch] * (amb + acc[p * 3 + ch]));
+        } else {
+          for (int ch = 0; ch < 3; ++ch) out[ch] = shadow_rgb[ch];
+        }
+      }
+    });
+  }
+  return img;
+}
+
+}  // namespace sciagraph
