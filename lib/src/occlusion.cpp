@@ -177,31 +177,80 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
 bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
                                 const std::vector<CGAL::Sign>& sgn, std::vector<Polygon2>& casts,
                                 std::vector<int>& occ, bool lists) const {
-  // Vertices may touch the receiver's plane (a building standing on the ground): the closure of
-  // the part strictly on the light's side is then still the whole convex mesh. They must lie
-  // strictly below a point light's level, where the central projection is defined.
-  bool any_pos = false;
-  for (const auto& p : M.vertices) {
-    const auto s = P_.oriented_side(p);
-    if (s == CGAL::ON_NEGATIVE_SIDE) return false;
-    any_pos |= s == CGAL::ON_POSITIVE_SIDE;
+  // The occluding part of a convex solid is the convex solid M ∩ {P > 0}: its vertices are M's
+  // vertices on the light's side (or on P: a building standing on the ground) and the points
+  // where M's edges cross P. Its cast is the hull of their projections. Vertices must lie
+  // strictly below a point light's level, where the central projection is defined; otherwise
+  // the caller casts M's faces one by one (with the pyramid clip).
+  const std::size_t nv = M.vertices.size();
+  std::vector<CGAL::Oriented_side> side(nv);
+  bool any_pos = false, any_neg = false;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Point3& p = M.vertices[v];
+    side[v] = P_.oriented_side(p);
+    any_pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
+    any_neg |= side[v] == CGAL::ON_NEGATIVE_SIDE;
     if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
   }
-  if (!any_pos) return true;  // flat on the plane: casts nothing of area
-  std::vector<Point2> proj;
-  proj.reserve(M.vertices.size());
-  for (const auto& p : M.vertices) proj.push_back(project(p));
+  if (!any_pos) return true;  // on or behind the plane: casts nothing of area
+  std::vector<Point2> proj(nv);
+  std::vector<char> used(nv, 0);
+  std::vector<Point2> pts;
+  pts.reserve(nv + 8);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (side[v] != CGAL::ON_NEGATIVE_SIDE) {
+      proj[v] = project(M.vertices[v]);
+      used[v] = 1;
+      pts.push_back(proj[v]);
+    }
+  // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
+  std::vector<std::pair<std::pair<int, int>, Point2>> crossings;
+  if (any_neg) {
+    for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+      const auto& vi = faces[j].vidx;
+      for (std::size_t k = 0; k < vi.size(); ++k) {
+        int a = vi[k], b = vi[(k + 1) % vi.size()];
+        if (a > b) std::swap(a, b);
+        const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
+                           (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
+        if (!cross) continue;
+        bool seen = false;
+        for (const auto& c : crossings) seen |= c.first == std::make_pair(a, b);
+        if (seen) continue;
+        const Point3& pa = M.vertices[a];
+        const Point3& pb = M.vertices[b];
+        const Plane3& pl = R_.plane;
+        const FT ha = pl.a() * pa.x() + pl.b() * pa.y() + pl.c() * pa.z() + pl.d();
+        const FT hb = pl.a() * pb.x() + pl.b() * pb.y() + pl.c() * pb.z() + pl.d();
+        const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
+        crossings.push_back({{a, b}, R_.chart(x)});
+        pts.push_back(crossings.back().second);
+      }
+    }
+  }
   std::vector<Point2> hull;
-  CGAL::convex_hull_2(proj.begin(), proj.end(), std::back_inserter(hull));
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
   if (hull.size() < 3) return true;
   Polygon2 cast(hull.begin(), hull.end());
   if (!overlaps(cast)) return true;
   casts.push_back(std::move(cast));
   if (!lists) return true;
+  // Occluders: the front faces whose own occluding part overlaps the receiver.
   for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
     if (sgn[j] != CGAL::POSITIVE) continue;
+    const auto& vi = faces[j].vidx;
     std::vector<Point2> fp, fh;
-    for (int v : faces[j].vidx) fp.push_back(proj[v]);
+    bool pos = false;
+    for (std::size_t k = 0; k < vi.size(); ++k) {
+      const int v = vi[k];
+      pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
+      if (used[v]) fp.push_back(proj[v]);
+      int a = v, b = vi[(k + 1) % vi.size()];
+      if (a > b) std::swap(a, b);
+      for (const auto& c : crossings)
+        if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
+    }
+    if (!pos) continue;
     CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
     if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
   }

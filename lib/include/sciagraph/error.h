@@ -22,9 +22,9 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string compose(const std::string& f, const std::string& e, const std::string& w) {
-    std::string s = f.empty() ? std::string("<input>") : f;
-    if (!e.empty()) s += ": " + e;
-    return s + ": " + w;
+    std::string s = f;
+    if (!e.empty()) s += (s.empty() ? "" : ": ") + e;
+    return s + (s.empty() ? "" : ": ") + w;
   }
   std::string file_, element_;
 };
