@@ -24,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -506,6 +507,14 @@ BOOST_AUTO_TEST_CASE(errors) {
   BOOST_CHECK_THROW(rasterize_shadows(s, maps, o), InputError);
   o = plan140();
   o.scale = 1e6;  // 1e7 x 1e7 pixels
+  try {
+    rasterize_shadows(s, maps, o);
+    BOOST_FAIL("no InputError");
+  } catch (const InputError& e) {
+    BOOST_CHECK_EQUAL(e.element(), "raster size");
+    BOOST_CHECK(std::string(e.what()).find("10000040 x 10000040 pixels") != std::string::npos);
+  }
+  o.scale = std::numeric_limits<double>::infinity();
   BOOST_CHECK_THROW(rasterize_shadows(s, maps, o), InputError);
 
   ShadowMap wrong = maps[0];

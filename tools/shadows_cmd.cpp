@@ -142,7 +142,7 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");
   sub->add_option("--png-width", args->png_width,
                   "PNG width in pixels, drawing fitted (default: the SVG's width and scale)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1 << 16));
   sub->add_flag("--serial", args->serial, "one thread");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };

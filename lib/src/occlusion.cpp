@@ -3,6 +3,9 @@
 
 #include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace sciagraph::detail {
 
 namespace {
@@ -55,9 +58,24 @@ bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
 }
 
 Receiver::Receiver(const Face& face, const Light& light, bool back)
-    : R_(face), L_(light), sun_(light.is_sun()), P_(back ? face.plane.opposite() : face.plane) {
+    : R_(face), L_(light), sun_(light.is_sun()), back_(back), P_(back ? face.plane.opposite() : face.plane) {
   if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
   box_ = face.polygon.bbox();
+  auto leaf = [](const FT& x) { return FT(CGAL::exact(x)); };
+  const Plane3& pl = face.plane;
+  pa_ = leaf(pl.a());
+  pb_ = leaf(pl.b());
+  pc_ = leaf(pl.c());
+  pd_ = leaf(pl.d());
+  if (sun_) {
+    const FT nd = leaf(face.normal * light.direction);
+    ra_ = leaf(light.direction.cartesian(face.ua) / nd);
+    rb_ = leaf(light.direction.cartesian(face.ub) / nd);
+  } else {
+    la_ = leaf(light.position.cartesian(face.ua));
+    lb_ = leaf(light.position.cartesian(face.ub));
+    hl_ = leaf(height(light.position));
+  }
   if (face.convex) {
     convex_parts_.push_back(face.polygon);
   } else {
@@ -69,19 +87,12 @@ Receiver::Receiver(const Face& face, const Light& light, bool back)
 }
 
 Point2 Receiver::project(const Point3& q) const {
-  const Plane3& pl = R_.plane;
-  const int a = R_.ua, b = R_.ub;
-  const FT hq = pl.a() * q.x() + pl.b() * q.y() + pl.c() * q.z() + pl.d();
-  if (sun_) {
-    const Vector3& d = L_.direction;
-    const FT t = hq / (R_.normal * d);
-    return Point2(q.cartesian(a) - t * d.cartesian(a), q.cartesian(b) - t * d.cartesian(b));
-  }
-  const Point3& l = L_.position;
-  const FT hl = pl.a() * l.x() + pl.b() * l.y() + pl.c() * l.z() + pl.d();
-  const FT s = hl / (hl - hq);
-  return Point2(l.cartesian(a) + s * (q.cartesian(a) - l.cartesian(a)),
-                l.cartesian(b) + s * (q.cartesian(b) - l.cartesian(b)));
+  // Parallel: q − h(q)/(n·d) · d.  Central: L + h(L)/(h(L) − h(q)) · (q − L).  Chart coordinates.
+  const FT hq = height(q);
+  const FT qa = q.cartesian(R_.ua), qb = q.cartesian(R_.ub);
+  if (sun_) return Point2(qa - hq * ra_, qb - hq * rb_);
+  const FT s = hl_ / (hl_ - hq);
+  return Point2(la_ + s * (qa - la_), lb_ + s * (qb - lb_));
 }
 
 bool Receiver::overlaps(const Polygon2& cast) const {
@@ -175,8 +186,8 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
 }
 
 bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
-                                const std::vector<CGAL::Sign>& sgn, std::vector<Polygon2>& casts,
-                                std::vector<int>& occ, bool lists) const {
+                                const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
+                                std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const {
   // The occluding part of a convex solid is the convex solid M ∩ {P > 0}: its vertices are M's
   // vertices on the light's side (or on P: a building standing on the ground) and the points
   // where M's edges cross P. Its cast is the hull of their projections. Vertices must lie
@@ -203,6 +214,22 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
       used[v] = 1;
       pts.push_back(proj[v]);
     }
+  // Wholly on the light's side and a silhouette known: the cast is the projected silhouette,
+  // counter-clockwise as seen from the light, so no hull (whose coordinate ties on axis-aligned
+  // models force exact evaluations) is needed.
+  Polygon2 cast;
+  const bool use_silhouette = !any_neg && !silhouette.empty();
+  if (use_silhouette) {
+    std::vector<Point2> loop;
+    loop.reserve(silhouette.size());
+    for (int v : silhouette) loop.push_back(proj[v]);
+    if (back_) std::reverse(loop.begin(), loop.end());
+    cast = Polygon2(loop.begin(), loop.end());
+#ifdef SCIAGRAPH_PARANOID
+    if (!cast.is_simple() || cast.orientation() != CGAL::COUNTERCLOCKWISE)
+      throw std::logic_error("silhouette cast is not a counter-clockwise simple polygon");
+#endif
+  }
   // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
   std::vector<std::pair<std::pair<int, int>, Point2>> crossings;
   if (any_neg) {
@@ -219,19 +246,19 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
         if (seen) continue;
         const Point3& pa = M.vertices[a];
         const Point3& pb = M.vertices[b];
-        const Plane3& pl = R_.plane;
-        const FT ha = pl.a() * pa.x() + pl.b() * pa.y() + pl.c() * pa.z() + pl.d();
-        const FT hb = pl.a() * pb.x() + pl.b() * pb.y() + pl.c() * pb.z() + pl.d();
+        const FT ha = height(pa), hb = height(pb);
         const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
         crossings.push_back({{a, b}, R_.chart(x)});
         pts.push_back(crossings.back().second);
       }
     }
   }
-  std::vector<Point2> hull;
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-  if (hull.size() < 3) return true;
-  Polygon2 cast(hull.begin(), hull.end());
+  if (!use_silhouette) {
+    std::vector<Point2> hull;
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+    if (hull.size() < 3) return true;
+    cast = Polygon2(hull.begin(), hull.end());
+  }
   if (!overlaps(cast)) return true;
   casts.push_back(std::move(cast));
   if (!lists) return true;

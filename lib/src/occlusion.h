@@ -20,6 +20,7 @@ class Receiver {
  public:
   /// \pre face faces the light (or is two-sided and lit from behind: back = true).
   Receiver(const Face& face, const Light& light, bool back);
+  bool back() const { return back_; }
 
   /// Append the cast of face F (index j) to `casts` and j to `occ` when it overlaps.
   void cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
@@ -27,8 +28,10 @@ class Receiver {
   /// A closed convex mesh wholly inside the occluding region casts the hull of its projected
   /// vertices: appended, its overlapping front faces appended to `occ` (if `lists`), returns true.
   /// Returns false (nothing appended) when the mesh is not wholly inside; cast its faces instead.
+  /// `silhouette`: the mesh's silhouette loop for this light (may be empty: then a hull).
   bool cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
-                        std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const;
+                        const std::vector<int>& silhouette, std::vector<Polygon2>& casts,
+                        std::vector<int>& occ, bool lists) const;
 
  private:
   Point2 project(const Point3& q) const;
@@ -40,16 +43,26 @@ class Receiver {
   const Face& R_;
   const Light& L_;
   bool sun_;
+  bool back_;
   Plane3 P_;  // receiver plane, light on its positive side
   Plane3 Q_;  // point light: parallel through the light, receiver on its positive side
   CGAL::Bbox_2 box_;
+  // Exact leaves (no lazy DAG below them), computed once per receiver: the plane's coefficients,
+  // and for the sun the direction divided by n·d, for a point light its coordinates and h(L).
+  FT pa_, pb_, pc_, pd_;
+  FT ra_, rb_;       // sun: d[ua] / (n·d), d[ub] / (n·d)
+  FT la_, lb_, hl_;  // point light: L[ua], L[ub], h(L)
+  FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
   std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
   mutable std::vector<Plane3> pyramid_;
 };
 
 /// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate.
+/// `fast`: clip casts to a convex receiver and build R − S directly for a single cast; false:
+/// always the generic join / intersection / difference (the reference the tests compare with).
 void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
-                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow);
+                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
+                     bool fast = true);
 
 /// Exact: do the interiors of two convex counter-clockwise polygons meet?
 bool convex_interiors_meet(const Polygon2& a, const Polygon2& b);

@@ -1,8 +1,9 @@
 // raster.cpp — the shadow map as a flat-shaded raster image (see raster.h).
 //
-// Per drawn face, back to front (view2d: the SVG writer's culling, order and fit): every map adds
-// its diffuse term at the pixel centres inside its lit pieces to an accumulation buffer stamped
-// with the face, then the face outline is filled with colour · (ambient + accumulated diffuse).
+// Per drawn face, back to front (view2d: the SVG writer's culling, order and fit): the runs of
+// pixel centres inside the face outline, and inside each map's lit pieces (with that map's
+// diffuse term), are collected; then row by row a one-row buffer sums the diffuse terms over the
+// outline's runs and the face's pixels get colour · (ambient + sum). Memory: the image and a row.
 // Pixels are filled by a scanline fill at pixel centres, even-odd rule over all rings of a piece
 // (outer and holes), half-open in x and y (a centre on a left or top edge is inside, on a right
 // or bottom edge outside), so two pieces sharing an edge never both take, or both miss, a centre.
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -136,6 +138,8 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
   if (!std::isfinite(opt.ambient) || opt.ambient < 0)
     throw InputError("", "ambient", "ambient intensity must be finite and >= 0");
   if (!std::isfinite(opt.d0) || opt.d0 < 0) throw InputError("", "d0", "d0 must be finite and >= 0");
+  if (!std::isfinite(opt.scale) || opt.scale < 0)
+    throw InputError("", "scale", "scale must be finite and >= 0 (0 = fit into the width)");
   for (std::size_t m = 0; m < maps.size(); ++m) {
     if (maps[m].faces.size() != scene.faces.size())
       throw std::invalid_argument("rasterize_shadows: shadow map " + std::to_string(m) + " has " +
@@ -151,11 +155,12 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
   const view2d::Fit ft = view2d::fit(lay, opt.scale, opt.width);
   // The SVG's drawing area; 1e-6 px of slack so that a fitted width comes out exact.
   const double wd = std::ceil(2 * ft.margin + ft.draw_w - 1e-6), hd = std::ceil(2 * ft.margin + ft.draw_h - 1e-6);
-  if (!(wd * hd <= static_cast<double>(kMaxRasterPixels)))
-    throw InputError("", "raster size",
-                     "image of " + std::to_string(static_cast<long long>(wd)) + " x " +
-                         std::to_string(static_cast<long long>(hd)) + " pixels is over the limit of " +
-                         std::to_string(kMaxRasterPixels) + " (lower the scale or the width)");
+  if (!(wd * hd <= static_cast<double>(kMaxRasterPixels))) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "image of %.0f x %.0f pixels is over the limit of %lld (lower the scale or the width)",
+                  wd, hd, kMaxRasterPixels);
+    throw InputError("", "raster size", buf);
+  }
   Image img;
   img.width = std::max(1, static_cast<int>(wd));
   img.height = std::max(1, static_cast<int>(hd));
@@ -169,9 +174,17 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
     for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = opt.background[c];
   if (lay.order.empty()) return img;
 
-  // Diffuse accumulation of the face being drawn; stamp[p] = 1 + its position in the order.
-  std::vector<double> acc(npix * 3);
-  std::vector<int> stamp(npix, 0);
+  // Runs of pixel centres: the face outline's, and each map's lit pieces' with its diffuse term.
+  struct Run {
+    int row, c0, c1;
+  };
+  struct LitRun {
+    int row, c0, c1;
+    std::array<double, 3> d;
+  };
+  std::vector<Run> face_runs;
+  std::vector<LitRun> lit_runs;
+  std::vector<double> acc(static_cast<std::size_t>(W) * 3);  // diffuse sum of one row
 
   auto to_pixels = [&](const Face& f, const Polygon2& ring) {
     Ring r;
@@ -184,12 +197,11 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
   };
 
   std::vector<Ring> rings;
-  for (std::size_t k = 0; k < lay.order.size(); ++k) {
-    const int fi = lay.order[k];
-    const int tag = static_cast<int>(k) + 1;
+  for (const int fi : lay.order) {
     const Face& f = scene.faces[fi];
     const Material& mat = scene.meshes.at(f.mesh_id).material;
 
+    lit_runs.clear();
     for (const ShadowMap& m : maps) {
       const FaceShadow& fs = m.faces[fi];
       if (fs.lit.empty()) continue;
@@ -199,20 +211,13 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
         rings.clear();
         rings.push_back(to_pixels(f, piece.outer_boundary()));
         for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) rings.push_back(to_pixels(f, *h));
-        fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
-          for (int c = c0; c < c1; ++c) {
-            const std::size_t p = static_cast<std::size_t>(row) * W + c;
-            if (stamp[p] != tag) {
-              stamp[p] = tag;
-              acc[p * 3] = acc[p * 3 + 1] = acc[p * 3 + 2] = 0;
-            }
-            for (int ch = 0; ch < 3; ++ch) acc[p * 3 + ch] += d[ch];
-          }
-        });
+        fill_even_odd(rings, W, H, [&](int row, int c0, int c1) { lit_runs.push_back({row, c0, c1, d}); });
       }
     }
+    std::stable_sort(lit_runs.begin(), lit_runs.end(),
+                     [](const LitRun& a, const LitRun& b) { return a.row < b.row; });
 
-    // The face: ambient everywhere, plus the diffuse terms where lit.
+    face_runs.clear();
     rings.clear();
     Ring outline;
     outline.reserve(f.vertices.size());
@@ -221,20 +226,33 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
       outline.push_back({ft.x(q[0]), ft.y(q[1])});
     }
     rings.push_back(std::move(outline));
+    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) { face_runs.push_back({row, c0, c1}); });
+
+    // Row by row (face runs come in row order): zero the row buffer over the face's runs, add the
+    // lit runs of the row (outside the face's runs the buffer is never read, and is zeroed before
+    // its next use), write the face's pixels.
     const double amb = mat.kt * opt.ambient;
-    std::array<std::uint8_t, 3> shadow_rgb;
-    for (int ch = 0; ch < 3; ++ch) shadow_rgb[ch] = to_byte(mat.color[ch] * amb);
-    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
-      for (int c = c0; c < c1; ++c) {
-        const std::size_t p = static_cast<std::size_t>(row) * W + c;
-        std::uint8_t* out = &img.rgb[p * 3];
-        if (stamp[p] == tag) {
-          for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(mat.color[ch] * (amb + acc[p * 3 + ch]));
-        } else {
-          for (int ch = 0; ch < 3; ++ch) out[ch] = shadow_rgb[ch];
+    std::size_t li = 0;
+    for (std::size_t a = 0; a < face_runs.size();) {
+      const int row = face_runs[a].row;
+      std::size_t b = a;
+      while (b < face_runs.size() && face_runs[b].row == row) ++b;
+      for (std::size_t r = a; r < b; ++r)
+        std::fill(acc.begin() + face_runs[r].c0 * 3, acc.begin() + face_runs[r].c1 * 3, 0.0);
+      while (li < lit_runs.size() && lit_runs[li].row < row) ++li;
+      for (; li < lit_runs.size() && lit_runs[li].row == row; ++li) {
+        const LitRun& L = lit_runs[li];
+        for (int c = L.c0; c < L.c1; ++c)
+          for (int ch = 0; ch < 3; ++ch) acc[c * 3 + ch] += L.d[ch];
+      }
+      for (std::size_t r = a; r < b; ++r) {
+        for (int c = face_runs[r].c0; c < face_runs[r].c1; ++c) {
+          std::uint8_t* out = &img.rgb[(static_cast<std::size_t>(row) * W + c) * 3];
+          for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(mat.color[ch] * (amb + acc[c * 3 + ch]));
         }
       }
-    });
+      a = b;
+    }
   }
   return img;
 }

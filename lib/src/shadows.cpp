@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <map>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -59,6 +60,39 @@ std::pair<Interval, Interval> sun_ref(const Point3& p, const Interval d[3], int 
   Interval s = pk / d[k];
   return {Interval(CGAL::to_interval(p.cartesian(a))) - s * d[a],
           Interval(CGAL::to_interval(p.cartesian(b))) - s * d[b]};
+}
+
+
+// Silhouette loop of a convex closed or capped mesh for a light (vertex indices into
+// Mesh::vertices), or empty when some face is edge-on or the edges do not form one loop.
+std::vector<int> silhouette_loop(const Mesh& M, const std::vector<Face>& faces,
+                                 const std::vector<CGAL::Sign>& sgn) {
+  std::map<std::pair<int, int>, int> owner;  // directed edge -> face
+  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+    if (sgn[j] == CGAL::ZERO) return {};
+    const auto& v = faces[j].vidx;
+    for (std::size_t k = 0; k < v.size(); ++k) owner[{v[k], v[(k + 1) % v.size()]}] = j;
+  }
+  std::map<int, int> next;
+  for (const auto& [e, j] : owner) {
+    if (sgn[j] != CGAL::POSITIVE) continue;
+    auto it = owner.find({e.second, e.first});
+    const bool other_back = it == owner.end() || sgn[it->second] == CGAL::NEGATIVE;  // cap or back
+    if (!other_back) continue;
+    if (next.count(e.first)) return {};
+    next[e.first] = e.second;
+  }
+  if (next.size() < 3) return {};
+  std::vector<int> loop;
+  int v = next.begin()->first;
+  do {
+    loop.push_back(v);
+    auto it = next.find(v);
+    if (it == next.end()) return {};
+    v = it->second;
+  } while (v != loop.front() && loop.size() <= next.size());
+  if (v != loop.front() || loop.size() != next.size()) return {};
+  return loop;
 }
 
 }  // namespace
@@ -128,6 +162,13 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
     if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id]) continue;
     units.push_back({j, -1});
   }
+
+  //    The cast of a convex solid is bounded by its silhouette: the edges of front faces whose
+  //    neighbour is a back face or a cap (which faces away). One loop, in front-face order, seen
+  //    from the light; computed once per light. Empty (use a convex hull) if a face is edge-on.
+  std::vector<std::vector<int>> silhouette(scene.meshes.size());
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+    if (mesh_unit[m]) silhouette[m] = silhouette_loop(scene.meshes[m], scene.faces, sgn);
 
   // 3. Broad phase: conservative boxes (interval arithmetic), CGAL::box_intersection_d.
   const auto tb = Clock::now();
@@ -201,7 +242,7 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
       if (unit.mesh >= 0) {
         if (unit.mesh == R.mesh_id) continue;  // a convex solid does not shadow its own front faces
         const Mesh& M = scene.meshes[unit.mesh];
-        if (rec.cast_convex_mesh(M, scene.faces, sgn, casts, occ, opt.occluder_lists)) {
+        if (rec.cast_convex_mesh(M, scene.faces, sgn, silhouette[unit.mesh], casts, occ, opt.occluder_lists)) {
           ++hull_count;
           continue;
         }
@@ -217,7 +258,7 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
       out.shadow_area = ExactArea{0, out.area.scale_sq};
       no_cand++;
     } else {
-      detail::shadow_booleans(R.polygon, casts, out.lit, out.shadow);
+      detail::shadow_booleans(R.polygon, casts, out.lit, out.shadow, opt.fast_booleans);
       out.shadow_area = ExactArea{area(out.shadow), out.area.scale_sq};
       out.lit_area = ExactArea{area(out.lit), out.area.scale_sq};
       booleans++;

@@ -212,6 +212,55 @@ BOOST_AUTO_TEST_CASE(rigid_motions_and_reordering_change_no_area) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(fast_booleans_equal_the_generic_polygon_set_path) {
+  for (unsigned seed : {4u, 5u}) {
+    Scene s = random_city(25, seed, 70);
+    s.lights.push_back(sun_from_direction({0.5, 0.25, 1}));
+    s.lights.push_back(point_light({35, 30, 25}));
+    ShadowOptions generic;
+    generic.fast_booleans = false;
+    for (int l = 0; l < 2; ++l) {
+      const ShadowMap a = compute_shadows(s, l), b = compute_shadows(s, l, generic);
+      for (std::size_t i = 0; i < s.faces.size(); ++i) {
+        BOOST_CHECK(a.faces[i].lit_area == b.faces[i].lit_area);
+        BOOST_CHECK(symmetric_difference_area(a.faces[i].lit, b.faces[i].lit) == 0);
+        BOOST_CHECK(symmetric_difference_area(a.faces[i].shadow, b.faces[i].shadow) == 0);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(convex_minus_convex_cases) {
+  // A receiver square and single casts that touch its boundary in every way.
+  Scene base;
+  add_mesh(base, ground(0, 0, 4, 4));
+  const std::vector<std::vector<Vec3d>> casters{
+      {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}},          // strictly inside: a hole
+      {{-1, -1, 1}, {2, -1, 1}, {-1, 2, 1}},                 // over a corner
+      {{-1, 1, 1}, {5, 1, 1}, {5, 2, 1}, {-1, 2, 1}},        // a band across: two pieces
+      {{0, 2, 1}, {2, 1, 1}, {4, 2, 1}, {2, 3, 1}},          // a diamond touching two sides
+      {{1, 0, 1}, {3, 0, 1}, {2, 1, 1}},                     // an edge on the boundary
+      {{2, 0, 1}, {3, 1, 1}, {1, 1, 1}},                     // touching at one vertex only
+      {{-1, -1, 1}, {5, -1, 1}, {5, 2, 1}, {-1, 2, 1}},      // covers the bottom half
+  };
+  for (std::size_t c = 0; c < casters.size(); ++c) {
+    Scene s = base;
+    add_mesh(s, polygons({casters[c]}));
+    s.lights.push_back(sun_from_direction({0, 0, 1}));
+    ShadowOptions generic;
+    generic.fast_booleans = false;
+    const ShadowMap a = compute_shadows(s, 0), b = compute_shadows(s, 0, generic);
+    BOOST_TEST_CONTEXT("caster " << c) {
+      BOOST_CHECK(a.faces[0].lit_area == b.faces[0].lit_area);
+      // (piece counts may differ: where pieces touch at a point CGAL returns one polygon)
+      BOOST_CHECK_GE(a.faces[0].lit.size(), b.faces[0].lit.size());
+      BOOST_CHECK(symmetric_difference_area(a.faces[0].lit, b.faces[0].lit) == 0);
+      check_partition(s, a);
+      BOOST_CHECK_EQUAL(check_oracle(s, a, 30, 7).disagreements, 0);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(serial_and_parallel_agree) {
   Scene s = random_city(40, 11);
   s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));

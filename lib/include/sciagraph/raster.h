@@ -58,11 +58,11 @@ struct RasterOptions {
 };
 
 /// Largest image rasterize_shadows makes, in pixels.
-constexpr long long kMaxRasterPixels = 1LL << 27;
+constexpr long long kMaxRasterPixels = 1LL << 26;
 
 /// Rasterize `maps` of `scene` (see the contract above).
-/// \throws InputError on an unknown view (element "view"), a negative or non-finite ambient or
-/// d0, or an image over kMaxRasterPixels; std::invalid_argument when a map does not match the
+/// \throws InputError on an unknown view (element "view"), a negative or non-finite ambient, d0
+/// or scale, or an image over kMaxRasterPixels; std::invalid_argument when a map does not match the
 /// scene (face count, light index).
 Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps,
                         const RasterOptions& opt = {});

@@ -63,6 +63,7 @@ struct ShadowOptions {
   bool parallel = true;        ///< receivers in parallel (TBB)
   bool convex_hulls = true;    ///< closed convex meshes cast one hull instead of one shadow per face
   bool occluder_lists = true;  ///< fill FaceShadow::occluders
+  bool fast_booleans = true;   ///< convex-receiver shortcuts; false: generic Polygon_set_2 only
   /// Progress: called with (receivers done, receivers total), from one thread at a time.
   std::function<void(long long, long long)> progress;
 };
