@@ -30,6 +30,18 @@ find_package(CLI11 CONFIG QUIET)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 
+# Epeck allocates a small node per lazy operation; tcmalloc's thread caches cut the light pass's
+# time by about a quarter against glibc malloc (docs/benchmarks.md). Linked into executables only.
+option(SCIAGRAPH_TCMALLOC "Link executables with tcmalloc_minimal when found" ON)
+set(SCIAGRAPH_MALLOC_LIB "")
+if(SCIAGRAPH_TCMALLOC)
+  find_library(TCMALLOC_MINIMAL_LIB NAMES tcmalloc_minimal)
+  if(TCMALLOC_MINIMAL_LIB)
+    set(SCIAGRAPH_MALLOC_LIB ${TCMALLOC_MINIMAL_LIB})
+    message(STATUS "sciagraph: executables use ${TCMALLOC_MINIMAL_LIB}")
+  endif()
+endif()
+
 add_subdirectory(lib)
 if(SCIAGRAPH_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -31,3 +31,5 @@ foreach(bad ${SCIAGRAPH_BAD})
   get_filename_component(name ${bad} NAME)
   add_test(NAME bad:${name} COMMAND sciagraph_tests --run_test=bad_input -- ${bad})
 endforeach()
+
+target_link_libraries(sciagraph_tests PRIVATE ${SCIAGRAPH_MALLOC_LIB})

@@ -6,3 +6,5 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(sciagraph_cli PRIVATE CLI11::CLI11)
 endif()
 install(TARGETS sciagraph_cli RUNTIME DESTINATION bin)
+
+target_link_libraries(sciagraph_cli PRIVATE ${SCIAGRAPH_MALLOC_LIB})
