@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 namespace sciagraph::detail {
 
@@ -76,6 +77,18 @@ Receiver::Receiver(const Face& face, const Light& light, bool back)
     lb_ = leaf(light.position.cartesian(face.ub));
     hl_ = leaf(height(light.position));
   }
+  ipa_ = CGAL::to_interval(pa_);
+  ipb_ = CGAL::to_interval(pb_);
+  ipc_ = CGAL::to_interval(pc_);
+  ipd_ = CGAL::to_interval(pd_);
+  if (sun_) {
+    ira_ = CGAL::to_interval(ra_);
+    irb_ = CGAL::to_interval(rb_);
+  } else {
+    ila_ = CGAL::to_interval(la_);
+    ilb_ = CGAL::to_interval(lb_);
+    ihl_ = CGAL::to_interval(hl_);
+  }
   if (face.convex) {
     convex_parts_.push_back(face.polygon);
   } else {
@@ -93,6 +106,37 @@ Point2 Receiver::project(const Point3& q) const {
   if (sun_) return Point2(qa - hq * ra_, qb - hq * rb_);
   const FT s = hl_ / (hl_ - hq);
   return Point2(la_ + s * (qa - la_), lb_ + s * (qb - lb_));
+}
+
+std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> Receiver::project_interval(const Point3& q) const {
+  using I = CGAL::Interval_nt<false>;
+  const I x = CGAL::to_interval(q.x()), y = CGAL::to_interval(q.y()), z = CGAL::to_interval(q.z());
+  const I c[3] = {x, y, z};
+  const I hq = ipa_ * x + ipb_ * y + ipc_ * z + ipd_;
+  const I qa = c[R_.ua], qb = c[R_.ub];
+  if (sun_) return {qa - hq * ira_, qb - hq * irb_};
+  const I s = ihl_ / (ihl_ - hq);  // throws nothing: Interval_nt<false> division by an interval
+                                   // containing 0 gives an unbounded interval
+  return {ila_ + s * (qa - ila_), ilb_ + s * (qb - ilb_)};
+}
+
+bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const {
+  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    CGAL::Interval_nt<false> u, v;
+    if (side[k] == CGAL::ON_NEGATIVE_SIDE) {
+      u = CGAL::to_interval(pts[k].cartesian(R_.ua));
+      v = CGAL::to_interval(pts[k].cartesian(R_.ub));
+    } else {
+      std::tie(u, v) = project_interval(pts[k]);
+    }
+    lo0 = std::min(lo0, u.inf());
+    hi0 = std::max(hi0, u.sup());
+    lo1 = std::min(lo1, v.inf());
+    hi1 = std::max(hi1, v.sup());
+  }
+  if (!(lo0 <= hi0 && lo1 <= hi1)) return false;  // NaN or unbounded: no decision
+  return hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1;
 }
 
 bool Receiver::overlaps(const Polygon2& cast) const {
@@ -162,8 +206,11 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q,
 void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const {
   // Predicates first: which side of P (and of Q) each vertex is on.
   bool any_pos = false, any_neg = false, q_pos = false, q_nonpos = false;
+  std::vector<CGAL::Oriented_side> sides;
+  sides.reserve(F.vertices.size());
   for (const auto& p : F.vertices) {
     const auto s = P_.oriented_side(p);
+    sides.push_back(s);
     any_pos |= s == CGAL::ON_POSITIVE_SIDE;
     any_neg |= s == CGAL::ON_NEGATIVE_SIDE;
     if (!sun_) {
@@ -175,6 +222,7 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
   if (!any_pos) return;              // nothing strictly on the light's side
   if (!sun_ && !q_pos) return;       // wholly at or above the light's level
   if (!sun_ && F.plane.has_on(L_.position)) return;  // edge-on to the light
+  if ((sun_ || !q_nonpos) && certainly_apart(F.vertices, sides)) return;  // filtered
   bool any = false;
   if (F.convex) {
     cast_piece(F.vertices, any_neg, q_nonpos, casts, any);
@@ -204,6 +252,7 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
     if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
   }
   if (!any_pos) return true;  // on or behind the plane: casts nothing of area
+  if (certainly_apart(M.vertices, side)) return true;  // filtered, before any construction
   std::vector<Point2> proj(nv);
   std::vector<char> used(nv, 0);
   std::vector<Point2> pts;

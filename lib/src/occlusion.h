@@ -12,6 +12,8 @@
 #include "sciagraph/kernel.h"
 #include "sciagraph/scene.h"
 
+#include <CGAL/Interval_nt.h>
+
 #include <vector>
 
 namespace sciagraph::detail {
@@ -35,6 +37,11 @@ class Receiver {
 
  private:
   Point2 project(const Point3& q) const;
+  /// Interval enclosure of project(q) (no exact construction). \pre q strictly below the light.
+  std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> project_interval(const Point3& q) const;
+  /// Filter: is the cast of these points (projections of those on or beyond P, charts of those
+  /// behind it, which bound the crossing points) certainly apart from the receiver's box?
+  bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
   bool overlaps(const Polygon2& convex_cast) const;
   void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
                   bool& any) const;
@@ -52,6 +59,7 @@ class Receiver {
   FT pa_, pb_, pc_, pd_;
   FT ra_, rb_;       // sun: d[ua] / (n·d), d[ub] / (n·d)
   FT la_, lb_, hl_;  // point light: L[ua], L[ub], h(L)
+  CGAL::Interval_nt<false> ipa_, ipb_, ipc_, ipd_, ira_, irb_, ila_, ilb_, ihl_;
   FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
   std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
   mutable std::vector<Plane3> pyramid_;

@@ -176,7 +176,6 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
   auto unit_points = [&](const Unit& u) -> const std::vector<Point3>& {
     return u.face >= 0 ? scene.faces[u.face].vertices : scene.meshes[u.mesh].vertices;
   };
-  std::mutex cand_mutex;
   if (light.is_sun()) {
     Interval d[3];
     for (int i = 0; i < 3; ++i) d[i] = CGAL::to_interval(light.direction.cartesian(i));
@@ -200,21 +199,70 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
     CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
                              [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); });
   } else {
-    const CGAL::Bbox_3 lb = light.position.bbox();
-    auto box_of = [&](const std::vector<Point3>& pts, int info, bool with_light) {
+    // Point light. Geometry wholly below the light's height (z < Lz) is mapped centrally onto the
+    // plane z = Lz − 1 (u = (x − Lx)/(Lz − z), likewise v), geometry wholly above onto z = Lz + 1:
+    // an occluder that shadows a receiver overlaps it there, and nothing below shadows anything
+    // above. What straddles the light's height is paired in 3D, a receiver's box grown to hold
+    // the light (its shadow pyramid lies inside). Interval arithmetic throughout.
+    const Point3& L = light.position;
+    const Interval lx = CGAL::to_interval(L.x()), ly = CGAL::to_interval(L.y()), lz = CGAL::to_interval(L.z());
+    const CGAL::Bbox_3 lb = L.bbox();
+    auto box3 = [&](const std::vector<Point3>& pts, int info, bool with_light) {
       CGAL::Bbox_3 b = pts.front().bbox();
       for (const auto& p : pts) b += p.bbox();
       if (with_light) b += lb;
       return Box3(b, info);
     };
-    std::vector<Box3> rb, ub;
-    for (int i : receivers) rb.push_back(box_of(scene.faces[i].vertices, i, true));
-    for (std::size_t u = 0; u < units.size(); ++u)
-      ub.push_back(box_of(unit_points(units[u]), static_cast<int>(u), false));
-    CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
-                             [&](const Box3& r, const Box3& u) { cand[r.info()].push_back(u.info()); });
+    // +1: all strictly below, -1: all strictly above (certainly), 0: otherwise.
+    auto side_of = [&](const std::vector<Point3>& pts) {
+      int below = 0, above = 0;
+      for (const auto& p : pts) {
+        const Interval z = CGAL::to_interval(p.z());
+        if (z.sup() < lz.inf()) ++below;
+        else if (z.inf() > lz.sup()) ++above;
+      }
+      const int n = static_cast<int>(pts.size());
+      return below == n ? 1 : above == n ? -1 : 0;
+    };
+    auto gnomonic = [&](const std::vector<Point3>& pts, int side, int info) {
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (const auto& p : pts) {
+        const Interval h = side > 0 ? lz - Interval(CGAL::to_interval(p.z())) : Interval(CGAL::to_interval(p.z())) - lz;
+        const Interval u = (Interval(CGAL::to_interval(p.x())) - lx) / h;
+        const Interval v = (Interval(CGAL::to_interval(p.y())) - ly) / h;
+        lo[0] = std::min(lo[0], u.inf());
+        hi[0] = std::max(hi[0], u.sup());
+        lo[1] = std::min(lo[1], v.inf());
+        hi[1] = std::max(hi[1], v.sup());
+      }
+      return Box2(lo, hi, info);
+    };
+    std::vector<Box2> r_down, r_up, u_down, u_up;
+    std::vector<Box3> r_mixed, r_sided, u_mixed, u_all;
+    for (int i : receivers) {
+      const auto& pts = scene.faces[i].vertices;
+      const int side = side_of(pts);
+      if (side == 0) r_mixed.push_back(box3(pts, i, true));
+      else {
+        (side > 0 ? r_down : r_up).push_back(gnomonic(pts, side, i));
+        r_sided.push_back(box3(pts, i, true));
+      }
+    }
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      const auto& pts = unit_points(units[u]);
+      const int side = side_of(pts);
+      const int info = static_cast<int>(u);
+      u_all.push_back(box3(pts, info, false));
+      if (side == 0) u_mixed.push_back(u_all.back());
+      else (side > 0 ? u_down : u_up).push_back(gnomonic(pts, side, info));
+    }
+    auto add2 = [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); };
+    auto add3 = [&](const Box3& r, const Box3& u) { cand[r.info()].push_back(u.info()); };
+    CGAL::box_intersection_d(r_down.begin(), r_down.end(), u_down.begin(), u_down.end(), add2);
+    CGAL::box_intersection_d(r_up.begin(), r_up.end(), u_up.begin(), u_up.end(), add2);
+    CGAL::box_intersection_d(r_mixed.begin(), r_mixed.end(), u_all.begin(), u_all.end(), add3);
+    CGAL::box_intersection_d(r_sided.begin(), r_sided.end(), u_mixed.begin(), u_mixed.end(), add3);
   }
-  (void)cand_mutex;
   for (int i : receivers) {
     std::sort(cand[i].begin(), cand[i].end());
     st.candidate_pairs += static_cast<long long>(cand[i].size());
