@@ -4,7 +4,26 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <unistd.h>
+
+#include <cstdlib>
+
 namespace sciagraph::test {
+
+TempDir::TempDir(const std::string& prefix) {
+  if (const char* d = std::getenv("SCIAGRAPH_TEST_OUTPUT_DIR"); d && *d) {
+    dir = d;
+    keep = true;
+  } else {
+    dir = std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()));
+  }
+  std::filesystem::create_directories(dir);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  if (!keep) std::filesystem::remove_all(dir, ec);
+}
 
 RawMesh box(double x0, double y0, double z0, double x1, double y1, double z1, std::string name) {
   return make_box(x0, y0, z0, x1, y1, z1, true, name);

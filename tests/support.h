@@ -6,11 +6,22 @@
 #include "sciagraph/scene.h"
 #include "sciagraph/shadows.h"
 
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace sciagraph::test {
+
+/// A fresh temporary directory for output files, removed afterwards; set
+/// SCIAGRAPH_TEST_OUTPUT_DIR to keep the files (to look at an SVG, or open a .vtp in ParaView).
+struct TempDir {
+  std::filesystem::path dir;
+  bool keep = false;
+  explicit TempDir(const std::string& prefix);
+  ~TempDir();
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+};
 
 /// Axis-aligned box, closed, outward faces counter-clockwise seen from outside.
 RawMesh box(double x0, double y0, double z0, double x1, double y1, double z1, std::string name = "box");

@@ -41,24 +41,6 @@ const Rgb kShadow{51, 31, 10};
 const Rgb kLit{204, 122, 41};
 const Rgb kWhite{255, 255, 255};
 
-struct TempDir {
-  fs::path dir;
-  bool keep = false;
-  TempDir() {
-    if (const char* d = std::getenv("SCIAGRAPH_TEST_OUTPUT_DIR"); d && *d) {
-      dir = d;
-      keep = true;
-    } else {
-      dir = fs::temp_directory_path() / ("sciagraph_raster_" + std::to_string(::getpid()));
-    }
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!keep) fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
 
 Material ground_material() {
   Material m;
@@ -393,7 +375,7 @@ BOOST_AUTO_TEST_CASE(views_cull_and_order) {
 
 // The fit is the SVG's: same width, same scale; pixel x of the PNG = SVG user unit x.
 BOOST_AUTO_TEST_CASE(lines_up_with_svg) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_raster_");
   Scene s = ground_scene();
   add_mesh(s, test::box(4, 4, 0, 6, 7, 2, "box"));
   s.lights.push_back(sun_from_direction({1, -2, 3}));
@@ -435,7 +417,7 @@ BOOST_AUTO_TEST_CASE(lines_up_with_svg) {
 
 // (d) write_png, read back with libpng: the same bytes.
 BOOST_AUTO_TEST_CASE(png_round_trip) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_raster_");
   Scene s = ground_scene();
   add_mesh(s, test::box(4, 4, 0, 6, 7, 2, "box"));
   s.lights.push_back(sun_from_direction({1, -2, 3}));

@@ -15,6 +15,8 @@
 #include "sciagraph/scene.h"
 #include "sciagraph/shadows.h"
 
+#include "support.h"
+
 #include <boost/test/unit_test.hpp>
 #include <nlohmann/json.hpp>
 
@@ -47,26 +49,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Output files go to a fresh temporary directory, removed afterwards; set
-// SCIAGRAPH_TEST_OUTPUT_DIR to keep them (to look at the SVG, or open the .vtp in ParaView).
-struct TempDir {
-  fs::path dir;
-  bool keep = false;
-  TempDir() {
-    if (const char* d = std::getenv("SCIAGRAPH_TEST_OUTPUT_DIR"); d && *d) {
-      dir = d;
-      keep = true;
-    } else {
-      dir = fs::temp_directory_path() / ("sciagraph_writers_" + std::to_string(::getpid()));
-    }
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!keep) fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -237,7 +219,7 @@ std::string attr(const std::string& element, const std::string& name) {
 BOOST_AUTO_TEST_SUITE(writers)
 
 BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
   const std::string path = tmp.file("shadows.vtp");
   io::write_shadows_vtp(path, fx.scene, fx.maps);
@@ -354,7 +336,7 @@ BOOST_AUTO_TEST_CASE(vtp_unwritable_path) {
 }
 
 BOOST_AUTO_TEST_CASE(svg_plan) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
   const std::string path = tmp.file("plan.svg");
   io::SvgOptions opt;
@@ -427,7 +409,7 @@ BOOST_AUTO_TEST_CASE(svg_plan) {
 }
 
 BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
   const std::string path = tmp.file("front.svg");
   io::SvgOptions opt;
@@ -456,7 +438,7 @@ BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
 }
 
 BOOST_AUTO_TEST_CASE(svg_errors) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(false);
   io::SvgOptions opt;
   opt.view = "xyz";
@@ -481,7 +463,7 @@ BOOST_AUTO_TEST_CASE(svg_errors) {
 }
 
 BOOST_AUTO_TEST_CASE(json_summary) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
   const std::string path = tmp.file("summary.json");
   io::write_summary_json(path, fx.scene, fx.maps);
@@ -557,7 +539,7 @@ BOOST_AUTO_TEST_CASE(json_summary) {
 }
 
 BOOST_AUTO_TEST_CASE(json_exact_totals) {
-  TempDir tmp;
+  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(false);  // ground and cube only: every area is rational
   const std::string path = tmp.file("summary.json");
   io::write_summary_json(path, fx.scene, fx.maps);

@@ -36,11 +36,17 @@ double ExactArea::value() const {
   return CGAL::to_double(planar) * std::sqrt(CGAL::to_double(scale_sq));
 }
 
+bool ExactArea::rational(FT& out) const {
+  mpq_class root;
+  if (!rational_sqrt(CGAL::exact(scale_sq), root)) return false;
+  out = FT(mpq_class(CGAL::exact(planar) * root));
+  return true;
+}
+
 std::string ExactArea::exact_string() const {
   if (CGAL::is_zero(planar)) return "0";
-  mpq_class root;
-  const mpq_class& s = CGAL::exact(scale_sq);
-  if (rational_sqrt(s, root)) return rational_string(FT(mpq_class(CGAL::exact(planar) * root)));
+  FT r;
+  if (rational(r)) return rational_string(r);
   return rational_string(planar) + "*sqrt(" + rational_string(scale_sq) + ")";
 }
 

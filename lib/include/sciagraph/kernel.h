@@ -46,6 +46,8 @@ struct ExactArea {
   FT scale_sq = 1;  ///< |n|² / n_axis² of the face, exact, >= 1
 
   double value() const;          ///< nearest double of the 3D area
+  /// True when the 3D area is rational (scale_sq is a square of a rational); then `out` = it.
+  bool rational(FT& out) const;
   std::string exact_string() const;  ///< "p/q" when the 3D area is rational, else "p/q*sqrt(r/s)"
   bool operator==(const ExactArea& o) const { return planar == o.planar && scale_sq == o.scale_sq; }
 };

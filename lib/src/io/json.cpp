@@ -21,39 +21,22 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-bool rational_sqrt(const mpq_class& q, mpq_class& root) {
-  if (q < 0) return false;
-  if (!mpz_perfect_square_p(q.get_num().get_mpz_t()) || !mpz_perfect_square_p(q.get_den().get_mpz_t()))
-    return false;
-  mpz_class n, d;
-  mpz_sqrt(n.get_mpz_t(), q.get_num().get_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), q.get_den().get_mpz_t());
-  root = mpq_class(n, d);
-  root.canonicalize();
-  return true;
-}
-
-std::string q_string(const mpq_class& q) {
-  if (q.get_den() == 1) return q.get_num().get_str();
-  return q.get_num().get_str() + "/" + q.get_den().get_str();
-}
-
 // A sum of ExactArea values: the double sum and, while every term is rational, the exact sum.
 struct Total {
   double value = 0;
-  mpq_class exact = 0;
+  FT exact = 0;
   bool rational = true;
   void add(const ExactArea& a) {
     value += a.value();
     if (!rational) return;
-    mpq_class root;
-    if (!rational_sqrt(CGAL::exact(a.scale_sq), root)) {
+    FT r;
+    if (!a.rational(r)) {
       rational = false;
       return;
     }
-    exact += CGAL::exact(a.planar) * root;
+    exact = FT(CGAL::exact(exact + r));
   }
-  Json exact_json() const { return rational ? Json(q_string(exact)) : Json(nullptr); }
+  Json exact_json() const { return rational ? Json(rational_string(exact)) : Json(nullptr); }
 };
 
 Json vec3(const FT& x, const FT& y, const FT& z) { return Json::array({to_double(x), to_double(y), to_double(z)}); }
