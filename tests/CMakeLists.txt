@@ -6,12 +6,13 @@ file(GLOB SCIAGRAPH_TEST_SOURCES CONFIGURE_DEPENDS
 add_executable(sciagraph_tests ${SCIAGRAPH_TEST_SOURCES})
 target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph Boost::unit_test_framework
                       nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(sciagraph_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(sciagraph_tests PRIVATE
   SCIAGRAPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data" BOOST_TEST_DYN_LINK)
 
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
-    shadows_invariants shadows_oracle shadows_degenerate)
+    shadows_invariants shadows_oracle shadows_degenerate view_pass depth_order_dag)
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

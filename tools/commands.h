@@ -10,5 +10,7 @@ namespace sciagraph::tools {
 
 /// Registers `sciagraph shadows`; the returned function runs it after parsing.
 std::function<int()> add_shadows_command(CLI::App& app);
+/// Registers `sciagraph view`; the returned function runs it after parsing.
+std::function<int()> add_view_command(CLI::App& app);
 
 }  // namespace sciagraph::tools

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sciagraph — exact shadows and visibility for polyhedral scenes"};
   app.require_subcommand(1);
   auto run_shadows = sciagraph::tools::add_shadows_command(app);
+  auto run_view = sciagraph::tools::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("shadows")) return run_shadows();
+    if (app.got_subcommand("view")) return run_view();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

@@ -1,8 +1,8 @@
 // `sciagraph shadows` — the light pass on a scene file or a mesh, written as SVG, PNG, VTK and JSON.
 #include "commands.h"
+#include "common.h"
 
 #include "sciagraph/io/json.h"
-#include "sciagraph/io/mesh.h"
 #include "sciagraph/io/png.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/io/svg.h"
@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace sciagraph::tools {
 
@@ -22,7 +21,7 @@ namespace {
 
 struct ShadowsArgs {
   std::string input;
-  std::vector<std::string> suns, points, sun_angles;
+  LightArgs lights;
   std::string out = "out";
   std::string view;
   double scale = 0;
@@ -30,50 +29,11 @@ struct ShadowsArgs {
   bool serial = false, quiet = false;
 };
 
-Vec3d parse_triple(const std::string& s, const std::string& opt) {
-  Vec3d v{};
-  std::stringstream ss(s);
-  std::string item;
-  int k = 0;
-  while (std::getline(ss, item, ',')) {
-    if (k >= 3) throw InputError("", opt + " " + s, "expected three comma-separated numbers");
-    try {
-      std::size_t used = 0;
-      v[k] = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError("", opt + " " + s, "'" + item + "' is not a number");
-    }
-    ++k;
-  }
-  if (k != 3) throw InputError("", opt + " " + s, "expected three comma-separated numbers");
-  return v;
-}
-
-bool is_mesh_file(const std::string& p) {
-  std::string ext = std::filesystem::path(p).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
-}
-
 int run(const ShadowsArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::SceneFile sf;
-  if (is_mesh_file(a.input)) {
-    RawMesh raw = io::read_mesh(a.input);
-    add_mesh(sf.scene, raw);
-  } else {
-    sf = io::read_scene(a.input);
-  }
+  io::SceneFile sf = load_input(a.input);
   Scene& scene = sf.scene;
-  int n = 0;
-  for (const auto& s : a.suns) scene.lights.push_back(sun_from_direction(parse_triple(s, "--sun"), "sun" + std::to_string(n++)));
-  for (const auto& s : a.sun_angles) {
-    Vec3d v = parse_triple(s + ",0", "--sun-angles");
-    scene.lights.push_back(sun_from_angles(v[0], v[1], "sun" + std::to_string(n++)));
-  }
-  n = 0;
-  for (const auto& s : a.points) scene.lights.push_back(point_light(parse_triple(s, "--point"), 1.0, "point" + std::to_string(n++)));
+  add_lights(scene, a.lights);
   if (scene.lights.empty())
     throw InputError(a.input, "lights", "no light: give --sun X,Y,Z, --sun-angles AZ,ALT or --point X,Y,Z, or lights in the scene file");
   for (const auto& d : scene.diagnostics)
@@ -134,9 +94,7 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   auto args = std::make_shared<ShadowsArgs>();
   CLI::App* sub = app.add_subcommand("shadows", "exact shadow polygons of every face, per light");
   sub->add_option("input", args->input, "scene file (.json) or mesh (.obj .off .ply .stl)")->required();
-  sub->add_option("--sun", args->suns, "direction toward the sun X,Y,Z (repeatable)");
-  sub->add_option("--sun-angles", args->sun_angles, "sun azimuth,altitude in degrees (repeatable)");
-  sub->add_option("--point", args->points, "point light position X,Y,Z (repeatable)");
+  add_light_options(sub, args->lights);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");
   sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");

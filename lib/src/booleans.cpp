@@ -235,6 +235,24 @@ FT intersection_area(const Region& a, const Region& b) {
   return set_area(s);
 }
 
+Region intersection(const Region& a, const Region& b) {
+  if (a.empty() || b.empty()) return {};
+  PolygonSet s = make_set(a);
+  s.intersection(make_set(b));
+  Region out;
+  s.polygons_with_holes(std::back_inserter(out));
+  return out;
+}
+
+Region difference(const Region& a, const Region& b) {
+  if (a.empty() || b.empty()) return a;
+  PolygonSet s = make_set(a);
+  s.difference(make_set(b));
+  Region out;
+  s.polygons_with_holes(std::back_inserter(out));
+  return out;
+}
+
 FT symmetric_difference_area(const Region& a, const Region& b) {
   PolygonSet s = make_set(a);
   s.symmetric_difference(make_set(b));

@@ -7,9 +7,14 @@
 // Pixels are filled by a scanline fill at pixel centres, even-odd rule over all rings of a piece
 // (outer and holes), half-open in x and y (a centre on a left or top edge is inside, on a right
 // or bottom edge outside), so two pieces sharing an edge never both take, or both miss, a centre.
+// rasterize_view fills the view pass's regions (disjoint, in image coordinates) the same way, each
+// with one colour. The colour formula lives in shading_flat.h, shared with the view SVG writers.
 #include "sciagraph/raster.h"
 
+#include "sciagraph/camera.h"
 #include "sciagraph/error.h"
+#include "sciagraph/visibility.h"
+#include "shading_flat.h"
 #include "view2d.h"
 
 #include <algorithm>
@@ -78,58 +83,8 @@ void fill_even_odd(const std::vector<Ring>& rings, int W, int H, Span&& span) {
   }
 }
 
-double dot3(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-// Area centroid of a planar face (doubles; fan triangulation with signed weights).
-Vec3d centroid(const Face& f, const Vec3d& n) {
-  std::vector<Vec3d> v;
-  v.reserve(f.vertices.size());
-  for (const auto& p : f.vertices) v.push_back({to_double(p.x()), to_double(p.y()), to_double(p.z())});
-  Vec3d avg{0, 0, 0};
-  for (const auto& p : v)
-    for (int c = 0; c < 3; ++c) avg[c] += p[c] / static_cast<double>(v.size());
-  Vec3d acc{0, 0, 0};
-  double wsum = 0;
-  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-    const Vec3d a{v[k][0] - v[0][0], v[k][1] - v[0][1], v[k][2] - v[0][2]};
-    const Vec3d b{v[k + 1][0] - v[0][0], v[k + 1][1] - v[0][1], v[k + 1][2] - v[0][2]};
-    const Vec3d cr{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-    const double w = dot3(cr, n);
-    wsum += w;
-    for (int c = 0; c < 3; ++c) acc[c] += w * (v[0][c] + v[k][c] + v[k + 1][c]) / 3.0;
-  }
-  if (!(wsum > 0) || !std::isfinite(wsum)) return avg;
-  return {acc[0] / wsum, acc[1] / wsum, acc[2] / wsum};
-}
-
-// The diffuse term kr · IZ · Lc · max(0, n̂·l̂) / a of face f under `light` (see raster.h).
-std::array<double, 3> diffuse(const Scene& scene, const Face& f, const Light& light, double d0) {
-  const Material& mat = scene.meshes.at(f.mesh_id).material;
-  const Vec3d n{to_double(f.normal.x()), to_double(f.normal.y()), to_double(f.normal.z())};
-  const double nn = std::sqrt(dot3(n, n));
-  Vec3d l;
-  double att = 1;
-  if (light.is_sun()) {
-    l = {to_double(light.direction.x()), to_double(light.direction.y()), to_double(light.direction.z())};
-  } else {
-    const Vec3d c = centroid(f, n);
-    l = {to_double(light.position.x()) - c[0], to_double(light.position.y()) - c[1],
-         to_double(light.position.z()) - c[2]};
-    att = std::sqrt(dot3(l, l)) + d0;
-  }
-  const double ll = std::sqrt(dot3(l, l));
-  if (!(nn > 0) || !(ll > 0) || !(att > 0)) return {0, 0, 0};
-  double cosine = dot3(n, l) / (nn * ll);
-  if (mat.two_sided) cosine = std::abs(cosine);
-  const double k = mat.kr * light.intensity * std::max(0.0, cosine) / att;
-  return {k * light.color[0], k * light.color[1], k * light.color[2]};
-}
-
-std::uint8_t to_byte(double v) {
-  if (!(v > 0)) return 0;  // also NaN
-  if (v >= 1) return 255;
-  return static_cast<std::uint8_t>(std::lround(v * 255.0));
-}
+using shading::diffuse;
+using shading::to_byte;
 
 }  // namespace
 
@@ -253,6 +208,65 @@ Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps, 
       }
       a = b;
     }
+  }
+  return img;
+}
+
+Image rasterize_view(const Scene& scene, const ExactCamera& camera, const VisibleMap& map,
+                     const RasterOptions& opt) {
+  if (!std::isfinite(opt.ambient) || opt.ambient < 0)
+    throw InputError("", "ambient", "ambient intensity must be finite and >= 0");
+  if (!std::isfinite(opt.d0) || opt.d0 < 0) throw InputError("", "d0", "d0 must be finite and >= 0");
+  const double wd = camera.width, hd = camera.height;
+  if (!(wd >= 1 && hd >= 1 && wd * hd <= static_cast<double>(kMaxRasterPixels))) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "image of %.0f x %.0f pixels is outside 1 .. %lld pixels", wd, hd,
+                  kMaxRasterPixels);
+    throw InputError("", "raster size", buf);
+  }
+  Image img;
+  img.width = camera.width;
+  img.height = camera.height;
+  const int W = img.width, H = img.height;
+  const std::size_t npix = static_cast<std::size_t>(W) * H;
+  img.rgb.resize(npix * 3);
+  for (std::size_t p = 0; p < npix; ++p)
+    for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = opt.background[c];
+
+  // The lights of the flags: VisibleMap::shadows[l].light.
+  std::vector<int> lights;
+  for (const ShadowMap& m : map.shadows) lights.push_back(m.light);
+  std::vector<int> shade_of(scene.faces.size(), -1);
+  std::vector<shading::FaceShade> shades;
+
+  auto to_pixels = [&](const Polygon2& ring) {
+    Ring r;
+    r.reserve(ring.size());
+    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) r.push_back(camera.to_pixel(*v));
+    return r;
+  };
+  std::vector<Ring> rings;
+  for (const VisibleRegion& reg : map.regions) {
+    if (reg.face < 0 || reg.face >= static_cast<int>(scene.faces.size()))
+      throw std::invalid_argument("rasterize_view: region names face " + std::to_string(reg.face) +
+                                  ", the scene has " + std::to_string(scene.faces.size()));
+    int& si = shade_of[reg.face];
+    if (si < 0) {
+      si = static_cast<int>(shades.size());
+      shades.push_back(shading::face_shade(scene, scene.faces[reg.face], lights, opt.ambient, opt.d0));
+    }
+    const std::array<std::uint8_t, 3> c = shades[si].bytes(reg.lit);
+    rings.clear();
+    rings.push_back(to_pixels(reg.image.outer_boundary()));
+    for (auto h = reg.image.holes_begin(); h != reg.image.holes_end(); ++h) rings.push_back(to_pixels(*h));
+    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
+      std::uint8_t* out = &img.rgb[(static_cast<std::size_t>(row) * W + c0) * 3];
+      for (int x = c0; x < c1; ++x, out += 3) {
+        out[0] = c[0];
+        out[1] = c[1];
+        out[2] = c[2];
+      }
+    });
   }
   return img;
 }

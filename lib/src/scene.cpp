@@ -304,6 +304,36 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   return mesh_id;
 }
 
+int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& polygons,
+                       const std::string& name, const Material& material) {
+  Mesh mesh;
+  mesh.name = name;
+  mesh.source = name;
+  mesh.material = material;
+  mesh.first_face = static_cast<int>(scene.faces.size());
+  mesh.first_face_id = scene.input_faces;
+  mesh.input_face_count = static_cast<int>(polygons.size());
+  const int mesh_id = static_cast<int>(scene.meshes.size());
+  std::vector<Face> faces;
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    Face f;
+    f.face_id = mesh.first_face_id + static_cast<int>(k);
+    f.mesh_id = mesh_id;
+    for (const auto& p : polygons[k]) {
+      f.vidx.push_back(static_cast<int>(mesh.vertices.size()));
+      mesh.vertices.push_back(p);
+      f.vertices.push_back(p);
+    }
+    if (f.vertices.size() < 3 || !make_face(f)) continue;
+    faces.push_back(std::move(f));
+  }
+  scene.input_faces += static_cast<int>(polygons.size());
+  mesh.face_count = static_cast<int>(faces.size());
+  for (auto& f : faces) scene.faces.push_back(std::move(f));
+  scene.meshes.push_back(std::move(mesh));
+  return mesh_id;
+}
+
 Light sun_from_direction(const Vec3d& d, const std::string& name) {
   for (double c : d)
     if (!std::isfinite(c)) throw InputError("", "light '" + name + "'", "non-finite sun direction");

@@ -24,6 +24,7 @@ const char* to_string(FaceState s) {
     case FaceState::Lit: return "lit";
     case FaceState::Attached: return "attached";
     case FaceState::EdgeOn: return "edge-on";
+    case FaceState::Skipped: return "skipped";
   }
   return "?";
 }
@@ -98,11 +99,16 @@ std::vector<int> silhouette_loop(const Mesh& M, const std::vector<Face>& faces,
 }  // namespace
 
 ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptions& opt) {
+  ShadowMap map = compute_shadows(scene, scene.lights.at(static_cast<std::size_t>(light_index)), opt);
+  map.light = light_index;
+  return map;
+}
+
+ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOptions& opt) {
   const auto t0 = Clock::now();
-  const Light& light = scene.lights.at(static_cast<std::size_t>(light_index));
   const int nf = static_cast<int>(scene.faces.size());
   ShadowMap map;
-  map.light = light_index;
+  map.light = -1;
   map.faces.resize(static_cast<std::size_t>(nf));
   ShadowStats& st = map.stats;
 
@@ -116,7 +122,10 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
     CGAL::Sign s = facing(f, light);
     sgn[i] = s;
     const bool two = scene.meshes[f.mesh_id].material.two_sided;
-    if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) {
+    if (!opt.receivers.empty() && !opt.receivers[i]) {
+      out.state = FaceState::Skipped;
+      out.lit_area = out.shadow_area = ExactArea{0, out.area.scale_sq};
+    } else if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) {
       out.state = s == CGAL::ZERO ? FaceState::EdgeOn : FaceState::Attached;
       out.shadow.emplace_back(f.polygon);
       out.shadow_area = out.area;
@@ -159,7 +168,9 @@ ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptio
     const Face& f = scene.faces[j];
     if (mesh_unit[f.mesh_id]) continue;
     if (sgn[j] == CGAL::ZERO) continue;
-    if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id]) continue;
+    if (sgn[j] == CGAL::NEGATIVE && (solid[f.mesh_id] || !opt.back_faces_occlude) &&
+        !scene.meshes[f.mesh_id].material.two_sided)
+      continue;
     units.push_back({j, -1});
   }
 

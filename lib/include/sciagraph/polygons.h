@@ -18,6 +18,11 @@ using Region = std::vector<PolygonWithHoles2>;
 FT union_area(const std::vector<Region>& regions);
 /// Exact area of the intersection of two regions.
 FT intersection_area(const Region& a, const Region& b);
+/// a ∩ b, exactly.
+Region intersection(const Region& a, const Region& b);
+/// a − b, exactly.
+Region difference(const Region& a, const Region& b);
+
 /// Exact symmetric-difference area of two regions (0 iff equal as regularized sets).
 FT symmetric_difference_area(const Region& a, const Region& b);
 

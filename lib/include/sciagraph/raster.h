@@ -20,6 +20,11 @@
 // edge neither overlap nor leave gaps), faces drawn back to front as in the SVG. So pixel counts
 // approximate exact areas to within about the boundary length in pixels, and the painter's order
 // is the SVG's heuristic, not the exact visible map (the view pass's job).
+// `rasterize_view` rasterizes the view pass's exact visible-face map instead (visibility.h): an
+// image of the camera's width × height, pixel (x, y) covering [x, x+1] × [y, y+1] of
+// ExactCamera::to_pixel (so it lines up with io/view.h's SVGs, whose viewBox is the same), each
+// region filled at pixel centres (same scanline fill) with the colour above for its lit flags
+// (VisibleRegion::lit[l] for the light of VisibleMap::shadows[l]). Regions are disjoint: no order.
 #pragma once
 
 #include "sciagraph/scene.h"
@@ -31,6 +36,9 @@
 #include <vector>
 
 namespace sciagraph {
+
+struct ExactCamera;
+struct VisibleMap;
 
 /// An 8-bit RGB image, rows top to bottom, 3 bytes per pixel.
 struct Image {
@@ -66,5 +74,13 @@ constexpr long long kMaxRasterPixels = 1LL << 26;
 /// scene (face count, light index).
 Image rasterize_shadows(const Scene& scene, const std::vector<ShadowMap>& maps,
                         const RasterOptions& opt = {});
+
+/// Rasterize the visible-face map `map` of `camera` (see the contract above). Reads `ambient`,
+/// `d0` and `background` of `opt`; the image is camera.width × camera.height (Image::scale = 0:
+/// no world-to-pixel map of a 2D view). \throws InputError on a negative or non-finite ambient or
+/// d0, or an image over kMaxRasterPixels; std::invalid_argument when a region names a face that is
+/// not in the scene.
+Image rasterize_view(const Scene& scene, const ExactCamera& camera, const VisibleMap& map,
+                     const RasterOptions& opt = {});
 
 }  // namespace sciagraph

@@ -128,6 +128,9 @@ struct Camera {
   Vec3d eye{10, -10, 10}, target{0, 0, 0}, up{0, 0, 1};
   Vec3d direction{0, 0, -1};  ///< Parallel: viewing direction
   double fov_deg = 45;        ///< Perspective: vertical field of view
+  Vec3d image_normal{0, 0, 0};  ///< Parallel: normal of the image plane; 0 = `direction`
+                                ///< (orthographic); another normal makes an oblique projection
+  double ortho_height = 0;    ///< Parallel: window height in scene units; 0 = fit to the scene
   int width = 800, height = 600;
 };
 
@@ -146,6 +149,11 @@ struct Scene {
 /// \returns the new mesh id. \throws InputError naming raw.source and the element.
 int add_mesh(Scene& scene, const RawMesh& raw, const Material& material = {},
              const Transform& xf = {});
+
+/// Append an open mesh of exact planar polygons (counter-clockwise seen from the front; pieces
+/// of faces, for instance). Zero-area polygons are dropped. \returns the new mesh id.
+int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& polygons,
+                       const std::string& name, const Material& material = {});
 
 /// The face's polygon as a 3D loop of doubles (for writers).
 std::vector<Vec3d> to_doubles(const std::vector<Point3>& pts);

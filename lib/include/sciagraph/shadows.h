@@ -30,6 +30,7 @@ enum class FaceState {
   Lit,       ///< faces the light; `shadow` holds the cast shadow (possibly empty)
   Attached,  ///< n·l < 0: turned away from the light, wholly in (attached) shadow
   EdgeOn,    ///< n·l = 0: the light grazes the face (its plane contains the light or its direction)
+  Skipped,   ///< not computed (outside ShadowOptions::receivers); no pieces, zero areas
 };
 const char* to_string(FaceState s);
 
@@ -64,12 +65,20 @@ struct ShadowOptions {
   bool convex_hulls = true;    ///< closed convex meshes cast one hull instead of one shadow per face
   bool occluder_lists = true;  ///< fill FaceShadow::occluders
   bool fast_booleans = true;   ///< convex-receiver shortcuts; false: generic Polygon_set_2 only
+  /// One-sided faces turned away from the source still occlude (true: physical light). The view
+  /// pass sets false: a one-sided face seen from behind is culled, and hides nothing.
+  bool back_faces_occlude = true;
+  /// If not empty (size = number of faces): compute only the faces marked 1; others are Skipped.
+  std::vector<char> receivers;
   /// Progress: called with (receivers done, receivers total), from one thread at a time.
   std::function<void(long long, long long)> progress;
 };
 
 /// The light pass for light `light_index` of `scene`. \pre the index is valid.
 ShadowMap compute_shadows(const Scene& scene, int light_index, const ShadowOptions& opt = {});
+
+/// The same for a light that is not in the scene (the view pass's eye); map.light = -1.
+ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOptions& opt = {});
 
 /// One map per light of the scene, in order.
 std::vector<ShadowMap> compute_all_shadows(const Scene& scene, const ShadowOptions& opt = {});

@@ -1,15 +1,15 @@
 // io/vtk.cpp — the shadow map as VTK PolyData (see io/vtk.h).
 //
 // A piece without holes is one polygon cell (its outer ring). A piece with holes is split exactly
-// into convex hole-free pieces by CGAL's vertical decomposition (Minkowski_sum_2 package; it
-// instantiates the arrangement machinery, so it stays in this translation unit). Rings are lifted
+// into convex hole-free pieces by CGAL's vertical decomposition (convex_cells.h, shared with the
+// view writer io/view_vtk.cpp; compiled once in convex_cells.cpp). Rings are lifted
 // exactly with Face::lift (the chart keeps the face's orientation, so cells are counter-clockwise
 // seen from the front), and converted to double only when the points are stored.
 #include "sciagraph/io/vtk.h"
 
 #include "sciagraph/error.h"
 
-#include <CGAL/Polygon_vertical_decomposition_2.h>
+#include "convex_cells.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -25,7 +25,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -77,7 +76,6 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
                                   std::to_string(scene.faces.size()));
 
   Cells c;
-  CGAL::Polygon_vertical_decomposition_2<Kernel> decompose;
   std::vector<Polygon2> parts;
   for (const ShadowMap& map : maps) {
     for (std::size_t i = 0; i < scene.faces.size(); ++i) {
@@ -85,16 +83,9 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
       const FaceShadow& fs = map.faces[i];
       for (int kind = 0; kind < 2; ++kind) {
         for (const PolygonWithHoles2& p : kind == 0 ? fs.lit : fs.shadow) {
-          if (p.number_of_holes() == 0) {
-            c.add(f, p.outer_boundary(), map.light, kind == 0);
-            continue;
-          }
           parts.clear();
-          decompose(p, std::back_inserter(parts));
-          for (Polygon2& q : parts) {
-            if (q.orientation() == CGAL::CLOCKWISE) q.reverse_orientation();
-            c.add(f, q, map.light, kind == 0);
-          }
+          detail::hole_free_cells(p, parts);
+          for (const Polygon2& q : parts) c.add(f, q, map.light, kind == 0);
         }
       }
     }

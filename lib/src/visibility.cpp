@@ -1,0 +1,152 @@
+// The view pass (see visibility.h and docs/pipeline.md, "The observer's pass").
+#include "sciagraph/visibility.h"
+
+#include "sciagraph/polygons.h"
+
+#include "window.h"
+
+#include <chrono>
+
+namespace sciagraph {
+
+using detail::window_in_chart;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+PolygonWithHoles2 to_image(const Face& f, const ExactCamera& cam, const PolygonWithHoles2& chart) {
+  auto ring = [&](const Polygon2& r) {
+    std::vector<Point2> pts;
+    pts.reserve(r.size());
+    for (const auto& p : r.container()) pts.push_back(cam.image(f.lift(p)));
+    return Polygon2(pts.begin(), pts.end());
+  };
+  Polygon2 outer = ring(chart.outer_boundary());
+  const bool flip = outer.orientation() == CGAL::CLOCKWISE;  // a two-sided face seen from behind
+  if (flip) outer.reverse_orientation();
+  PolygonWithHoles2 out(outer);
+  for (auto h = chart.holes_begin(); h != chart.holes_end(); ++h) {
+    Polygon2 hr = ring(*h);
+    if (flip) hr.reverse_orientation();
+    out.add_hole(hr);
+  }
+  return out;
+}
+
+}  // namespace
+
+VisibleMap compute_visibility(const Scene& scene, const ExactCamera& camera, const ViewOptions& opt) {
+  const auto t0 = Clock::now();
+  VisibleMap vm;
+  const std::size_t nf = scene.faces.size();
+  vm.faces.resize(nf);
+
+  // 1. Occlusion from the eye: a face's "lit" part is its visible part. One-sided faces seen
+  //    from behind are culled and hide nothing (back_faces_occlude = false).
+  ShadowOptions vopt = opt.shadow;
+  vopt.back_faces_occlude = false;
+  vopt.receivers.clear();
+  vm.view_pass = compute_shadows(scene, camera.source(), vopt);
+
+  // 2. Clip to the window.
+  const std::vector<Plane3> frustum = camera.frustum();
+  std::vector<char> visible(nf, 0);
+  for (std::size_t i = 0; i < nf; ++i) {
+    const Face& f = scene.faces[i];
+    FaceVisibility& fv = vm.faces[i];
+    fv.visible_area = ExactArea{0, f.area_scale_sq()};
+    const FaceShadow& vs = vm.view_pass.faces[i];
+    if (vs.state != FaceState::Lit || vs.lit.empty()) continue;
+    bool whole = false;
+    const std::vector<Point2> k = window_in_chart(f, frustum, whole);
+    if (whole) {
+      fv.visible = vs.lit;
+    } else if (k.size() >= 3) {
+      fv.visible = intersection(vs.lit, Region{PolygonWithHoles2(Polygon2(k.begin(), k.end()))});
+    }
+    fv.visible_area.planar = area(fv.visible);
+    visible[i] = !fv.visible.empty();
+    vm.stats.visible_faces += visible[i];
+  }
+  vm.stats.seconds_view = since(t0);
+
+  // 3. The light pass on visible faces only.
+  const auto tl = Clock::now();
+  ShadowOptions lopt = opt.shadow;
+  lopt.receivers = visible;
+  for (std::size_t l = 0; l < scene.lights.size(); ++l)
+    vm.shadows.push_back(compute_shadows(scene, static_cast<int>(l), lopt));
+  vm.stats.seconds_lights = since(tl);
+
+  // 4. Regions: visible parts split by every light's lit/shadow parts, projected to the image.
+  const auto tr = Clock::now();
+  for (std::size_t i = 0; i < nf; ++i) {
+    if (!visible[i]) continue;
+    const Face& f = scene.faces[i];
+    std::vector<std::pair<Region, std::vector<char>>> parts{{vm.faces[i].visible, {}}};
+    for (std::size_t l = 0; l < vm.shadows.size(); ++l) {
+      const FaceShadow& fs = vm.shadows[l].faces[i];
+      std::vector<std::pair<Region, std::vector<char>>> next;
+      for (auto& [reg, flags] : parts) {
+        auto with = [&](Region r, char lit) {
+          if (r.empty()) return;
+          std::vector<char> fl = flags;
+          fl.push_back(lit);
+          next.emplace_back(std::move(r), std::move(fl));
+        };
+        if (fs.state != FaceState::Lit || fs.shadow.empty()) {
+          with(reg, fs.state == FaceState::Lit ? 1 : 0);
+        } else if (fs.lit.empty()) {
+          with(reg, 0);
+        } else {
+          with(intersection(reg, fs.shadow), 0);
+          with(difference(reg, fs.shadow), 1);
+        }
+      }
+      parts = std::move(next);
+    }
+    for (auto& [reg, flags] : parts)
+      for (auto& pwh : reg) {
+        VisibleRegion r;
+        r.face = static_cast<int>(i);
+        r.lit = flags;
+        r.area = ExactArea{area(pwh), f.area_scale_sq()};
+        r.image = to_image(f, camera, pwh);
+        r.chart = std::move(pwh);
+        vm.regions.push_back(std::move(r));
+      }
+  }
+  vm.stats.regions = static_cast<long long>(vm.regions.size());
+  for (const auto& m : vm.shadows)
+    for (std::size_t i = 0; i < nf; ++i) vm.stats.shadow_faces += visible[i] && !m.faces[i].shadow.empty();
+  vm.stats.seconds_regions = since(tr);
+  vm.stats.seconds_total = since(t0);
+  return vm;
+}
+
+int oracle_first_face(const Scene& scene, const ExactCamera& camera, const Point2& p) {
+  const auto [X0, d] = camera.line_of_sight(p);
+  const bool ray = camera.type == Camera::Type::Perspective;
+  int best = -1;
+  FT best_t = 0;
+  for (std::size_t j = 0; j < scene.faces.size(); ++j) {
+    const Face& f = scene.faces[j];
+    const FT nd = f.normal * d;
+    if (CGAL::is_zero(nd)) continue;  // edge-on: never seen
+    const bool two = scene.meshes[f.mesh_id].material.two_sided;
+    if (CGAL::is_positive(nd) && !two) continue;  // seen from behind: culled, hides nothing
+    const FT t = -(f.plane.a() * X0.x() + f.plane.b() * X0.y() + f.plane.c() * X0.z() + f.plane.d()) /
+                 (f.plane.a() * d.x() + f.plane.b() * d.y() + f.plane.c() * d.z());
+    if (ray && !CGAL::is_positive(t)) continue;
+    if (best >= 0 && !(t < best_t)) continue;
+    const Point3 Y = X0 + t * d;
+    if (f.polygon.bounded_side(f.chart(Y)) == CGAL::ON_UNBOUNDED_SIDE) continue;
+    best = static_cast<int>(j);
+    best_t = t;
+  }
+  return best;
+}
+
+}  // namespace sciagraph

@@ -1,0 +1,68 @@
+#include "common.h"
+
+#include "sciagraph/error.h"
+#include "sciagraph/io/mesh.h"
+
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+
+namespace sciagraph::tools {
+
+Vec3d parse_triple(const std::string& s, const std::string& opt) {
+  Vec3d v{};
+  std::stringstream ss(s);
+  std::string item;
+  int k = 0;
+  while (std::getline(ss, item, ',')) {
+    if (k >= 3) throw InputError("", opt + " " + s, "expected three comma-separated numbers");
+    try {
+      std::size_t used = 0;
+      v[k] = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("", opt + " " + s, "'" + item + "' is not a number");
+    }
+    ++k;
+  }
+  if (k != 3) throw InputError("", opt + " " + s, "expected three comma-separated numbers");
+  return v;
+}
+
+bool is_mesh_file(const std::string& p) {
+  std::string ext = std::filesystem::path(p).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
+}
+
+io::SceneFile load_input(const std::string& path) {
+  io::SceneFile sf;
+  if (is_mesh_file(path)) {
+    RawMesh raw = io::read_mesh(path);
+    add_mesh(sf.scene, raw);
+  } else {
+    sf = io::read_scene(path);
+  }
+  return sf;
+}
+
+void add_light_options(CLI::App* sub, LightArgs& a) {
+  sub->add_option("--sun", a.suns, "direction toward the sun X,Y,Z (repeatable)");
+  sub->add_option("--sun-angles", a.sun_angles, "sun azimuth,altitude in degrees (repeatable)");
+  sub->add_option("--point", a.points, "point light position X,Y,Z (repeatable)");
+}
+
+void add_lights(Scene& scene, const LightArgs& a) {
+  int n = 0;
+  for (const auto& s : a.suns)
+    scene.lights.push_back(sun_from_direction(parse_triple(s, "--sun"), "sun" + std::to_string(n++)));
+  for (const auto& s : a.sun_angles) {
+    Vec3d v = parse_triple(s + ",0", "--sun-angles");
+    scene.lights.push_back(sun_from_angles(v[0], v[1], "sun" + std::to_string(n++)));
+  }
+  n = 0;
+  for (const auto& s : a.points)
+    scene.lights.push_back(point_light(parse_triple(s, "--point"), 1.0, "point" + std::to_string(n++)));
+}
+
+}  // namespace sciagraph::tools

@@ -1,0 +1,166 @@
+// `sciagraph view` — the observer's pass on a scene file or a mesh: the exact visible-face map
+// from a camera, its depth order, written as SVG, PNG, VTK and JSON (and the painter's picture).
+#include "commands.h"
+#include "common.h"
+
+#include "sciagraph/camera.h"
+#include "sciagraph/depth_order.h"
+#include "sciagraph/error.h"
+#include "sciagraph/io/png.h"
+#include "sciagraph/io/view.h"
+#include "sciagraph/raster.h"
+#include "sciagraph/visibility.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace sciagraph::tools {
+
+namespace {
+
+struct ViewArgs {
+  std::string input;
+  std::string out = "out";
+  std::string camera;  ///< preset name
+  std::string eye, target, up, parallel;
+  double fov = 0;
+  int width = 0, height = 0;  ///< 0: not given
+  LightArgs lights;
+  bool painter = false, hidden_edges = false, serial = false, quiet = false;
+};
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The camera: --camera NAME (a preset fitted to the scene), else the scene file's camera, else the
+// "perspective" preset; then --eye/--target/--up/--fov/--parallel/--width/--height override it.
+Camera resolve_camera(const ViewArgs& a, const Scene& scene) {
+  const int w = a.width > 0 ? a.width : 1000, h = a.height > 0 ? a.height : 750;
+  Camera c;
+  if (!a.camera.empty()) {
+    c = camera_preset(a.camera, scene, w, h);
+  } else if (scene.camera) {
+    c = *scene.camera;
+  } else {
+    c = camera_preset("perspective", scene, w, h);
+  }
+  const bool perspective_args = !a.eye.empty() || !a.target.empty() || a.fov != 0;
+  if (perspective_args && a.parallel.empty()) c.type = Camera::Type::Perspective;
+  if (!a.eye.empty()) c.eye = parse_triple(a.eye, "--eye");
+  if (!a.target.empty()) c.target = parse_triple(a.target, "--target");
+  if (a.fov != 0) c.fov_deg = a.fov;
+  if (!a.up.empty()) c.up = parse_triple(a.up, "--up");
+  if (!a.parallel.empty()) {
+    c.type = Camera::Type::Parallel;
+    c.direction = parse_triple(a.parallel, "--parallel");
+    c.image_normal = {0, 0, 0};
+    if (a.up.empty()) {
+      // Keep the up vector unless it is parallel to the direction (a plan view): then north up.
+      const Vec3d& d = c.direction;
+      const Vec3d& u = c.up;
+      const double cx = d[1] * u[2] - d[2] * u[1], cy = d[2] * u[0] - d[0] * u[2], cz = d[0] * u[1] - d[1] * u[0];
+      if (cx == 0 && cy == 0 && cz == 0) c.up = {0, 1, 0};
+    }
+  }
+  if (a.width > 0) c.width = a.width;
+  if (a.height > 0) c.height = a.height;
+  return c;
+}
+
+int run(const ViewArgs& a) {
+  const auto t0 = Clock::now();
+  io::SceneFile sf = load_input(a.input);
+  Scene& scene = sf.scene;
+  add_lights(scene, a.lights);
+  if (!a.quiet)
+    for (const auto& d : scene.diagnostics) std::cerr << "note: " << d.where << ": " << d.what << "\n";
+  if (!a.quiet && scene.lights.empty())
+    std::cerr << "note: no light (--sun, --sun-angles, --point or lights in the scene file): ambient shading only\n";
+
+  const Camera cam_in = resolve_camera(a, scene);
+  const ExactCamera camera = make_camera(cam_in, &scene);
+
+  ViewOptions opt;
+  opt.shadow.parallel = !a.serial;
+  if (!a.quiet && scene.faces.size() > 2000) {
+    // The passes report in turn: the view pass from the eye, then one light pass per light.
+    auto pass = std::make_shared<int>(0);
+    const std::size_t nl = scene.lights.size();
+    opt.shadow.progress = [pass, nl](long long done, long long total) {
+      if (*pass == 0)
+        std::cerr << "\rview pass: " << done << "/" << total << " faces" << std::flush;
+      else
+        std::cerr << "\rlight " << *pass << "/" << nl << " (visible faces): " << done << "/" << total << std::flush;
+      if (done == total) {
+        std::cerr << "\n";
+        ++*pass;
+      }
+    };
+  }
+  const VisibleMap vm = compute_visibility(scene, camera, opt);
+  const auto td = Clock::now();
+  if (!a.quiet && scene.faces.size() > 2000) std::cerr << "depth order ...\n";
+  const DepthOrder order = depth_order(scene, camera, vm.view_pass);
+  const double t_depth = since(td);
+
+  const auto tw = Clock::now();
+  namespace fs = std::filesystem;
+  fs::create_directories(a.out);
+  const std::string svg = (fs::path(a.out) / "view.svg").string();
+  const std::string png = (fs::path(a.out) / "view.png").string();
+  const std::string vtp = (fs::path(a.out) / "view.vtp").string();
+  const std::string json = (fs::path(a.out) / "depth_order.json").string();
+  const std::string painter = (fs::path(a.out) / "painter.svg").string();
+  io::ViewSvgOptions so;
+  so.title = fs::path(a.input).filename().string();
+  so.hidden_edges = a.hidden_edges;
+  io::write_view_svg(svg, scene, camera, vm, so);
+  io::write_png(png, rasterize_view(scene, camera, vm));
+  io::write_view_vtp(vtp, scene, vm);
+  io::write_depth_order_json(json, scene, order, vm.shadows);
+  if (a.painter) io::write_painter_svg(painter, scene, camera, order, vm.shadows, so);
+  const double t_write = since(tw);
+
+  const double total = since(t0);
+  std::cout << "view: " << scene.faces.size() << " faces, "
+            << (camera.type == Camera::Type::Perspective ? "perspective" : "parallel") << " camera "
+            << camera.width << "x" << camera.height << ", " << scene.lights.size() << " light(s): "
+            << vm.stats.visible_faces << " visible faces, " << vm.stats.regions << " regions; depth order "
+            << order.pieces.size() << " pieces, " << order.edges.size() << " edges, " << order.cycles.size()
+            << " cycle(s), " << order.splits << " split(s)" << (order.resolved ? "" : " (UNRESOLVED)")
+            << "; view pass " << vm.stats.seconds_view << " s, lights " << vm.stats.seconds_lights
+            << " s, regions " << vm.stats.seconds_regions << " s, depth order " << t_depth << " s, writing "
+            << t_write << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp << ", "
+            << json << (a.painter ? ", " + painter : std::string()) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* sub = app.add_subcommand("view", "exact visible-face map and depth order from a camera");
+  sub->add_option("input", args->input, "scene file (.json) or mesh (.obj .off .ply .stl)")->required();
+  sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
+  sub->add_option("--camera", args->camera,
+                  "preset camera fitted to the scene: plan front back left right isometric oblique perspective "
+                  "(default: the scene file's camera, else perspective)");
+  sub->add_option("--eye", args->eye, "perspective: eye X,Y,Z");
+  sub->add_option("--target", args->target, "perspective: point looked at X,Y,Z");
+  sub->add_option("--up", args->up, "up vector X,Y,Z");
+  sub->add_option("--fov", args->fov, "perspective: vertical field of view, degrees")
+      ->check(CLI::Range(1e-6, 179.999999));
+  sub->add_option("--parallel", args->parallel, "parallel camera along direction X,Y,Z (fitted to the scene)");
+  sub->add_option("--width", args->width, "image width, pixels")->check(CLI::Range(1, 100000));
+  sub->add_option("--height", args->height, "image height, pixels")->check(CLI::Range(1, 100000));
+  add_light_options(sub, args->lights);
+  sub->add_flag("--painter", args->painter, "also painter.svg: the depth order's pieces drawn back to front");
+  sub->add_flag("--hidden-edges", args->hidden_edges, "draw hidden edges dashed");
+  sub->add_flag("--serial", args->serial, "one thread");
+  sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
+  return [args]() { return run(*args); };
+}
+
+}  // namespace sciagraph::tools
