@@ -2,3 +2,6 @@ add_executable(bench_light_pass bench_light_pass.cpp)
 target_link_libraries(bench_light_pass PRIVATE sciagraph::sciagraph)
 
 target_link_libraries(bench_light_pass PRIVATE ${SCIAGRAPH_MALLOC_LIB})
+
+add_executable(bench_view bench_view.cpp)
+target_link_libraries(bench_view PRIVATE sciagraph::sciagraph ${SCIAGRAPH_MALLOC_LIB})

@@ -42,6 +42,14 @@ std::vector<Point3> clip(const std::vector<Point3>& in, const Plane3& pl) {
 
 }  // namespace
 
+bool covers(const Polygon2& cast, const Polygon2& p) {
+  const std::size_t n = cast.size();
+  for (const auto& v : p.container())
+    for (std::size_t i = 0; i < n; ++i)
+      if (CGAL::orientation(cast[i], cast[(i + 1) % n], v) == CGAL::RIGHT_TURN) return false;
+  return true;
+}
+
 bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
   auto separated_by_edges_of = [](const Polygon2& p, const Polygon2& q) {
     const std::size_t n = p.size();

@@ -72,6 +72,9 @@ void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
                      bool fast = true);
 
+/// Exact: does convex polygon `cast` contain polygon `p` (closed)?
+bool covers(const Polygon2& cast, const Polygon2& p);
+
 /// Exact: do the interiors of two convex counter-clockwise polygons meet?
 bool convex_interiors_meet(const Polygon2& a, const Polygon2& b);
 

@@ -164,9 +164,21 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
       units.push_back({-1, static_cast<int>(m)});
       mesh_unit[m] = 1;
     }
+  if (!opt.occluders.empty())
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+      if (!mesh_unit[m]) continue;
+      const Mesh& M = scene.meshes[m];
+      bool any = false;
+      for (int j = M.first_face; j < M.first_face + M.face_count && !any; ++j) any = opt.occluders[j];
+      if (!any) {
+        units.erase(std::remove_if(units.begin(), units.end(), [&](const Unit& u) { return u.mesh == static_cast<int>(m); }),
+                    units.end());
+      }
+    }
   for (int j = 0; j < nf; ++j) {
     const Face& f = scene.faces[j];
     if (mesh_unit[f.mesh_id]) continue;
+    if (!opt.occluders.empty() && !opt.occluders[j]) continue;
     if (sgn[j] == CGAL::ZERO) continue;
     if (sgn[j] == CGAL::NEGATIVE && (solid[f.mesh_id] || !opt.back_faces_occlude) &&
         !scene.meshes[f.mesh_id].material.two_sided)
@@ -210,13 +222,19 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
     CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
                              [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); });
   } else {
-    // Point light. Geometry wholly below the light's height (z < Lz) is mapped centrally onto the
-    // plane z = Lz − 1 (u = (x − Lx)/(Lz − z), likewise v), geometry wholly above onto z = Lz + 1:
-    // an occluder that shadows a receiver overlaps it there, and nothing below shadows anything
-    // above. What straddles the light's height is paired in 3D, a receiver's box grown to hold
+    // Point light. Geometry wholly below the light along the frame's axis (h = (p − L)·a < 0) is
+    // mapped centrally onto the plane h = −1 (u = (p − L)·e1 / −h, likewise v), geometry wholly
+    // above onto h = +1: an occluder that shadows a receiver overlaps it there, and nothing below
+    // shadows anything above. What straddles the light's height is paired in 3D, a receiver's box grown to hold
     // the light (its shadow pyramid lies inside). Interval arithmetic throughout.
     const Point3& L = light.position;
-    const Interval lx = CGAL::to_interval(L.x()), ly = CGAL::to_interval(L.y()), lz = CGAL::to_interval(L.z());
+    Interval ax[3], e1[3], e2[3], lc[3];
+    for (int k = 0; k < 3; ++k) {
+      ax[k] = CGAL::to_interval(opt.point_frame[0].cartesian(k));
+      e1[k] = CGAL::to_interval(opt.point_frame[1].cartesian(k));
+      e2[k] = CGAL::to_interval(opt.point_frame[2].cartesian(k));
+      lc[k] = CGAL::to_interval(L.cartesian(k));
+    }
     const CGAL::Bbox_3 lb = L.bbox();
     auto box3 = [&](const std::vector<Point3>& pts, int info, bool with_light) {
       CGAL::Bbox_3 b = pts.front().bbox();
@@ -224,13 +242,18 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
       if (with_light) b += lb;
       return Box3(b, info);
     };
-    // +1: all strictly below, -1: all strictly above (certainly), 0: otherwise.
+    auto rel = [&](const Point3& p, const Interval* e) {
+      Interval s(0);
+      for (int k = 0; k < 3; ++k) s += (Interval(CGAL::to_interval(p.cartesian(k))) - lc[k]) * e[k];
+      return s;
+    };
+    // +1: all certainly behind the light along the axis (h < 0), -1: all certainly beyond (h > 0).
     auto side_of = [&](const std::vector<Point3>& pts) {
       int below = 0, above = 0;
       for (const auto& p : pts) {
-        const Interval z = CGAL::to_interval(p.z());
-        if (z.sup() < lz.inf()) ++below;
-        else if (z.inf() > lz.sup()) ++above;
+        const Interval h = rel(p, ax);
+        if (h.sup() < 0) ++below;
+        else if (h.inf() > 0) ++above;
       }
       const int n = static_cast<int>(pts.size());
       return below == n ? 1 : above == n ? -1 : 0;
@@ -238,9 +261,9 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
     auto gnomonic = [&](const std::vector<Point3>& pts, int side, int info) {
       double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
       for (const auto& p : pts) {
-        const Interval h = side > 0 ? lz - Interval(CGAL::to_interval(p.z())) : Interval(CGAL::to_interval(p.z())) - lz;
-        const Interval u = (Interval(CGAL::to_interval(p.x())) - lx) / h;
-        const Interval v = (Interval(CGAL::to_interval(p.y())) - ly) / h;
+        const Interval h = side > 0 ? -rel(p, ax) : rel(p, ax);
+        const Interval u = rel(p, e1) / h;
+        const Interval v = rel(p, e2) / h;
         lo[0] = std::min(lo[0], u.inf());
         hi[0] = std::max(hi[0], u.sup());
         lo[1] = std::min(lo[1], v.inf());
@@ -274,8 +297,32 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
     CGAL::box_intersection_d(r_mixed.begin(), r_mixed.end(), u_all.begin(), u_all.end(), add3);
     CGAL::box_intersection_d(r_sided.begin(), r_sided.end(), u_mixed.begin(), u_mixed.end(), add3);
   }
+  // Nearest occluders first when stopping early pays (the view pass): a key per unit, the
+  // distance toward the light of its nearest box corner (approximate; only the order depends
+  // on it, never the result).
+  std::vector<double> key(units.size(), 0);
+  if (opt.early_cover) {
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      double best = 1e300;
+      for (const auto& p : unit_points(units[u])) {
+        double k;
+        if (light.is_sun()) {
+          k = -(CGAL::to_double(p.x()) * CGAL::to_double(light.direction.x()) +
+                CGAL::to_double(p.y()) * CGAL::to_double(light.direction.y()) +
+                CGAL::to_double(p.z()) * CGAL::to_double(light.direction.z()));
+        } else {
+          k = CGAL::to_double(CGAL::squared_distance(p, light.position));
+        }
+        best = std::min(best, k);
+      }
+      key[u] = best;
+    }
+  }
   for (int i : receivers) {
-    std::sort(cand[i].begin(), cand[i].end());
+    if (opt.early_cover)
+      std::sort(cand[i].begin(), cand[i].end(), [&](int a, int b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
+    else
+      std::sort(cand[i].begin(), cand[i].end());
     st.candidate_pairs += static_cast<long long>(cand[i].size());
   }
   st.seconds_broad = since(tb);
@@ -296,7 +343,14 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
     std::vector<Polygon2> casts;
     std::vector<int> occ;
     long long hull_count = 0;
+    std::size_t examined = 0;
     for (int u : cand[i]) {
+      if (opt.early_cover && examined < casts.size()) {
+        // Stop as soon as one cast covers the receiver: wholly hidden, nothing more to learn.
+        bool covered = false;
+        for (; examined < casts.size() && !covered; ++examined) covered = detail::covers(casts[examined], R.polygon);
+        if (covered) break;
+      }
       const Unit& unit = units[u];
       if (unit.mesh >= 0) {
         if (unit.mesh == R.mesh_id) continue;  // a convex solid does not shadow its own front faces

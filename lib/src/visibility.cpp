@@ -45,13 +45,26 @@ VisibleMap compute_visibility(const Scene& scene, const ExactCamera& camera, con
 
   // 1. Occlusion from the eye: a face's "lit" part is its visible part. One-sided faces seen
   //    from behind are culled and hide nothing (back_faces_occlude = false).
+  //    Faces wholly outside the frustum (every vertex on or outside one of its planes) can
+  //    neither be seen nor hide anything seen: the frustum is convex and so are lines of sight.
+  const std::vector<Plane3> frustum = camera.frustum();
+  std::vector<char> inside(nf, 1);
+  for (std::size_t i = 0; i < nf; ++i)
+    for (const auto& pl : frustum) {
+      bool out = true;
+      for (const auto& p : scene.faces[i].vertices)
+        if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) { out = false; break; }
+      if (out) { inside[i] = 0; break; }
+    }
   ShadowOptions vopt = opt.shadow;
   vopt.back_faces_occlude = false;
-  vopt.receivers.clear();
+  vopt.early_cover = true;
+  vopt.receivers = inside;
+  vopt.occluders = inside;
+  if (camera.type == Camera::Type::Perspective) vopt.point_frame = {camera.forward, camera.right, camera.up};
   vm.view_pass = compute_shadows(scene, camera.source(), vopt);
 
   // 2. Clip to the window.
-  const std::vector<Plane3> frustum = camera.frustum();
   std::vector<char> visible(nf, 0);
   for (std::size_t i = 0; i < nf; ++i) {
     const Face& f = scene.faces[i];
@@ -85,11 +98,20 @@ VisibleMap compute_visibility(const Scene& scene, const ExactCamera& camera, con
   for (std::size_t i = 0; i < nf; ++i) {
     if (!visible[i]) continue;
     const Face& f = scene.faces[i];
-    std::vector<std::pair<Region, std::vector<char>>> parts{{vm.faces[i].visible, {}}};
+    const Region& vis = vm.faces[i].visible;
+    const bool whole_face = vis.size() == 1 && !vis[0].has_holes() && vis[0].outer_boundary() == f.polygon;
+    std::vector<std::pair<Region, std::vector<char>>> parts{{vis, {}}};
     for (std::size_t l = 0; l < vm.shadows.size(); ++l) {
       const FaceShadow& fs = vm.shadows[l].faces[i];
       std::vector<std::pair<Region, std::vector<char>>> next;
       for (auto& [reg, flags] : parts) {
+        if (whole_face && l == 0 && fs.state == FaceState::Lit && !fs.shadow.empty() && !fs.lit.empty()) {
+          // The whole face is visible: its lit and shadow parts are the regions, no Boolean.
+          std::vector<char> lit1{1}, lit0{0};
+          next.emplace_back(fs.lit, lit1);
+          next.emplace_back(fs.shadow, lit0);
+          continue;
+        }
         auto with = [&](Region r, char lit) {
           if (r.empty()) return;
           std::vector<char> fl = flags;

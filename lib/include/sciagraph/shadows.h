@@ -21,6 +21,7 @@
 #include "sciagraph/kernel.h"
 #include "sciagraph/scene.h"
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -70,6 +71,16 @@ struct ShadowOptions {
   bool back_faces_occlude = true;
   /// If not empty (size = number of faces): compute only the faces marked 1; others are Skipped.
   std::vector<char> receivers;
+  /// Stop a receiver's casts as soon as one covers it (nearest occluders first). The map is the
+  /// same; the occluder list of a wholly covered face then holds only the faces examined.
+  bool early_cover = false;
+  /// If not empty: only faces marked 1 may occlude (faces that cannot lie between any receiver
+  /// and the light, e.g. outside a camera's frustum).
+  std::vector<char> occluders;
+  /// Point lights: the broad phase maps geometry wholly on one side of the plane through the
+  /// light with normal axis[0] centrally onto planes at distance 1, with axes axis[1], axis[2]
+  /// (mutually orthogonal, exact). Default z, x, y; the view pass uses the camera's frame.
+  std::array<Vector3, 3> point_frame{Vector3(0, 0, 1), Vector3(1, 0, 0), Vector3(0, 1, 0)};
   /// Progress: called with (receivers done, receivers total), from one thread at a time.
   std::function<void(long long, long long)> progress;
 };

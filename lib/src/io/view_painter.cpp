@@ -173,17 +173,7 @@ void write_painter_svg(const std::string& path, const Scene& scene, const ExactC
 
   // Hidden edges: on top here (the pieces cover each other), dashed and light.
   if (opt.hidden_edges) {
-    o << "<g id=\"hidden-edges\" " << hidden_edge_style() << ">\n";
-    for (int i = 0; i < nf; ++i) {
-      const Face& f = scene.faces[i];
-      const std::vector<Point2> r = clip_ring(ring_points(f.polygon), chart_window(f, frustum));
-      if (r.size() < 3 || !to_pixels(camera, f, r, px)) continue;
-      std::ostringstream d;
-      ring_d(d, px);
-      o << "<path id=\"hidden-edge-" << i << "\" class=\"hidden-edge\" data-face-id=\"" << f.face_id << "\" d=\""
-        << d.str() << "\"/>\n";
-    }
-    o << "</g>\n";
+    hidden_edges_layer(o, scene, camera, frustum);
   }
 
   if (opt.legend) {

@@ -84,17 +84,7 @@ void write_view_svg(const std::string& path, const Scene& scene, const ExactCame
 
   // Hidden edges: every face's outline, clipped to the frustum, dashed.
   if (opt.hidden_edges) {
-    o << "<g id=\"hidden-edges\" " << hidden_edge_style() << ">\n";
-    for (int i = 0; i < nf; ++i) {
-      const Face& f = scene.faces[i];
-      const std::vector<Point2> r = clip_ring(ring_points(f.polygon), chart_window(f, frustum));
-      if (r.size() < 3 || !to_pixels(camera, f, r, px)) continue;
-      std::ostringstream d;
-      ring_d(d, px);
-      o << "<path id=\"hidden-edge-" << i << "\" class=\"hidden-edge\" data-face-id=\"" << f.face_id
-        << "\" d=\"" << d.str() << "\"/>\n";
-    }
-    o << "</g>\n";
+    hidden_edges_layer(o, scene, camera, frustum);
   }
 
   // Visible edges: the boundary of each face's visible part, without the window's border.
@@ -110,12 +100,7 @@ void write_view_svg(const std::string& path, const Scene& scene, const ExactCame
         const std::vector<Point2> pts = ring_points(p);
         if (pts.size() < 3 || !to_pixels(camera, f, pts, px)) return;
         const std::size_t n = pts.size();
-        edges_d(d, px, [&](std::size_t k) {
-          const Point2 &a = pts[k], &b = pts[(k + 1) % n];
-          for (const auto& g : w.lines)
-            if (CGAL::is_zero(g.at(a)) && CGAL::is_zero(g.at(b))) return false;  // on the window's border
-          return true;
-        });
+        edges_d(d, px, [&](std::size_t k) { return !on_window_border(w, pts[k], pts[(k + 1) % n]); });
       };
       for (const auto& pwh : fv.visible) {
         ring(pwh.outer_boundary());

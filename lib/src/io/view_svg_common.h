@@ -274,6 +274,34 @@ inline void legend(std::ostringstream& o, const Scene& scene, const std::vector<
   o << "</g>\n";
 }
 
+/// Is chart segment ab on the window's border (both ends on one frustum line)? Exact.
+inline bool on_window_border(const ChartWindow& w, const Point2& a, const Point2& b) {
+  for (const auto& g : w.lines)
+    if (CGAL::is_zero(g.at(a)) && CGAL::is_zero(g.at(b))) return true;
+  return false;
+}
+
+/// The hidden-edge layer: every face's outline clipped to the frustum, without the window's
+/// border, dashed.
+inline void hidden_edges_layer(std::ostringstream& o, const Scene& scene, const ExactCamera& camera,
+                               const std::vector<Plane3>& frustum) {
+  std::vector<std::array<double, 2>> px;
+  o << "<g id=\"hidden-edges\" " << hidden_edge_style() << ">\n";
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+    const Face& f = scene.faces[i];
+    const ChartWindow w = chart_window(f, frustum);
+    const std::vector<Point2> r = clip_ring(ring_points(f.polygon), w);
+    if (r.size() < 3 || !to_pixels(camera, f, r, px)) continue;
+    std::ostringstream d;
+    const bool clipped = r.size() != f.polygon.size();
+    edges_d(d, px, [&](std::size_t k) { return !clipped || !on_window_border(w, r[k], r[(k + 1) % r.size()]); });
+    if (d.tellp() == 0) continue;
+    o << "<path id=\"hidden-edge-" << i << "\" class=\"hidden-edge\" data-face-id=\"" << f.face_id << "\" d=\""
+      << d.str() << "\"/>\n";
+  }
+  o << "</g>\n";
+}
+
 inline void save(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, "", "cannot write");
