@@ -12,6 +12,7 @@
 #include "sciagraph/visibility.h"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,7 +29,7 @@ struct ViewArgs {
   double fov = 0;
   int width = 0, height = 0;  ///< 0: not given
   LightArgs lights;
-  bool painter = false, hidden_edges = false, serial = false, quiet = false;
+  bool painter = false, hidden_edges = false, no_legend = false, serial = false, quiet = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -116,6 +117,7 @@ int run(const ViewArgs& a) {
   io::ViewSvgOptions so;
   so.title = fs::path(a.input).filename().string();
   so.hidden_edges = a.hidden_edges;
+  so.legend = !a.no_legend;
   io::write_view_svg(svg, scene, camera, vm, so);
   io::write_png(png, rasterize_view(scene, camera, vm));
   io::write_view_vtp(vtp, scene, vm);
@@ -124,15 +126,20 @@ int run(const ViewArgs& a) {
   const double t_write = since(tw);
 
   const double total = since(t0);
+  auto sec = [](double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g s", t);
+    return std::string(buf);
+  };
   std::cout << "view: " << scene.faces.size() << " faces, "
             << (camera.type == Camera::Type::Perspective ? "perspective" : "parallel") << " camera "
             << camera.width << "x" << camera.height << ", " << scene.lights.size() << " light(s): "
             << vm.stats.visible_faces << " visible faces, " << vm.stats.regions << " regions; depth order "
             << order.pieces.size() << " pieces, " << order.edges.size() << " edges, " << order.cycles.size()
             << " cycle(s), " << order.splits << " split(s)" << (order.resolved ? "" : " (UNRESOLVED)")
-            << "; view pass " << vm.stats.seconds_view << " s, lights " << vm.stats.seconds_lights
-            << " s, regions " << vm.stats.seconds_regions << " s, depth order " << t_depth << " s, writing "
-            << t_write << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp << ", "
+            << "; view pass " << sec(vm.stats.seconds_view) << ", lights " << sec(vm.stats.seconds_lights)
+            << ", regions " << sec(vm.stats.seconds_regions) << ", depth order " << sec(t_depth) << ", writing "
+            << sec(t_write) << ", total " << sec(total) << "; wrote " << svg << ", " << png << ", " << vtp << ", "
             << json << (a.painter ? ", " + painter : std::string()) << "\n";
   return 0;
 }
@@ -158,6 +165,7 @@ std::function<int()> add_view_command(CLI::App& app) {
   add_light_options(sub, args->lights);
   sub->add_flag("--painter", args->painter, "also painter.svg: the depth order's pieces drawn back to front");
   sub->add_flag("--hidden-edges", args->hidden_edges, "draw hidden edges dashed");
+  sub->add_flag("--no-legend", args->no_legend, "SVGs without the legend box");
   sub->add_flag("--serial", args->serial, "one thread");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };

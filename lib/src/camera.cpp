@@ -210,8 +210,8 @@ Camera camera_preset(const std::string& name, const Scene& scene, int width, int
     for (int k = 0; k < 3; ++k) d = std::max(d, hi[k] - lo[k]);
     const double cx = (lo[0] + hi[0]) / 2, cy = (lo[1] + hi[1]) / 2, cz = (lo[2] + hi[2]) / 2;
     c.target = {cx, cy, cz};
-    c.eye = {cx - 1.1 * d, cy - 1.5 * d, cz + 0.9 * d};
-    c.fov_deg = 40;
+    c.eye = {cx - 0.8 * d, cy - 1.05 * d, cz + 0.75 * d};
+    c.fov_deg = 42;
   } else {
     throw InputError("", "camera '" + name + "'",
                      "unknown camera (plan, front, back, left, right, isometric, oblique, perspective)");

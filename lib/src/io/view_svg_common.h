@@ -237,7 +237,7 @@ inline void legend(std::ostringstream& o, const Scene& scene, const std::vector<
   for (const auto& s : light_lines) longest = std::max(longest, s.size());
   const double row = 18, x0 = 8, y0 = 8;
   const double rows = 1 + info.size() + 1 + std::max<std::size_t>(light_lines.size(), 1);
-  const double w = 6.6 * static_cast<double>(longest) + 20, h = rows * row + 10;
+  const double w = std::max(6.6 * static_cast<double>(longest) + 20, 340.0), h = rows * row + 10;
   o << "<g id=\"legend\">\n";
   o << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(w) << "\" height=\"" << num(h)
     << "\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999\" stroke-width=\"0.5\"/>\n";
