@@ -8,6 +8,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "window.h"
+
 #include <map>
 
 using namespace sciagraph;
@@ -104,6 +106,45 @@ ViewCounts check_view(const Scene& s, const ExactCamera& cam, int samples, unsig
   for (std::size_t k = 0; k < d.order.size(); ++k) pos[d.order[k]] = static_cast<int>(k);
   BOOST_CHECK_EQUAL(d.order.size(), d.pieces.size());
   for (const auto& [j, i] : d.edges) BOOST_CHECK_LT(pos[i], pos[j]);
+  // The painter's picture equals the map, exactly: at sampled image points the last piece drawn
+  // (whole, clipped to the window) that covers the point belongs to the map's face there.
+  std::vector<Region> drawn(d.pieces.size());
+  const auto frustum = cam.frustum();
+  for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+    const Face& f = s.faces[d.pieces[k].face];
+    bool whole = false;
+    const auto win = detail::window_in_chart(f, frustum, whole);
+    Region chart{PolygonWithHoles2(d.pieces[k].chart)};
+    if (!whole) chart = win.size() >= 3 ? intersection(chart, Region{PolygonWithHoles2(Polygon2(win.begin(), win.end()))}) : Region{};
+    for (const auto& pwh : chart) {
+      std::vector<Point2> img;
+      for (const auto& q : pwh.outer_boundary().container()) img.push_back(cam.image(f.lift(q)));
+      Polygon2 poly(img.begin(), img.end());
+      if (poly.orientation() == CGAL::CLOCKWISE) poly.reverse_orientation();
+      drawn[k].emplace_back(poly);  // pieces of a simple polygon have no holes
+    }
+  }
+  std::mt19937 rng2(seed + 1000);
+  long long agree = 0;
+  for (const Point2& p : sample_window(cam, samples, rng2)) {
+    int map_face = -1;
+    bool boundary = false;
+    for (const auto& r : vm.regions) {
+      const int loc = locate({r.image}, p);
+      if (loc == 0) boundary = true;
+      if (loc == 1) map_face = r.face;
+    }
+    int painter_face = -1;
+    for (int k : d.order) {
+      const int loc = locate(drawn[k], p);
+      if (loc == 0) boundary = true;
+      if (loc == 1) painter_face = d.pieces[k].face;
+    }
+    if (boundary) continue;
+    BOOST_CHECK_EQUAL(painter_face, map_face);
+    agree += painter_face == map_face;
+  }
+  BOOST_CHECK_GT(agree, 0);
   return c;
 }
 
