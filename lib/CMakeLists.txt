@@ -9,6 +9,7 @@ target_include_directories(sciagraph
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # mpq_class as CGAL::Exact_rational makes Epeck safe to read from several threads (CGAL >= 5.4).
 target_compile_definitions(sciagraph PUBLIC CGAL_USE_GMPXX=1)
+target_compile_definitions(sciagraph PRIVATE SCIAGRAPH_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 if(NOT SCIAGRAPH_THREADS)
   # Epeck without call_once guards (each first exact evaluation is a futex syscall otherwise).
   target_compile_definitions(sciagraph PUBLIC CGAL_HAS_NO_THREADS=1 SCIAGRAPH_NO_THREADS=1)

@@ -1,6 +1,7 @@
 #include "support.h"
 
 #include "sciagraph/generate.h"
+#include "sciagraph/selftest.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -51,21 +52,7 @@ RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name)
 Scene random_city(int n, unsigned seed, double extent) { return generate_city(n, seed, extent); }
 
 std::vector<Point2> sample_face(const Face& f, int count, std::mt19937& rng) {
-  std::vector<std::array<int, 3>> tris = f.triangles;
-  if (tris.empty())
-    for (int k = 1; k + 1 < static_cast<int>(f.polygon.size()); ++k) tris.push_back({0, k, k + 1});
-  std::uniform_int_distribution<int> w(1, 1000003), pick(0, static_cast<int>(tris.size()) - 1);
-  std::vector<Point2> out;
-  for (int c = 0; c < count; ++c) {
-    const auto& t = tris[pick(rng)];
-    const FT a = w(rng), b = w(rng), d = w(rng);
-    const Point2& p = f.polygon[t[0]];
-    const Point2& q = f.polygon[t[1]];
-    const Point2& r = f.polygon[t[2]];
-    const FT s = a + b + d;
-    out.emplace_back((a * p.x() + b * q.x() + d * r.x()) / s, (a * p.y() + b * q.y() + d * r.y()) / s);
-  }
-  return out;
+  return sciagraph::sample_face(f, count, rng);  // the library's sampler (selftest.h)
 }
 
 void check_partition(const Scene& scene, const ShadowMap& map) {

@@ -107,11 +107,14 @@ struct StressRow {
   double area = 0;          ///< the exact pipeline's area, rounded for printing
   double expected = 0;      ///< the closed form, rounded for printing
   int checks = 0, failed_checks = 0;  ///< exact comparisons with closed forms (all faces listed)
+  int failed_invariants = 0;          ///< partition failures (as in the suite)
   long long points = 0, disagreements = 0;
   std::string exception;
   std::vector<std::string> failures;
   double seconds = 0;
-  bool ok() const { return failed_checks == 0 && disagreements == 0 && exception.empty() && checks > 0; }
+  bool ok() const {
+    return failed_checks == 0 && failed_invariants == 0 && disagreements == 0 && exception.empty() && checks > 0;
+  }
 };
 
 struct StressReport {

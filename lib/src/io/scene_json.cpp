@@ -442,7 +442,8 @@ Light parse_light(const Checker& c, const json& j, const std::string& path, std:
 
 Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
   c.object(j, path);
-  c.keys(j, path, {"comment", "type", "eye", "target", "up", "fov_deg", "width", "height", "direction"});
+  c.keys(j, path, {"comment", "type", "eye", "target", "up", "fov_deg", "width", "height", "direction",
+                   "image_normal", "ortho_height"});
   Camera cam;
   if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
   if (j.contains("type")) {
@@ -471,8 +472,21 @@ Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
       if (cam.eye == cam.target) c.fail(path, "parallel camera: eye and target coincide and no direction given");
       cam.direction = view;
     }
+    if (j.contains("image_normal")) {
+      const std::string p = key_path(path, "image_normal");
+      cam.image_normal = c.nonzero_vec3(j["image_normal"], p);
+      const Vec3d& n = cam.image_normal;
+      const Vec3d& d = cam.direction;
+      if (!(n[0] * d[0] + n[1] * d[1] + n[2] * d[2] > 0))
+        c.fail(p, "must point along the viewing direction (image_normal · direction > 0)");
+    }
+    if (j.contains("ortho_height"))
+      cam.ortho_height = c.number_in(j["ortho_height"], key_path(path, "ortho_height"), 0, 1e12, true, false);
     if (parallel(cam.direction, cam.up)) c.fail(key_path(path, "up"), "up is parallel to the view direction");
   }
+  if (cam.type == Camera::Type::Perspective)
+    for (const char* k : {"image_normal", "ortho_height"})
+      if (j.contains(k)) c.fail(key_path(path, k), "only for a parallel camera");
   return cam;
 }
 
