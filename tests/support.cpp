@@ -1,7 +1,6 @@
 #include "support.h"
 
 #include "sciagraph/generate.h"
-#include "sciagraph/selftest.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -50,10 +49,6 @@ RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name)
 }
 
 Scene random_city(int n, unsigned seed, double extent) { return generate_city(n, seed, extent); }
-
-std::vector<Point2> sample_face(const Face& f, int count, std::mt19937& rng) {
-  return sciagraph::sample_face(f, count, rng);  // the library's sampler (selftest.h)
-}
 
 void check_partition(const Scene& scene, const ShadowMap& map) {
   BOOST_REQUIRE_EQUAL(map.faces.size(), scene.faces.size());

@@ -4,6 +4,7 @@
 
 #include "sciagraph/polygons.h"
 #include "sciagraph/scene.h"
+#include "sciagraph/selftest.h"
 #include "sciagraph/shadows.h"
 
 #include <filesystem>
@@ -33,9 +34,8 @@ RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name 
 /// Deterministic city of n boxes on a ground quad (bench and tests share it).
 Scene random_city(int n, unsigned seed, double extent = 0);
 
-/// Random rational points strictly inside face f's chart polygon (random barycentric weights
-/// over its triangulation, integer weights so the points are exact and not on lattice lines).
-std::vector<Point2> sample_face(const Face& f, int count, std::mt19937& rng);
+// Random rational points of a face: sciagraph::sample_face (selftest.h), shared with the library's
+// selftest.
 
 struct CheckCounts {
   long long points = 0, on_boundary = 0, disagreements = 0;

@@ -13,4 +13,7 @@ std::function<int()> add_shadows_command(CLI::App& app);
 /// Registers `sciagraph view`; the returned function runs it after parsing.
 std::function<int()> add_view_command(CLI::App& app);
 
+/// Registers `sciagraph selftest` (the degenerate suite and stress families).
+std::function<int()> add_selftest_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

@@ -3,6 +3,7 @@
 #include "sciagraph/error.h"
 #include "sciagraph/io/mesh.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <sstream>
@@ -37,11 +38,16 @@ bool is_mesh_file(const std::string& p) {
 
 io::SceneFile load_input(const std::string& path) {
   io::SceneFile sf;
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (is_mesh_file(path)) {
     RawMesh raw = io::read_mesh(path);
     add_mesh(sf.scene, raw);
-  } else {
+  } else if (ext == ".json") {
     sf = io::read_scene(path);
+  } else {
+    throw InputError(path, "", "unknown input extension '" + ext +
+                                   "' (a scene .json, or a mesh .obj .off .ply .stl)");
   }
   return sf;
 }
@@ -57,7 +63,9 @@ void add_lights(Scene& scene, const LightArgs& a) {
   for (const auto& s : a.suns)
     scene.lights.push_back(sun_from_direction(parse_triple(s, "--sun"), "sun" + std::to_string(n++)));
   for (const auto& s : a.sun_angles) {
-    Vec3d v = parse_triple(s + ",0", "--sun-angles");
+    if (std::count(s.begin(), s.end(), ',') != 1)
+      throw InputError("", "--sun-angles " + s, "expected two comma-separated numbers: azimuth,altitude in degrees");
+    Vec3d v = parse_triple(s + ",0", "--sun-angles " + s + " (azimuth,altitude)");
     scene.lights.push_back(sun_from_angles(v[0], v[1], "sun" + std::to_string(n++)));
   }
   n = 0;

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   auto run_shadows = sciagraph::tools::add_shadows_command(app);
   auto run_view = sciagraph::tools::add_view_command(app);
+  auto run_selftest = sciagraph::tools::add_selftest_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("shadows")) return run_shadows();
     if (app.got_subcommand("view")) return run_view();
+    if (app.got_subcommand("selftest")) return run_selftest();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

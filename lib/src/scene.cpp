@@ -293,8 +293,13 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   if ((mesh.closed || mesh.capped) && faces.size() * mesh.vertices.size() <= 4000000) {
     bool convex = true;
     for (const auto& f : faces) {
-      for (const auto& p : mesh.vertices)
-        if (f.plane.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) { convex = false; break; }
+      bool behind = false;  // a flat (zero-volume) mesh is no convex solid: its hull is not its shadow
+      for (const auto& p : mesh.vertices) {
+        const CGAL::Oriented_side side = f.plane.oriented_side(p);
+        if (side == CGAL::ON_POSITIVE_SIDE) { convex = false; break; }
+        if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
+      }
+      if (!behind) convex = false;
       if (!convex) break;
     }
     mesh.convex = convex;

@@ -58,9 +58,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The double nearest to the exact value (to_double reads the lazy number's interval instead).
+double nearest_double(const FT& x) {
+  const mpq_class& q = CGAL::exact(x);
+  const double d = q.get_d();  // truncated toward zero
+  if (!std::isfinite(d) || mpq_class(d) == q) return d;
+  const double next = std::nextafter(d, q > 0 ? HUGE_VAL : -HUGE_VAL);
+  return abs(q - mpq_class(next)) < abs(q - mpq_class(d)) ? next : d;
+}
+
 std::string str(const Point2& p) {
   std::ostringstream s;
-  s << std::setprecision(17) << "(" << to_double(p.x()) << ", " << to_double(p.y()) << ")";
+  s << std::setprecision(17) << "(" << nearest_double(p.x()) << ", " << nearest_double(p.y()) << ")";
   return s.str();
 }
 
@@ -69,9 +78,14 @@ std::vector<Point2> sample_piece(const PolygonWithHoles2& piece, int count, std:
   std::vector<Point2> out;
   const Polygon2& P = piece.outer_boundary();
   if (piece.has_holes() || P.size() < 3 || !P.is_convex()) return out;
-  std::uniform_int_distribution<int> w(1, 1000003), pick(1, static_cast<int>(P.size()) - 2);
+  // Fan triangles with non-zero area only (Boolean results may keep collinear vertices).
+  std::vector<int> fan;
+  for (int k = 1; k + 1 < static_cast<int>(P.size()); ++k)
+    if (CGAL::orientation(P[0], P[k], P[k + 1]) != CGAL::COLLINEAR) fan.push_back(k);
+  if (fan.empty()) return out;
+  std::uniform_int_distribution<int> w(1, 1000003), pick(0, static_cast<int>(fan.size()) - 1);
   for (int c = 0; c < count; ++c) {
-    const int k = pick(rng);
+    const int k = fan[pick(rng)];
     const FT a = w(rng), b = w(rng), d = w(rng), s = a + b + d;
     const Point2 &p = P[0], &q = P[k], &r = P[k + 1];
     out.emplace_back((a * p.x() + b * q.x() + d * r.x()) / s, (a * p.y() + b * q.y() + d * r.y()) / s);
@@ -118,6 +132,7 @@ void check_map(const Scene& scene, const ShadowMap& map, const Light& light, int
               std::to_string(scene.faces.size()));
     return;
   }
+  const long long points0 = sink.points, boundary0 = sink.on_boundary;
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
     const FaceShadow& fs = map.faces[i];
@@ -171,9 +186,12 @@ void check_map(const Scene& scene, const ShadowMap& map, const Light& light, int
                       (oracle ? "shadow" : "lit"));
     }
   }
-  if (sink.on_boundary * 10 > sink.points + 10)
-    sink.fail(where + ": too many sampled points on map boundaries (" + std::to_string(sink.on_boundary) + " of " +
-              std::to_string(sink.points) + ")");
+  // As tests/support.cpp: fewer than a tenth of the points (+1) on boundaries, else the oracle
+  // comparison says little.
+  const long long pts = sink.points - points0, bd = sink.on_boundary - boundary0;
+  if (bd >= pts / 10 + 1)
+    sink.fail(where + ": too many sampled points on map boundaries (" + std::to_string(bd) + " of " +
+              std::to_string(pts) + ")");
 }
 
 // ------------------------------------------------------------------------------- variants
@@ -313,6 +331,9 @@ Built build_variant(const json& root, const Variant& v, const Scene* base) {
           }
         }
         meshes[m]["faces"] = faces;
+        // A closed claim may not survive the split (two coincident faces triangulated along
+        // different diagonals); add_mesh finds the topology from the index lists anyway.
+        meshes[m].erase("closed");
       }
       break;
   }
@@ -650,7 +671,7 @@ SelftestReport run_selftest(const SelftestOptions& opt) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (e.path().extension() != ".json" || n.size() > 14 && n.substr(n.size() - 14) == ".expected.json") continue;
+    if (e.path().extension() != ".json" || (n.size() > 14 && n.substr(n.size() - 14) == ".expected.json")) continue;
     if (!opt.cases.empty() &&
         std::find(opt.cases.begin(), opt.cases.end(), e.path().stem().string()) == opt.cases.end())
       continue;
@@ -709,7 +730,7 @@ std::vector<Family> families() {
   // [0,4]² at z = 1 and a triangle at z = 2 with apex (2, ∓ε): on the ground the apex approaches
   // the square's edge y = 0 from outside (gap) or crosses it (the tip overlaps).
   for (int sign : {-1, 1}) {
-    f.push_back({sign < 0 ? "vertex→edge (gap)" : "vertex→edge (cross)",
+    f.push_back({sign < 0 ? "vertex->edge (gap)" : "vertex->edge (cross)",
                  [sign](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
                    add_mesh(s, raw_quad("ground", -8, -8, 8, 8, 0));
                    add_mesh(s, raw_quad("a", 0, 0, 4, 4, 1));
@@ -728,7 +749,7 @@ std::vector<Family> families() {
   // A shadow edge approaching a face edge. Sun (0,1,4): height h moves by (0, -h/4). Receivers
   // R = [0,4]×[0,4] and G = [-4,0]×[0,4] share the edge x = 0; a caster [∓ε, 2]×[1,3] at z = 2.
   for (int sign : {-1, 1}) {
-    f.push_back({sign < 0 ? "shadow edge→face edge (out)" : "shadow edge→face edge (in)",
+    f.push_back({sign < 0 ? "shadow edge->face edge (out)" : "shadow edge->face edge (in)",
                  [sign](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
                    add_mesh(s, raw_quad("r", 0, 0, 4, 4, 0));
                    add_mesh(s, raw_quad("g", -4, 0, 0, 4, 0));
@@ -749,7 +770,7 @@ std::vector<Family> families() {
   // [1,3]×[3ε-1, 3ε], overlapping in 4ε: 2 + 4ε. Behind (+ε): the wall is attached; its cast
   // [0,4]×[-2ε,0] and the overhang's [1,3]×[-1-3ε,-3ε] are disjoint: 2 + 8ε.
   for (int sign : {-1, 1}) {
-    f.push_back({sign < 0 ? "sun→face plane (front)" : "sun→face plane (behind)",
+    f.push_back({sign < 0 ? "sun->face plane (front)" : "sun->face plane (behind)",
                  [sign](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
                    add_mesh(s, raw_quad("ground", -8, -8, 8, 8, 0));
                    add_mesh(s, raw_polys("wall", {{{0, 0, 0}, {4, 0, 0}, {4, 0, 2}, {0, 0, 2}}}));
@@ -769,7 +790,7 @@ std::vector<Family> families() {
   // |y| <= 1/2, resting on the ground along x = 1. A ground point (x,y) with x >= 1 sees the light
   // through the ramp iff |y| <= (x+ε)/(2(1+ε)): the shadow is a wedge, clipped at x = 8:
   // ∫_1^8 (x+ε)/(1+ε) dx = 7(9+2ε)/(2(1+ε)).
-  f.push_back({"point light→face plane (ramp)", [](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
+  f.push_back({"point light->face plane (ramp)", [](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
                  add_mesh(s, raw_quad("ground", -8, -8, 8, 8, 0));
                  add_mesh(s, raw_polys("ramp", {{{1, -0.5, 0}, {2, -0.5, 1}, {2, 0.5, 1}, {1, 0.5, 0}}}));
                  s.lights.push_back(point_light({0, 0, eps}));
@@ -778,7 +799,7 @@ std::vector<Family> families() {
   // A point light approaching a wall's plane: wall x = 0 facing +x, y ∈ [-4,4], z ∈ [0,4]; a
   // shelf [0,1]×[-1,1] at z = 3 facing down; light (ε, 0, 2). A wall point (y,z) is shadowed iff
   // z >= 3 and |y| <= z - 2, for every ε < 1: a trapezoid of area 3.
-  f.push_back({"point light→face plane (shelf)", [](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
+  f.push_back({"point light->face plane (shelf)", [](double eps, const FT& e, Scene& s, std::vector<Expect>& ex) {
                  add_mesh(s, raw_polys("wall", {{{0, -4, 0}, {0, 4, 0}, {0, 4, 4}, {0, -4, 4}}}));
                  add_mesh(s, raw_quad("shelf", 0, -1, 1, 1, 3, true));
                  s.lights.push_back(point_light({eps, 0, 2}));
@@ -842,8 +863,8 @@ StressReport run_stress(const StressOptions& opt) {
           const bool unit = s.faces[x.face].area_scale_sq() == 1;
           if (x.main) {
             row.quantity = x.label;
-            row.area = to_double(fs.shadow_area.planar);
-            row.expected = to_double(x.shadow);
+            row.area = nearest_double(fs.shadow_area.planar);
+            row.expected = nearest_double(x.shadow);
           }
           if (!unit || fs.shadow_area.planar != x.shadow) {
             ++row.failed_checks;

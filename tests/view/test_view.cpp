@@ -289,3 +289,30 @@ BOOST_AUTO_TEST_CASE(two_interpenetrating_faces) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "sciagraph/io/scene_json.h"
+
+BOOST_AUTO_TEST_SUITE(view_pass)
+
+BOOST_AUTO_TEST_CASE(scene_file_cameras) {
+  const std::string mesh = R"("meshes": [{"vertices": [[0,0,0],[1,0,0],[1,1,0]], "faces": [[0,1,2]]}])";
+  const io::SceneFile sf = io::parse_scene(
+      "{" + mesh + R"(, "camera": {"type": "parallel", "direction": [1, 1, -2], "up": [0, 1, 0],
+          "image_normal": [0, 0, -1], "ortho_height": 12, "width": 640, "height": 480}})",
+      "cam.json", ".");
+  BOOST_REQUIRE(sf.scene.camera);
+  BOOST_CHECK(sf.scene.camera->image_normal == (Vec3d{0, 0, -1}));
+  BOOST_CHECK_EQUAL(sf.scene.camera->ortho_height, 12);
+  const ExactCamera cam = make_camera(*sf.scene.camera, &sf.scene);
+  // An oblique plan projection keeps the plan at true shape: horizontal points map by x, y.
+  BOOST_CHECK(cam.image(Point3(2, 3, 0)) - cam.image(Point3(0, 0, 0)) ==
+              cam.image(Point3(2, 3, 5)) - cam.image(Point3(0, 0, 5)));
+  try {
+    io::parse_scene("{" + mesh + R"(, "camera": {"type": "perspective", "image_normal": [0, 0, -1]}})", "bad.json", ".");
+    BOOST_ERROR("no error for image_normal on a perspective camera");
+  } catch (const InputError& e) {
+    BOOST_CHECK(std::string(e.what()).find("camera.image_normal") != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

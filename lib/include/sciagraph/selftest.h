@@ -101,7 +101,7 @@ struct StressOptions {
 };
 
 struct StressRow {
-  std::string family;       ///< e.g. "vertex→edge (gap)"
+  std::string family;       ///< e.g. "vertex->edge (gap)"
   double eps = 0;
   std::string quantity;     ///< the face area printed, e.g. "ground shadow"
   double area = 0;          ///< the exact pipeline's area, rounded for printing

@@ -8,6 +8,7 @@
 
 #include "sciagraph/error.h"
 #include "view2d.h"
+#include "view_svg_common.h"
 
 #include <algorithm>
 #include <array>
@@ -29,39 +30,9 @@ using view2d::parse_view;
 using view2d::project;
 using view2d::view_caption;
 
-std::string num(double x) {
-  if (std::abs(x) < 5e-4) return "0";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  std::string s(buf);
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s;
-}
-
-std::string short_num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+using viewsvg::num;
+using viewsvg::short_num;
+using viewsvg::xml_escape;
 
 using Rgb = std::array<double, 3>;
 
