@@ -37,7 +37,8 @@ FT exact(double x);
 /// "p/q" in lowest terms ("p" when q = 1), from the exact value.
 std::string rational_string(const FT& x);
 
-/// Nearest double of the exact value (for writers, shading and reports only).
+/// A double inside the value's interval enclosure (relative error about 1e-15, not always the
+/// nearest double; for writers, shading and reports only — no exact evaluation is forced).
 double to_double(const FT& x);
 
 /// Exact area of a planar region in 3D: planar · sqrt(scale_sq).
@@ -45,7 +46,7 @@ struct ExactArea {
   FT planar = 0;    ///< area in the face's 2D chart, exact
   FT scale_sq = 1;  ///< |n|² / n_axis² of the face, exact, >= 1
 
-  double value() const;          ///< nearest double of the 3D area
+  double value() const;          ///< the 3D area as a double (from the interval enclosures)
   /// True when the 3D area is rational (scale_sq is a square of a rational); then `out` = it.
   bool rational(FT& out) const;
   std::string exact_string() const;  ///< "p/q" when the 3D area is rational, else "p/q*sqrt(r/s)"
