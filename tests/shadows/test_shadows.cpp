@@ -261,13 +261,24 @@ BOOST_AUTO_TEST_CASE(convex_minus_convex_cases) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(serial_and_parallel_agree) {
+// With -DSCIAGRAPH_THREADS=ON this compares TBB with one thread; in the default build (no
+// thread-safe Epeck, `parallel` ignored) it checks that repeated runs and the early-stop option
+// (the view pass's) give the same exact map.
+BOOST_AUTO_TEST_CASE(serial_parallel_and_early_stop_agree) {
   Scene s = random_city(40, 11);
   s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));
-  ShadowOptions ser;
-  ser.parallel = false;
-  const ShadowMap a = compute_shadows(s, 0), b = compute_shadows(s, 0, ser);
-  for (std::size_t i = 0; i < s.faces.size(); ++i) BOOST_CHECK(a.faces[i].shadow_area == b.faces[i].shadow_area);
+  s.lights.push_back(point_light({300, 250, 45}));
+  for (int l = 0; l < 2; ++l) {
+    ShadowOptions ser, early;
+    ser.parallel = false;
+    early.early_cover = true;
+    const ShadowMap a = compute_shadows(s, l), b = compute_shadows(s, l, ser), c = compute_shadows(s, l, early);
+    for (std::size_t i = 0; i < s.faces.size(); ++i) {
+      BOOST_CHECK(a.faces[i].shadow_area == b.faces[i].shadow_area);
+      BOOST_CHECK(a.faces[i].shadow_area == c.faces[i].shadow_area);
+      BOOST_CHECK(symmetric_difference_area(a.faces[i].lit, c.faces[i].lit) == 0);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
