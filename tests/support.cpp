@@ -34,18 +34,7 @@ RawMesh ground(double x0, double y0, double x1, double y1, double z, bool down) 
 }
 
 RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name) {
-  RawMesh m;
-  m.name = std::move(name);
-  m.source = m.name;
-  for (const auto& f : faces) {
-    std::vector<int> idx;
-    for (const auto& v : f) {
-      idx.push_back(static_cast<int>(m.vertices.size()));
-      m.vertices.push_back(v);
-    }
-    m.faces.push_back(idx);
-  }
-  return m;
+  return make_polygons(faces, name);
 }
 
 Scene random_city(int n, unsigned seed, double extent) { return generate_city(n, seed, extent); }

@@ -28,6 +28,21 @@ RawMesh make_quad(double x0, double y0, double x1, double y1, double z, bool dow
   return m;
 }
 
+RawMesh make_polygons(const std::vector<std::vector<Vec3d>>& faces, const std::string& name) {
+  RawMesh m;
+  m.name = name;
+  m.source = name;
+  for (const auto& f : faces) {
+    std::vector<int> idx;
+    for (const auto& v : f) {
+      idx.push_back(static_cast<int>(m.vertices.size()));
+      m.vertices.push_back(v);
+    }
+    m.faces.push_back(idx);
+  }
+  return m;
+}
+
 Scene generate_city(int n, unsigned seed, double extent, bool bottoms) {
   std::mt19937 rng(seed);
   if (extent <= 0) extent = 30.0 * std::sqrt(static_cast<double>(std::max(n, 1)));

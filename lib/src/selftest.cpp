@@ -7,6 +7,8 @@
 // per-face answers can be compared across reorderings and splits.
 #include "sciagraph/selftest.h"
 
+#include "sciagraph/generate.h"
+
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/polygons.h"
 #include "sciagraph/shadows.h"
@@ -693,17 +695,7 @@ SelftestReport run_selftest(const SelftestOptions& opt) {
 namespace {
 
 RawMesh raw_polys(const std::string& name, const std::vector<std::vector<Vec3d>>& faces) {
-  RawMesh m;
-  m.name = m.source = name;
-  for (const auto& f : faces) {
-    std::vector<int> idx;
-    for (const auto& v : f) {
-      idx.push_back(static_cast<int>(m.vertices.size()));
-      m.vertices.push_back(v);
-    }
-    m.faces.push_back(idx);
-  }
-  return m;
+  return make_polygons(faces, name);
 }
 
 RawMesh raw_quad(const std::string& name, double x0, double y0, double x1, double y1, double z, bool down = false) {

@@ -18,6 +18,9 @@ RawMesh make_box(double x0, double y0, double z0, double x1, double y1, double z
 RawMesh make_quad(double x0, double y0, double x1, double y1, double z = 0, bool down = false,
                   const std::string& name = "quad");
 
+/// An open mesh of the given polygons, each with its own vertices (no sharing).
+RawMesh make_polygons(const std::vector<std::vector<Vec3d>>& faces, const std::string& name = "polygons");
+
 /// A city of n random boxes (roof + 4 walls, sizes 4..20, heights 3..40) on one ground quad
 /// (face 0), spread over extent × extent (0: 30·sqrt(n)). 5n + 1 faces. No lights.
 Scene generate_city(int n, unsigned seed = 1, double extent = 0, bool bottoms = false);

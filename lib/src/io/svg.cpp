@@ -66,19 +66,7 @@ double round_length(double x) {
   return r * e;
 }
 
-std::string light_caption(const Scene& scene, int l) {
-  if (l < 0 || l >= static_cast<int>(scene.lights.size())) return "light " + std::to_string(l);
-  const Light& L = scene.lights[l];
-  std::string s = L.name.empty() ? "light " + std::to_string(l) : L.name;
-  if (L.is_sun()) {
-    s += " (sun, toward " + short_num(to_double(L.direction.x())) + ", " +
-         short_num(to_double(L.direction.y())) + ", " + short_num(to_double(L.direction.z())) + ")";
-  } else {
-    s += " (point light at " + short_num(to_double(L.position.x())) + ", " +
-         short_num(to_double(L.position.y())) + ", " + short_num(to_double(L.position.z())) + ")";
-  }
-  return s;
-}
+using viewsvg::light_caption;
 
 // Diffuse factor of the lit colour of a face for the map's light: 0.7 + 0.3 max(0, n̂·l̂) for a sun
 // (|n̂·l̂| for a two-sided face), 1 for a point light.
