@@ -2,6 +2,7 @@
 //
 // Each region's chart polygon is split into hole-free cells (convex_cells.h, the decomposition of
 // io/vtk.cpp), every ring lifted exactly with Face::lift and converted to double when stored.
+#include "vtp_write.h"
 #include "sciagraph/io/view.h"
 
 #include "sciagraph/error.h"
@@ -19,7 +20,6 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <fstream>
 #include <stdexcept>
@@ -100,16 +100,7 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
                                : "light " + std::to_string(m.light));
   pd->GetFieldData()->AddArray(names);
 
-  {
-    std::ofstream probe(path, std::ios::binary | std::ios::trunc);
-    if (!probe) throw InputError(path, "", "cannot write");
-  }
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(pd);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  if (writer->Write() != 1) throw InputError(path, "", "cannot write");
+  sciagraph::detail::write_vtp(path, pd);
 }
 
 }  // namespace sciagraph::io

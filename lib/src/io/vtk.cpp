@@ -5,6 +5,7 @@
 // view writer io/view_vtk.cpp; compiled once in convex_cells.cpp). Rings are lifted
 // exactly with Face::lift (the chart keeps the face's orientation, so cells are counter-clockwise
 // seen from the front), and converted to double only when the points are stored.
+#include "vtp_write.h"
 #include "sciagraph/io/vtk.h"
 
 #include "sciagraph/error.h"
@@ -21,7 +22,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
 #include <fstream>
@@ -108,17 +108,7 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
   for (const Light& l : scene.lights) names->InsertNextValue(l.name);
   pd->GetFieldData()->AddArray(names);
 
-  {
-    // Check first, so that an unwritable path is one clear error and not VTK's console noise.
-    std::ofstream probe(path, std::ios::binary | std::ios::trunc);
-    if (!probe) throw InputError(path, "", "cannot write");
-  }
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(pd);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  if (writer->Write() != 1) throw InputError(path, "", "cannot write");
+  sciagraph::detail::write_vtp(path, pd);
 }
 
 }  // namespace sciagraph::io
