@@ -36,6 +36,12 @@ bool is_mesh_file(const std::string& p) {
   return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
 }
 
+void make_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "", "cannot create the output directory (" + ec.message() + ")");
+}
+
 io::SceneFile load_input(const std::string& path) {
   io::SceneFile sf;
   std::string ext = std::filesystem::path(path).extension().string();

@@ -30,4 +30,7 @@ void add_light_options(CLI::App* sub, LightArgs& args);
 /// angles), then point lights "point0", … (intensity 1).
 void add_lights(Scene& scene, const LightArgs& args);
 
+/// Create the output directory. \throws InputError naming it when that fails.
+void make_output_dir(const std::string& dir);
+
 }  // namespace sciagraph::tools

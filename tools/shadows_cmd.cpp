@@ -53,7 +53,7 @@ int run(const ShadowsArgs& a) {
     maps.push_back(compute_shadows(scene, static_cast<int>(l), opt));
   }
 
-  std::filesystem::create_directories(a.out);
+  make_output_dir(a.out);
   const std::string svg = (std::filesystem::path(a.out) / "shadows.svg").string();
   const std::string png = (std::filesystem::path(a.out) / "shadows.png").string();
   const std::string vtp = (std::filesystem::path(a.out) / "shadows.vtp").string();

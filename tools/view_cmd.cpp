@@ -108,7 +108,7 @@ int run(const ViewArgs& a) {
 
   const auto tw = Clock::now();
   namespace fs = std::filesystem;
-  fs::create_directories(a.out);
+  make_output_dir(a.out);
   const std::string svg = (fs::path(a.out) / "view.svg").string();
   const std::string png = (fs::path(a.out) / "view.png").string();
   const std::string vtp = (fs::path(a.out) / "view.vtp").string();
