@@ -1,6 +1,7 @@
 file(GLOB SCIAGRAPH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/baselines/*.cpp)
 
 add_library(sciagraph ${SCIAGRAPH_SOURCES})
 add_library(sciagraph::sciagraph ALIAS sciagraph)
