@@ -16,4 +16,7 @@ std::function<int()> add_view_command(CLI::App& app);
 /// Registers `sciagraph selftest` (the degenerate suite and stress families).
 std::function<int()> add_selftest_command(CLI::App& app);
 
+/// Registers `sciagraph bench` (run time against error of the exact method and the baselines).
+std::function<int()> add_bench_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

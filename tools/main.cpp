@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   auto run_shadows = sciagraph::tools::add_shadows_command(app);
   auto run_view = sciagraph::tools::add_view_command(app);
   auto run_selftest = sciagraph::tools::add_selftest_command(app);
+  auto run_bench = sciagraph::tools::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("shadows")) return run_shadows();
     if (app.got_subcommand("view")) return run_view();
     if (app.got_subcommand("selftest")) return run_selftest();
+    if (app.got_subcommand("bench")) return run_bench();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

@@ -665,8 +665,9 @@ void SelftestReport::print_failures(std::ostream& os) const {
     }
 }
 
-SelftestReport run_selftest(const SelftestOptions& opt) {
-  const auto t0 = Clock::now();
+namespace {
+
+std::vector<fs::path> case_files(const SelftestOptions& opt) {
   const fs::path dir = opt.data_dir.empty() ? fs::path(default_data_dir()) / "degenerate" : fs::path(opt.data_dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "", "not a directory of selftest cases");
@@ -681,13 +682,45 @@ SelftestReport run_selftest(const SelftestOptions& opt) {
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError(dir.string(), "", "no selftest case file (NAME.json) found");
+  return files;
+}
+
+}  // namespace
+
+SelftestReport run_selftest(const SelftestOptions& opt) {
+  const auto t0 = Clock::now();
   SelftestReport rep;
-  for (const auto& f : files) {
+  for (const auto& f : case_files(opt)) {
     if (opt.progress) opt.progress(f.stem().string());
     rep.cases.push_back(run_case(f, opt));
   }
   rep.seconds = since(t0);
   return rep;
+}
+
+int for_each_selftest_scene(const SelftestOptions& opt, const SelftestSceneVisitor& visit) {
+  int visited = 0;
+  for (const auto& f : case_files(opt)) {
+    const std::string name = f.stem().string();
+    if (opt.progress) opt.progress(name);
+    const json root = json::parse(read_text(f), nullptr, true, /*ignore_comments=*/true);
+    if (fs::exists(f.parent_path() / (name + ".expected.json")) &&
+        json::parse(read_text(f.parent_path() / (name + ".expected.json"))).contains("error"))
+      continue;  // a case that must raise an InputError has no scene
+    std::unique_ptr<Scene> base;
+    for (const Variant& v : all_variants()) {
+      if (v.kind != Variant::Kind::AsGiven && !opt.variants.empty() &&
+          std::find(opt.variants.begin(), opt.variants.end(), v.name) == opt.variants.end())
+        continue;
+      const Built built = build_variant(root, v, base.get());
+      io::SceneFile sf = io::parse_scene(built.text, name + ".json[" + v.name + "]", f.parent_path().string());
+      move_lights(sf.scene, v);
+      visit(name, v.name, sf.scene);
+      ++visited;
+      if (v.kind == Variant::Kind::AsGiven) base = std::make_unique<Scene>(std::move(sf.scene));
+    }
+  }
+  return visited;
 }
 
 // -------------------------------------------------------------------------------- stress
@@ -828,11 +861,31 @@ void StressReport::print_table(std::ostream& os) const {
   os << "stress: " << passed() << " passed, " << failed() << " failed\n";
 }
 
-StressReport run_stress(const StressOptions& opt) {
-  const auto t0 = Clock::now();
+namespace {
+std::vector<double> stress_eps(const StressOptions& opt) {
   std::vector<double> eps = opt.eps;
   if (eps.empty())
     for (int k = 3; k <= 15; ++k) eps.push_back(std::pow(10.0, -k));
+  return eps;
+}
+}  // namespace
+
+int for_each_stress_scene(const StressOptions& opt, const StressSceneVisitor& visit) {
+  int visited = 0;
+  for (const Family& fam : families())
+    for (double ep : stress_eps(opt)) {
+      Scene s;
+      std::vector<Expect> ex;
+      fam.build(ep, exact(ep), s, ex);
+      visit(fam.name, ep, s);
+      ++visited;
+    }
+  return visited;
+}
+
+StressReport run_stress(const StressOptions& opt) {
+  const auto t0 = Clock::now();
+  const std::vector<double> eps = stress_eps(opt);
   StressReport rep;
   for (const Family& fam : families()) {
     for (double ep : eps) {

@@ -130,4 +130,15 @@ struct StressReport {
 /// Run the near-degenerate stress families (see the contract).
 StressReport run_stress(const StressOptions& opt = {});
 
+/// Every scene the suite builds — each case in each variant, lights moved — handed to `visit`
+/// (for other methods' checks, e.g. `sciagraph bench --robustness`). Cases that must raise an
+/// InputError are skipped. \returns the number of scenes visited. \throws what reading throws.
+using SelftestSceneVisitor =
+    std::function<void(const std::string& case_name, const std::string& variant, const Scene& scene)>;
+int for_each_selftest_scene(const SelftestOptions& opt, const SelftestSceneVisitor& visit);
+
+/// Every stress family's scene at every ε, handed to `visit`. \returns the number visited.
+using StressSceneVisitor = std::function<void(const std::string& family, double eps, const Scene& scene)>;
+int for_each_stress_scene(const StressOptions& opt, const StressSceneVisitor& visit);
+
 }  // namespace sciagraph

@@ -1,0 +1,369 @@
+// `sciagraph bench` — run time against error: the exact light pass and the floating-point
+// baselines (shadow mapping R×R, ray-sampled G×G per face, the polygon pipeline on Epick and on
+// Simple_cartesian<double>) on generated cities and the bundled scenes; with --robustness, the
+// wrong answers, exceptions, crashes and timeouts of each method on every scene of the degenerate
+// suite and the stress families. Writes bench.csv, plot-SCENE-LIGHT.svg and robustness.csv, prints
+// tables and a one-line summary. Every float method runs in a child process with a time limit
+// (accuracy.h). See docs/benchmarks.md.
+#include "common.h"
+
+#include "sciagraph/accuracy.h"
+#include "sciagraph/baselines.h"
+#include "sciagraph/generate.h"
+#include "sciagraph/selftest.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sciagraph::tools {
+
+std::function<int()> add_bench_command(CLI::App& app);
+
+namespace {
+
+namespace fs = std::filesystem;
+using baselines::Method;
+
+struct BenchArgs {
+  std::vector<std::string> scenes;
+  std::vector<int> cities;
+  std::vector<int> resolutions{256, 512, 1024, 2048, 4096, 8192};
+  std::vector<int> grids{2, 4, 8, 16, 32, 64};
+  std::vector<std::string> methods{"exact", "shadow-map", "ray-sampled", "float-epick", "float-cartesian"};
+  bool own_bvh = false;
+  bool robustness = false, robustness_only = false, quick = false;
+  int points = 16;
+  double timeout = 300;
+  double bias = 1.0, slope_bias = 1.0;
+  std::string out = "out/bench";
+  bool default_scenes = true;
+};
+
+bool wants(const BenchArgs& a, const std::string& m) {
+  return std::find(a.methods.begin(), a.methods.end(), m) != a.methods.end();
+}
+
+// A factory per configuration, so that the child process builds its own Method.
+struct Config {
+  std::string method, parameter;
+  std::function<std::unique_ptr<Method>()> make;
+};
+
+std::vector<Config> configs(const BenchArgs& a, const std::vector<int>& resolutions, const std::vector<int>& grids) {
+  std::vector<Config> c;
+  if (wants(a, "shadow-map"))
+    for (int R : resolutions)
+      c.push_back({"shadow-map", "R=" + std::to_string(R), [R, &a] {
+                     baselines::ShadowMapOptions o;
+                     o.resolution = R;
+                     o.constant_bias = a.bias;
+                     o.slope_bias = a.slope_bias;
+                     return baselines::make_shadow_map(o);
+                   }});
+  if (wants(a, "ray-sampled")) {
+    for (int G : grids) c.push_back({"ray-sampled", "G=" + std::to_string(G), [G] { return baselines::make_ray_sampled(G); }});
+    if (a.own_bvh && baselines::have_embree())
+      for (int G : grids)
+        c.push_back({"ray-sampled", "G=" + std::to_string(G) + " bvh", [G] { return baselines::make_ray_sampled(G, false); }});
+  }
+  if (wants(a, "float-epick"))
+    c.push_back({"float-epick", "", [] { return baselines::make_float_pipeline(baselines::FloatKernel::Epick); }});
+  if (wants(a, "float-cartesian"))
+    c.push_back(
+        {"float-cartesian", "", [] { return baselines::make_float_pipeline(baselines::FloatKernel::Cartesian); }});
+  return c;
+}
+
+std::string sci(double v, int prec = 2) {
+  if (!std::isfinite(v)) return "-";
+  if (v == 0) return "0";
+  std::ostringstream o;
+  o << std::scientific << std::setprecision(prec) << v;
+  return o.str();
+}
+
+std::string secs(double v) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(v < 0.1 ? 4 : 3) << v;
+  return o.str();
+}
+
+void print_header(std::ostream& os) {
+  os << std::left << std::setw(16) << "scene" << std::setw(8) << "light" << std::setw(16) << "method" << std::setw(12)
+     << "param" << std::right << std::setw(10) << "time s" << std::setw(11) << "total err" << std::setw(11)
+     << "mean face" << std::setw(11) << "max face" << std::setw(11) << "misclass" << std::setw(6) << "exc"
+     << "  status\n";
+}
+
+void print_row(std::ostream& os, const AccuracyRow& r) {
+  os << std::left << std::setw(16) << r.scene << std::setw(8) << r.light << std::setw(16) << r.method << std::setw(12)
+     << (r.parameter.empty() ? r.engine : r.parameter) << std::right << std::setw(10) << secs(r.seconds)
+     << std::setw(11) << sci(r.total_error) << std::setw(11) << sci(r.mean_face_error) << std::setw(11)
+     << sci(r.max_face_error) << std::setw(11) << sci(r.misclassified_fraction()) << std::setw(6) << r.exceptions
+     << "  " << r.status << (r.message.empty() ? "" : ": " + r.message.substr(0, 80)) << "\n";
+}
+
+std::string file_safe(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s;
+}
+
+struct NamedScene {
+  std::string name;
+  Scene scene;
+};
+
+std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
+  std::vector<NamedScene> out;
+  std::vector<std::string> files = a.scenes;
+  std::vector<int> cities = a.cities;
+  if (a.default_scenes && files.empty() && cities.empty()) {
+    const std::string d = default_data_dir() + "/scenes/";
+    if (a.quick) {
+      files = {d + "lecture.json"};
+      cities = {100};
+    } else {
+      files = {d + "lecture.json", d + "room.json", d + "colonnade.json", d + "stair.json"};
+      cities = {250, 1000};
+    }
+  }
+  for (const auto& f : files) {
+    io::SceneFile sf = load_input(f);
+    if (sf.scene.lights.empty()) throw InputError(f, "lights", "the scene has no light to benchmark");
+    out.push_back({fs::path(f).stem().string(), std::move(sf.scene)});
+  }
+  for (int n : cities) {
+    Scene s = generate_city(n, 1);
+    s.lights.push_back(sun_from_angles(135, 35, "sun"));
+    // A street lamp among the buildings, above the roofs' mean height.
+    const double ext = 30 * std::sqrt(static_cast<double>(n));
+    s.lights.push_back(point_light({ext * 0.1, ext * 0.05, 25}, 1.0, "lamp"));
+    out.push_back({"city-" + std::to_string(n), std::move(s)});
+  }
+  return out;
+}
+
+AccuracyRow fallback_row(const std::string& scene, const std::string& light, const Config& c, int faces) {
+  AccuracyRow r;
+  r.scene = scene;
+  r.light = light;
+  r.method = c.method;
+  r.parameter = c.parameter;
+  r.faces = faces;
+  return r;
+}
+
+int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
+  const auto scenes = bench_scenes(a);
+  const auto cfgs = configs(a, a.quick ? std::vector<int>{256, 1024} : a.resolutions,
+                            a.quick ? std::vector<int>{4, 16} : a.grids);
+  AccuracyOptions ao;
+  ao.points_per_face = a.points;
+  int problems = 0;
+  print_header(std::cout);
+  for (const auto& ns : scenes) {
+    const baselines::FloatScene fsc = baselines::to_float(ns.scene);
+    for (std::size_t l = 0; l < ns.scene.lights.size(); ++l) {
+      const int li = static_cast<int>(l);
+      const Reference ref = make_reference(ns.scene, li, ao);
+      std::vector<AccuracyRow> mine;
+      if (wants(a, "exact")) {
+        AccuracyRow r = exact_row(ns.scene, ref);
+        r.scene = ns.name;
+        if (r.misclassified > 0) ++problems;  // the exact map disagrees with the exact oracle: a bug
+        mine.push_back(r);
+        print_row(std::cout, r);
+      }
+      const std::string light = mine.empty() ? exact_row(ns.scene, ref).light : mine.front().light;
+      for (const Config& c : cfgs) {
+        const AccuracyRow fb = fallback_row(ns.name, light, c, static_cast<int>(ns.scene.faces.size()));
+        AccuracyRow r = run_isolated(
+            [&] {
+              auto m = c.make();
+              AccuracyRow x = measure(ns.scene, fsc, li, ref, *m);
+              x.scene = ns.name;
+              if (x.parameter.empty()) x.parameter = c.parameter;
+              else if (c.parameter.size() > x.parameter.size()) x.parameter = c.parameter;  // "G=16 bvh"
+              return x;
+            },
+            fb, a.timeout);
+        print_row(std::cout, r);
+        mine.push_back(r);
+      }
+      std::ofstream svg(fs::path(a.out) / ("plot-" + file_safe(ns.name + "-" + light) + ".svg"));
+      write_plot_svg(svg, mine,
+                     ns.name + " (" + std::to_string(ns.scene.faces.size()) + " faces), " + light +
+                         ": run time against error");
+      rows.insert(rows.end(), mine.begin(), mine.end());
+    }
+  }
+  return problems;
+}
+
+// ------------------------------------------------------------------------------ robustness
+
+struct Tally {
+  long long scenes = 0, misclassifies = 0, area_off = 0, exceptions = 0, crashes = 0, timeouts = 0, partial = 0;
+  long long points = 0, misclassified = 0;
+};
+
+int run_robustness(const BenchArgs& a, std::vector<AccuracyRow>& rows, std::map<std::string, Tally>& tally,
+                   std::vector<std::string>& order) {
+  const auto cfgs = configs(a, {1024}, {16});
+  AccuracyOptions ao;
+  ao.points_per_face = 8;
+  ao.oracle_points = 1 << 30;  // every point: these scenes are small
+  int visited = 0;
+  auto add = [&](const std::string& key, const AccuracyRow& r) {
+    if (std::find(order.begin(), order.end(), key) == order.end()) order.push_back(key);
+    Tally& t = tally[key];
+    ++t.scenes;
+    t.points += r.points;
+    t.misclassified += r.misclassified;
+    if (r.misclassified > 0) ++t.misclassifies;
+    if (r.status == "ok" || r.status == "partial")
+      if (r.max_face_error > 1e-9) ++t.area_off;
+    if (r.exceptions > 0 || r.status == "exception") ++t.exceptions;
+    if (r.status == "crash") ++t.crashes;
+    if (r.status == "timeout") ++t.timeouts;
+    if (r.status == "partial") ++t.partial;
+  };
+  auto one_scene = [&](const std::string& name, const Scene& s) {
+    ++visited;
+    if (visited % 25 == 0) std::cerr << "bench: robustness: " << visited << " scenes\n";
+    const baselines::FloatScene fsc = baselines::to_float(s);
+    for (std::size_t l = 0; l < s.lights.size(); ++l) {
+      const int li = static_cast<int>(l);
+      const Reference ref = make_reference(s, li, ao);
+      AccuracyRow ex = exact_row(s, ref);
+      ex.scene = name;
+      if (wants(a, "exact")) {
+        add("exact", ex);
+        rows.push_back(ex);
+      }
+      for (const Config& c : cfgs) {
+        AccuracyRow r = run_isolated(
+            [&] {
+              auto m = c.make();
+              AccuracyRow x = measure(s, fsc, li, ref, *m);
+              x.scene = name;
+              x.parameter = c.parameter;
+              return x;
+            },
+            fallback_row(name, ex.light, c, static_cast<int>(s.faces.size())), std::min(a.timeout, 30.0));
+        add(c.method + (c.parameter.empty() ? "" : " " + c.parameter), r);
+        rows.push_back(r);
+      }
+    }
+  };
+  SelftestOptions so;
+  if (a.quick) so.variants = {"rot-z 3-4-5", "offset 1e7", "split"};
+  for_each_selftest_scene(so, [&](const std::string& c, const std::string& v, const Scene& s) {
+    one_scene(c + " [" + v + "]", s);
+  });
+  StressOptions st;
+  if (a.quick) st.eps = {1e-3, 1e-9, 1e-15};
+  for_each_stress_scene(st, [&](const std::string& fam, double eps, const Scene& s) {
+    std::ostringstream n;
+    n << fam << " eps=" << std::setprecision(0) << std::scientific << eps;
+    one_scene(n.str(), s);
+  });
+  return visited;
+}
+
+void print_tally(std::ostream& os, const std::map<std::string, Tally>& tally, const std::vector<std::string>& order) {
+  os << std::left << std::setw(22) << "method" << std::right << std::setw(8) << "runs" << std::setw(14)
+     << "misclassify" << std::setw(12) << "area>1e-9" << std::setw(12) << "exceptions" << std::setw(9) << "crashes"
+     << std::setw(10) << "timeouts" << std::setw(14) << "bad points" << "\n";
+  for (const auto& k : order) {
+    const Tally& t = tally.at(k);
+    std::ostringstream pts;
+    pts << t.misclassified << "/" << t.points;
+    os << std::left << std::setw(22) << k << std::right << std::setw(8) << t.scenes << std::setw(14)
+       << t.misclassifies << std::setw(12) << t.area_off << std::setw(12) << t.exceptions << std::setw(9)
+       << t.crashes << std::setw(10) << t.timeouts << std::setw(14) << pts.str() << "\n";
+  }
+}
+
+int run(BenchArgs a) {
+  make_output_dir(a.out);
+  for (const auto& m : a.methods)
+    if (m != "exact" && m != "shadow-map" && m != "ray-sampled" && m != "float-epick" && m != "float-cartesian")
+      throw InputError("--method", m, "unknown method (exact, shadow-map, ray-sampled, float-epick, float-cartesian)");
+  std::cout << "bench: ray-sampled engine: " << (baselines::have_embree() ? "embree" : "bvh (no Embree in this build)")
+            << "\n";
+  int problems = 0;
+  std::vector<AccuracyRow> rows;
+  if (!a.robustness_only) {
+    problems += run_sweep(a, rows);
+    const std::string csv = (fs::path(a.out) / "bench.csv").string();
+    std::ofstream o(csv);
+    write_csv(o, rows);
+    std::cout << "bench: wrote " << csv << " and plot-*.svg in " << a.out << "\n";
+  }
+  std::size_t robust_runs = 0;
+  std::map<std::string, Tally> tally;
+  if (a.robustness || a.robustness_only) {
+    std::vector<AccuracyRow> rrows;
+    std::vector<std::string> order;
+    const int n = run_robustness(a, rrows, tally, order);
+    std::cout << "\nrobustness: " << n << " scenes (degenerate suite in every variant, stress families), every light\n";
+    print_tally(std::cout, tally, order);
+    const std::string csv = (fs::path(a.out) / "robustness.csv").string();
+    std::ofstream o(csv);
+    write_csv(o, rrows);
+    std::cout << "bench: wrote " << csv << "\n";
+    robust_runs = rrows.size();
+    if (tally.count("exact")) {
+      const Tally& t = tally.at("exact");
+      problems += static_cast<int>(t.misclassifies + t.exceptions + t.crashes + t.timeouts);
+    }
+  }
+  std::cout << "bench: " << rows.size() << " measurements, " << robust_runs << " robustness runs, exact method "
+            << (problems ? std::to_string(problems) + " PROBLEMS" : "0 disagreements with the oracle") << "\n";
+  return problems ? 1 : 0;
+}
+
+}  // namespace
+
+std::function<int()> add_bench_command(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "bench", "Run time against error: the exact light pass and floating-point baselines (docs/benchmarks.md)");
+  sub->add_option("--scene", a->scenes, "scene or mesh file (repeatable; default: the bundled scenes and two cities)");
+  sub->add_option("--city", a->cities, "generated city of N boxes, with a sun and a point light (repeatable)")
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--resolutions", a->resolutions, "shadow-map resolutions R")->delimiter(',')->check(CLI::Range(16, 16384));
+  sub->add_option("--grids", a->grids, "ray-sampled grids G (G×G per face)")->delimiter(',')->check(CLI::Range(1, 1024));
+  sub->add_option("--method", a->methods, "methods to run (repeatable): exact shadow-map ray-sampled float-epick float-cartesian");
+  sub->add_flag("--bvh", a->own_bvh, "also run ray-sampled shadows on the project's own BVH (when Embree is the default)");
+  sub->add_option("--points", a->points, "sample points per face for the misclassified fraction")
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--bias", a->bias, "shadow-map constant depth bias, in texels");
+  sub->add_option("--slope-bias", a->slope_bias, "shadow-map slope-scaled depth bias");
+  sub->add_option("--timeout", a->timeout, "seconds per measurement before it counts as a timeout")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--robustness", a->robustness,
+                "also run every method on the degenerate suite and the stress families and count wrong answers");
+  sub->add_flag("--robustness-only", a->robustness_only, "only the robustness counts");
+  sub->add_flag("--quick", a->quick, "a small configuration (lecture + a city of 100; R 256,1024; G 4,16)");
+  sub->add_option("-o,--output", a->out, "output directory (bench.csv, plot-*.svg, robustness.csv)");
+  return [a]() { return run(*a); };
+}
+
+}  // namespace sciagraph::tools
