@@ -23,3 +23,16 @@ target_link_libraries(sciagraph
   PRIVATE OpenMeshCore nlohmann_json::nlohmann_json TBB::tbb
           VTK::CommonCore VTK::CommonDataModel VTK::IOXML PNG::PNG Eigen3::Eigen)
 target_compile_options(sciagraph PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# Ray-sampled shadows (baselines.h) trace through Embree when found, else through the own BVH.
+option(SCIAGRAPH_EMBREE "Ray-sampled baseline through Embree 3 (libembree-dev) when found" ON)
+if(SCIAGRAPH_EMBREE)
+  find_package(embree 3 QUIET)
+  if(embree_FOUND)
+    target_compile_definitions(sciagraph PRIVATE SCIAGRAPH_HAS_EMBREE=1)
+    target_link_libraries(sciagraph PRIVATE embree)
+    message(STATUS "sciagraph: Embree ${EMBREE_VERSION} found (ray-sampled baseline)")
+  else()
+    message(STATUS "sciagraph: Embree 3 not found; the ray-sampled baseline uses the own BVH only")
+  endif()
+endif()

@@ -1,0 +1,176 @@
+// The own BVH (bvh.h): binned SAH build, any-hit shadow-ray traversal.
+#include "baselines/bvh.h"
+
+#include "baselines/sampling.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sciagraph::baselines::detail {
+
+namespace {
+
+struct Box {
+  double lo[3] = {INFINITY, INFINITY, INFINITY};
+  double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  void grow(const double* p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  void grow(const Box& b) { grow(b.lo), grow(b.hi); }
+  double half_area() const {
+    if (lo[0] > hi[0]) return 0;
+    const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+    return x * y + y * z + z * x;
+  }
+};
+
+constexpr int kBins = 16;
+constexpr int kLeaf = 4;
+// Beyond this depth, halves instead of SAH: the traversal stack (kStack) then always suffices.
+constexpr int kMaxSahDepth = 96;
+constexpr int kStack = 192;
+
+struct Builder {
+  std::vector<Box> box;
+  std::vector<std::array<double, 3>> centre;
+  std::vector<int> idx;
+};
+
+}  // namespace
+
+void Bvh::build(const FloatScene& fs) {
+  tris_.clear();
+  nodes_.clear();
+  std::vector<Tri> all;
+  for (std::size_t fi = 0; fi < fs.faces.size(); ++fi) {
+    const FloatFace& f = fs.faces[fi];
+    for (const auto& t : f.tris)
+      all.push_back({f.v[t[0]], sub(f.v[t[1]], f.v[t[0]]), sub(f.v[t[2]], f.v[t[0]]), static_cast<int>(fi)});
+  }
+  if (all.empty()) return;
+  Builder b;
+  const int n = static_cast<int>(all.size());
+  b.box.resize(n), b.centre.resize(n), b.idx.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3d p1 = add(all[i].a, all[i].e1), p2 = add(all[i].a, all[i].e2);
+    b.box[i].grow(all[i].a.data()), b.box[i].grow(p1.data()), b.box[i].grow(p2.data());
+    for (int k = 0; k < 3; ++k) b.centre[i][k] = 0.5 * (b.box[i].lo[k] + b.box[i].hi[k]);
+    b.idx[i] = i;
+  }
+  nodes_.reserve(2 * n);
+  nodes_.push_back({});
+  struct Job { int node, begin, end, depth; };
+  std::vector<Job> jobs{{0, 0, n, 0}};
+  while (!jobs.empty()) {
+    const Job j = jobs.back();
+    jobs.pop_back();
+    Box bounds, cb;
+    for (int i = j.begin; i < j.end; ++i) bounds.grow(b.box[b.idx[i]]), cb.grow(b.centre[b.idx[i]].data());
+    Node& node = nodes_[j.node];
+    for (int k = 0; k < 3; ++k) node.lo[k] = bounds.lo[k], node.hi[k] = bounds.hi[k];
+    const int count = j.end - j.begin;
+    auto make_leaf = [&] { node.first = j.begin, node.count = count; };
+    if (count <= kLeaf) { make_leaf(); continue; }
+    // Binned SAH over the centroids' extent, on each axis.
+    int best_axis = -1, best_split = 0;
+    double best_cost = INFINITY;
+    for (int axis = 0; axis < 3 && j.depth < kMaxSahDepth; ++axis) {
+      const double ext = cb.hi[axis] - cb.lo[axis];
+      if (!(ext > 0)) continue;
+      Box bin_box[kBins];
+      int bin_count[kBins] = {};
+      auto bin_of = [&](int t) {
+        return std::min(kBins - 1, static_cast<int>(kBins * (b.centre[t][axis] - cb.lo[axis]) / ext));
+      };
+      for (int i = j.begin; i < j.end; ++i) {
+        const int t = b.idx[i], k = bin_of(t);
+        ++bin_count[k], bin_box[k].grow(b.box[t]);
+      }
+      double right_area[kBins];
+      int right_count[kBins];
+      Box acc;
+      int cnt = 0;
+      for (int k = kBins - 1; k > 0; --k) {
+        acc.grow(bin_box[k]), cnt += bin_count[k];
+        right_area[k] = acc.half_area(), right_count[k] = cnt;
+      }
+      acc = Box{}, cnt = 0;
+      for (int k = 0; k + 1 < kBins; ++k) {
+        acc.grow(bin_box[k]), cnt += bin_count[k];
+        if (cnt == 0 || right_count[k + 1] == 0) continue;
+        const double cost = acc.half_area() * cnt + right_area[k + 1] * right_count[k + 1];
+        if (cost < best_cost) best_cost = cost, best_axis = axis, best_split = k + 1;
+      }
+    }
+    int mid;
+    if (best_axis < 0) {  // one centroid for all, or too deep: split the list in halves
+      mid = j.begin + count / 2;
+    } else {
+      const double ext = cb.hi[best_axis] - cb.lo[best_axis];
+      auto* it = std::partition(b.idx.data() + j.begin, b.idx.data() + j.end, [&](int t) {
+        return std::min(kBins - 1, static_cast<int>(kBins * (b.centre[t][best_axis] - cb.lo[best_axis]) / ext)) <
+               best_split;
+      });
+      mid = static_cast<int>(it - b.idx.data());
+    }
+    const int left = static_cast<int>(nodes_.size());
+    node.first = left, node.count = 0;  // `node` is not used after the push_back below
+    nodes_.push_back({});
+    nodes_.push_back({});
+    jobs.push_back({left + 1, mid, j.end, j.depth + 1});
+    jobs.push_back({left, j.begin, mid, j.depth + 1});
+  }
+  tris_.reserve(n);
+  for (int i = 0; i < n; ++i) tris_.push_back(all[b.idx[i]]);
+}
+
+bool Bvh::occluded(const Vec3d& o, const Vec3d& d, double tnear, double tfar, int skip_face) const {
+  if (nodes_.empty()) return false;
+  // A zero direction component gets a huge finite inverse: its slab is then all or nothing
+  // within [tnear, tfar] (tfar is finite), and never NaN.
+  double inv[3];
+  for (int k = 0; k < 3; ++k) inv[k] = d[k] != 0 ? 1.0 / d[k] : 1e300;
+  auto hit_box = [&](const Node& nd) {
+    double t0 = tnear, t1 = tfar;
+    for (int k = 0; k < 3; ++k) {
+      double a = (nd.lo[k] - o[k]) * inv[k], b = (nd.hi[k] - o[k]) * inv[k];
+      if (a > b) std::swap(a, b);
+      t0 = a > t0 ? a : t0;
+      t1 = b < t1 ? b : t1;
+    }
+    return t0 <= t1;
+  };
+  int stack[kStack];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[stack[--top]];
+    if (!hit_box(nd)) continue;
+    if (nd.count == 0) {
+      stack[top++] = nd.first + 1;
+      stack[top++] = nd.first;
+      continue;
+    }
+    for (int i = nd.first; i < nd.first + nd.count; ++i) {
+      const Tri& t = tris_[i];
+      if (t.face == skip_face) continue;
+      // Möller–Trumbore.
+      const Vec3d pv = cross(d, t.e2);
+      const double det = dot(t.e1, pv);
+      if (det == 0) continue;  // the ray is parallel to the triangle's plane
+      const double inv_det = 1.0 / det;
+      const Vec3d tv = sub(o, t.a);
+      const double u = dot(tv, pv) * inv_det;
+      if (u < 0 || u > 1) continue;
+      const Vec3d qv = cross(tv, t.e1);
+      const double v = dot(d, qv) * inv_det;
+      if (v < 0 || u + v > 1) continue;
+      const double tt = dot(t.e2, qv) * inv_det;
+      if (tt > tnear && tt < tfar) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace sciagraph::baselines::detail
