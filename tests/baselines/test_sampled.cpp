@@ -197,18 +197,34 @@ BOOST_AUTO_TEST_CASE(square_occluder_under_vertical_sun) {
   }
   // The shadow map: the classified shadow is the union of texels (side t) whose centres lie in
   // [0,1]² (the bias, ≤ 11 t, is far below the occluder's height 1), so it differs from the
-  // square only within t of its boundary; the area samples (about one per texel, cells of side
-  // h ≈ t) add as much again: |error| ≤ P·(t + h) + 4·(t + h)², P = 4, h = t.
+  // square only within t of its boundary; the area samples (one per texel centre the ground
+  // covers, at least (8/t − 1)², so cells of side h ≤ t / (1 − t/8)) add one cell width:
+  // |error| ≤ P·(t + h) + 4·(t + h)², P = 4.
   for (int R : {256, 1024, 4096}) {
     const double t = detail::sun_frame(fs, {0, 0, 1}, R).texel;
     auto m = make_shadow_map({R});
     m->run(s, fs, sun);
     BOOST_TEST_CONTEXT(m->parameter() << " texel " << t) {
-      BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - 1.0), 4 * 2 * t + 4 * (2 * t) * (2 * t));
+      const double h = t / (1 - t / 8);
+      BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - 1.0), 4 * (t + h) + 4 * (t + h) * (t + h));
       BOOST_CHECK_EQUAL(m->shadow_areas()[1], 0.0);  // no shadow acne on the occluder
       BOOST_CHECK(m->in_shadow(0, {0.5, 0.5, 0}));
       BOOST_CHECK(!m->in_shadow(0, {1.5, 0.5, 0}));
       BOOST_CHECK(!m->in_shadow(1, {0.5, 0.5, 1}));
+      // The image axes are the world's y and x here, so a ground point is read at its texel's
+      // centre, within t/2 of it on each axis: a point 0.6·t or more from the square's edges
+      // (on both axes) is classified exactly.
+      const double e = 0.6 * t;
+      for (double a : {e, 0.25, 0.5, 0.75, 1 - e})
+        for (double off : {-e, e}) {
+          const bool in = off > 0;
+          BOOST_TEST_CONTEXT("a " << a << " offset " << off) {
+            BOOST_CHECK_EQUAL(m->in_shadow(0, {a, off, 0}), in);      // edge y = 0
+            BOOST_CHECK_EQUAL(m->in_shadow(0, {a, 1 - off, 0}), in);  // edge y = 1
+            BOOST_CHECK_EQUAL(m->in_shadow(0, {off, a, 0}), in);      // edge x = 0
+            BOOST_CHECK_EQUAL(m->in_shadow(0, {1 - off, a, 0}), in);  // edge x = 1
+          }
+        }
     }
   }
 }
@@ -346,11 +362,13 @@ BOOST_AUTO_TEST_CASE(embree_and_own_bvh_agree) {
 // The shadow on the ground lies within 2 of the light's foot (|x|, |y| < 5, the light's height),
 // so the −z cube face maps it; there the ground is parallel to the image and a texel covers
 // t = 2·5/R on it. As in (a): |error| ≤ P·(t + h) + 4·(t + h)², P the exact shadow's perimeter,
-// h = t (the ground's centroid lies below the light, where the sample count is taken from).
+// h the sample cells' side: the ground (area 256) covers at least the R² texel centres of the −z
+// face, so h ≤ √(256 / R²) = 1.6·t.
 BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
   Scene s;
   add_mesh(s, ground(-8, -8, 8, 8));
   add_mesh(s, box(-1, -1, 1, 1, 1, 2));
+  add_mesh(s, ground(-8, -8, 8, 8, 7, true));  // a ceiling beyond the light: occludes nothing
   s.lights.push_back(point_light({0.25, 0.125, 5}));
   const ShadowMap exact = compute_shadows(s, 0);
   const FloatScene fs = to_float(s);
@@ -362,7 +380,8 @@ BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
     m->run(s, fs, s.lights[0]);
     const double t = 10.0 / R;
     BOOST_TEST_CONTEXT(m->parameter()) {
-      BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), P * 2 * t + 4 * (2 * t) * (2 * t));
+      const double h = 1.6 * t;
+      BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), P * (t + h) + 4 * (t + h) * (t + h));
       for (std::size_t i = 1; i < s.faces.size(); ++i)
         BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Lit ? 0.0 : fs.faces[i].area);
       BOOST_CHECK(m->in_shadow(0, {0.25, 0.125, 0}));
@@ -375,6 +394,8 @@ BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
       m->run(s, fs, s.lights[0]);
       BOOST_TEST_CONTEXT(m->engine() << " " << m->parameter()) {
         BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), grid_area_bound(fs.faces[0], exact.faces[0].shadow, G));
+        for (std::size_t i = 1; i < s.faces.size(); ++i)
+          BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Lit ? 0.0 : fs.faces[i].area);
         BOOST_CHECK(m->in_shadow(0, {0.25, 0.125, 0}));
         BOOST_CHECK(!m->in_shadow(0, {3, 3, 0}));
       }

@@ -131,25 +131,32 @@ bool Bvh::occluded(const Vec3d& o, const Vec3d& d, double tnear, double tfar, in
   // within [tnear, tfar] (tfar is finite), and never NaN.
   double inv[3];
   for (int k = 0; k < 3; ++k) inv[k] = d[k] != 0 ? 1.0 / d[k] : 1e300;
-  auto hit_box = [&](const Node& nd) {
+  // Entry parameter of the ray into the node's box within [tnear, tfar], or +inf if it misses.
+  auto enter = [&](const Node& nd) {
     double t0 = tnear, t1 = tfar;
     for (int k = 0; k < 3; ++k) {
-      double a = (nd.lo[k] - o[k]) * inv[k], b = (nd.hi[k] - o[k]) * inv[k];
-      if (a > b) std::swap(a, b);
-      t0 = a > t0 ? a : t0;
-      t1 = b < t1 ? b : t1;
+      const double a = (nd.lo[k] - o[k]) * inv[k], b = (nd.hi[k] - o[k]) * inv[k];
+      t0 = std::max(t0, std::min(a, b));
+      t1 = std::min(t1, std::max(a, b));
     }
-    return t0 <= t1;
+    return t0 <= t1 ? t0 : INFINITY;
   };
+  if (enter(nodes_[0]) == INFINITY) return false;
   int stack[kStack];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& nd = nodes_[stack[--top]];
-    if (!hit_box(nd)) continue;
-    if (nd.count == 0) {
-      stack[top++] = nd.first + 1;
-      stack[top++] = nd.first;
+    if (nd.count == 0) {  // push the children the ray enters, the nearer one on top
+      const int l = nd.first, r = nd.first + 1;
+      const double tl = enter(nodes_[l]), tr = enter(nodes_[r]);
+      if (tl <= tr) {
+        if (tr != INFINITY) stack[top++] = r;
+        if (tl != INFINITY) stack[top++] = l;
+      } else {
+        if (tl != INFINITY) stack[top++] = l;
+        stack[top++] = r;
+      }
       continue;
     }
     for (int i = nd.first; i < nd.first + nd.count; ++i) {

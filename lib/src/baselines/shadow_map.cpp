@@ -17,8 +17,9 @@
 // the texel's world size (sun: map extent / R; cube map: 2·depth(p)/R, its size at p's depth).
 // Areas: a face in attached shadow counts whole without sampling; another is sampled at the
 // cell centres of a gu × gv grid over its chart's bounding box with square chart cells sized so
-// that about one sample falls on each texel the face covers (its area projected ⊥ the light,
-// over a texel's area there), gu and gv each capped at kMaxGrid = 4096 (16.7 M samples per face);
+// that about one sample falls on each texel the face covers (the texel centres its triangles
+// covered when rendered, visible or hidden; at least 1), gu and gv each capped at
+// kMaxGrid = 4096 (16.7 M samples per face);
 // area = face area × shadowed fraction (a face without a cell centre inside: its representative
 // point). Single-threaded. One map set per method, replaced by each run().
 #include "baselines/sampling.h"
@@ -55,10 +56,10 @@ struct DepthMap {
 struct ImageVertex { double x, y, q; };
 
 /// Rasterize one triangle into m at texel centres (top-left rule), keeping the nearest depth:
-/// depth = q, or 1/q when `inverse`.
-void rasterize(DepthMap& m, ImageVertex a, ImageVertex b, ImageVertex c, bool inverse) {
+/// depth = q, or 1/q when `inverse`. Returns the number of texel centres it covers.
+long long rasterize(DepthMap& m, ImageVertex a, ImageVertex b, ImageVertex c, bool inverse) {
   double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-  if (area == 0 || !std::isfinite(area)) return;  // edge-on to the light (or degenerate)
+  if (area == 0 || !std::isfinite(area)) return 0;  // edge-on to the light (or degenerate)
   if (area < 0) std::swap(b, c), area = -area;        // counter-clockwise from here on
   const ImageVertex v[3] = {a, b, c};
   // Edge k runs from v[k+1] to v[k+2] (opposite v[k]): E_k(x, y) = A x + B y + C > 0 inside.
@@ -76,8 +77,9 @@ void rasterize(DepthMap& m, ImageVertex a, ImageVertex b, ImageVertex c, bool in
   const int j1 = std::min(m.h - 1, static_cast<int>(std::floor(ymax - 0.5)));
   const int ib0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
   const int ib1 = std::min(m.w - 1, static_cast<int>(std::floor(xmax - 0.5)));
-  if (j0 > j1 || ib0 > ib1) return;
+  if (j0 > j1 || ib0 > ib1) return 0;
   const double inv_area = 1.0 / area;
+  long long covered = 0;
   for (int j = j0; j <= j1; ++j) {
     const double py = j + 0.5;
     // The row's span from the three half-planes (widened by a texel; the edge tests decide).
@@ -99,11 +101,13 @@ void rasterize(DepthMap& m, ImageVertex a, ImageVertex b, ImageVertex c, bool in
         in = e[k] > 0 || (e[k] == 0 && top_left[k]);
       }
       if (!in) continue;
+      ++covered;
       const double q = (e[0] * v[0].q + e[1] * v[1].q + e[2] * v[2].q) * inv_area;
       const float d = static_cast<float>(inverse ? 1.0 / q : q);
       if (d < row[i]) row[i] = d;
     }
   }
+  return covered;
 }
 
 class ShadowMapMethod final : public Method {
@@ -118,6 +122,7 @@ class ShadowMapMethod final : public Method {
   void run(const Scene&, const FloatScene& fs, const Light& light) override {
     fs_ = fs;
     light_ = to_float(light);
+    covered_.assign(fs_.faces.size(), 0);
     if (light_.sun) render_sun(); else render_cube();
     areas_.assign(fs_.faces.size(), 0.0);
     for (std::size_t i = 0; i < fs_.faces.size(); ++i) areas_[i] = face_area(static_cast<int>(i));
@@ -147,9 +152,11 @@ class ShadowMapMethod final : public Method {
     const auto& b = fs_.bbox;
     centre_ = {(b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2};
     sun_map_.reset(frame_.w, frame_.h);
-    for (const FloatFace& f : fs_.faces)
-      for (const auto& t : f.tris)
-        rasterize(sun_map_, sun_image(f.v[t[0]]), sun_image(f.v[t[1]]), sun_image(f.v[t[2]]), false);
+    for (std::size_t i = 0; i < fs_.faces.size(); ++i)
+      for (const auto& t : fs_.faces[i].tris) {
+        const auto& v = fs_.faces[i].v;
+        covered_[i] += rasterize(sun_map_, sun_image(v[t[0]]), sun_image(v[t[1]]), sun_image(v[t[2]]), false);
+      }
   }
 
   // ---- point light: a cube map ----------------------------------------------------------------
@@ -170,8 +177,9 @@ class ShadowMapMethod final : public Method {
     cube_.resize(6);
     for (auto& m : cube_) m.reset(opt_.resolution, opt_.resolution);
     std::vector<Vec3d> poly, clipped;
-    for (const FloatFace& f : fs_.faces)
-      for (const auto& t : f.tris) {
+    for (std::size_t fi = 0; fi < fs_.faces.size(); ++fi)
+      for (const auto& t : fs_.faces[fi].tris) {
+        const FloatFace& f = fs_.faces[fi];
         const Vec3d d[3] = {sub(f.v[t[0]], light_.pos), sub(f.v[t[1]], light_.pos), sub(f.v[t[2]], light_.pos)};
         for (int k = 0; k < 6; ++k) {
           const double z[3] = {face_depth(k, d[0]), face_depth(k, d[1]), face_depth(k, d[2])};
@@ -185,7 +193,7 @@ class ShadowMapMethod final : public Method {
             if (in_i != in_j) clipped.push_back(add(d[i], scale(sub(d[j], d[i]), (near_ - z[i]) / (z[j] - z[i]))));
           }
           for (std::size_t i = 1; i + 1 < clipped.size(); ++i)
-            rasterize(cube_[k], cube_image(k, clipped[0]), cube_image(k, clipped[i]), cube_image(k, clipped[i + 1]),
+            covered_[fi] += rasterize(cube_[k], cube_image(k, clipped[0]), cube_image(k, clipped[i]), cube_image(k, clipped[i + 1]),
                       true);
         }
       }
@@ -216,24 +224,10 @@ class ShadowMapMethod final : public Method {
     return z - bias > cube_[k].at(x.x, x.y);
   }
 
-  // Texels face f covers: its area projected ⊥ the light over a texel's area there.
-  double footprint_texels(const FloatFace& f) const {
-    if (light_.sun) return f.area * std::abs(dot(f.n, light_.dir)) / (frame_.texel * frame_.texel);
-    Vec3d c{0, 0, 0};
-    for (const Vec3d& p : f.v) c = add(c, p);
-    const Vec3d d = sub(scale(c, 1.0 / f.v.size()), light_.pos);
-    const double r = norm(d);
-    const double z = face_depth(cube_face_of(d), d);
-    if (!(z > 0)) return 1;
-    const double texel = 2 * z / opt_.resolution;
-    // A texel at depth z, seen along d: texel² · cos φ with cos φ = z / r.
-    return f.area * std::abs(dot(f.n, d)) / r / (texel * texel * z / r);
-  }
-
   double face_area(int i) const {
     const FloatFace& f = fs_.faces[i];
     if (attached_shadow(f, light_)) return f.area;
-    const double n = std::max(1.0, footprint_texels(f));
+    const double n = static_cast<double>(std::max<long long>(1, covered_[i]));
     double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
     for (const Vec3d& p : f.v) {
       u0 = std::min(u0, p[f.ua]), u1 = std::max(u1, p[f.ua]);
@@ -257,6 +251,7 @@ class ShadowMapMethod final : public Method {
   FloatScene fs_;
   FloatLight light_;
   std::vector<double> areas_;
+  std::vector<long long> covered_;  ///< per face: texel centres its triangles cover (hidden or not)
 };
 
 }  // namespace
