@@ -13,7 +13,7 @@ target_compile_definitions(sciagraph_tests PRIVATE
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
     shadows_invariants shadows_oracle shadows_degenerate view_pass depth_order_dag view_writers robustness accuracy
-    baselines_sampled)
+    baselines_float_pipeline baselines_sampled)
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

@@ -154,7 +154,8 @@ class RaySampled final : public Method {
 #ifdef SCIAGRAPH_HAS_EMBREE
     if (embree_) {
       if (!device_) device_ = rtcNewDevice("threads=1");
-      if (!device_) throw std::runtime_error("ray-sampled: Embree device: error " + std::to_string(rtcGetDeviceError(nullptr)));
+      if (!device_)
+        throw std::runtime_error("ray-sampled: Embree device: error " + std::to_string(rtcGetDeviceError(nullptr)));
       std::size_t nv = 0, nt = 0;
       for (const FloatFace& f : fs_.faces) nv += f.v.size(), nt += f.tris.size();
       scene_ = rtcNewScene(device_);

@@ -176,7 +176,7 @@ class ShadowMapMethod final : public Method {
     near_ = origin_epsilon(fs_);
     cube_.resize(6);
     for (auto& m : cube_) m.reset(opt_.resolution, opt_.resolution);
-    std::vector<Vec3d> poly, clipped;
+    std::vector<Vec3d> clipped;
     for (std::size_t fi = 0; fi < fs_.faces.size(); ++fi)
       for (const auto& t : fs_.faces[fi].tris) {
         const FloatFace& f = fs_.faces[fi];
@@ -193,8 +193,8 @@ class ShadowMapMethod final : public Method {
             if (in_i != in_j) clipped.push_back(add(d[i], scale(sub(d[j], d[i]), (near_ - z[i]) / (z[j] - z[i]))));
           }
           for (std::size_t i = 1; i + 1 < clipped.size(); ++i)
-            covered_[fi] += rasterize(cube_[k], cube_image(k, clipped[0]), cube_image(k, clipped[i]), cube_image(k, clipped[i + 1]),
-                      true);
+            covered_[fi] += rasterize(cube_[k], cube_image(k, clipped[0]), cube_image(k, clipped[i]),
+                                      cube_image(k, clipped[i + 1]), true);
         }
       }
   }
