@@ -17,22 +17,25 @@
 // exact pipeline; projected (parallel along the sun, centrally from the light) into R's chart,
 // oriented counter-clockwise by its signed area, dropped when that area is 0 or when its interior
 // misses R's (box test, then the separating-axis test with the kernel's orientation predicate, as
-// in the exact pipeline). All casts of R are joined at once (Polygon_set_2<K>::join over the range), intersected with
-// R; shadow area = planar area / |n_axis| (n unit). No convex-hull units, no clipping of casts to
-// convex receivers, no "one cast covers R" shortcut: those are the exact pipeline's speed-ups on
-// top of the same algorithm.
+// in the exact pipeline). All casts of R are joined at once (Polygon_set_2<K>::join over the
+// range), intersected with R; shadow area = planar area / |n_axis| (n unit). No convex-hull units,
+// no clipping of casts to convex receivers, no "one cast covers R" shortcut: those are the exact
+// pipeline's speed-ups on top of the same algorithm.
 //
 // Failures. CGAL checks are ON in this translation unit (CGAL_DEBUG below, before any CGAL
 // header): Polygon_set_2 then validates every input polygon (simple, counter-clockwise) and the
-// arrangement code checks its preconditions, so a violated one throws CGAL::Failure_exception and
-// is counted, where a Release build would silently go on with a corrupted arrangement. Each
+// arrangement code checks its assertions (Arr_segment_traits_2::Intersect_2: the supporting lines
+// of two crossing segments meet, inside both x-ranges), so a violation throws
+// CGAL::Failure_exception and is counted. Without checks (measured: random_city(200) under any
+// of five suns) the same receivers crash the process with SIGSEGV inside the sweep. Each
 // receiver's work is wrapped in try/catch(const std::exception&): count, first messages, area NaN,
-// no shadow polygons (in_shadow then reads its points as lit). "Garbage" is a result that cannot
-// be right — a polygon with holes that is_valid_polygon_with_holes rejects (or whose validation
-// throws), an area that is NaN, negative, or larger than the face beyond rounding (1e-9 relative)
-// — counted and reported in messages(); its area is kept as computed (it is the method's answer).
-// CGAL's warnings during run() (failed checks CGAL lets pass) are counted and listed too, not
-// printed.
+// no shadow polygons (in_shadow then reads its points as lit). A Polygon_set_2 whose join threw
+// is leaked, not destroyed (its arrangement may already be deleted by the merge). "Garbage" is a
+// result that cannot be right — a polygon with holes that is_valid_polygon_with_holes rejects (or
+// whose validation throws), an area that is NaN, negative, or larger than the face beyond
+// rounding (1e-9 relative) — counted and reported in messages(); its area is kept as computed (it
+// is the method's answer). CGAL's warnings during run() (failed checks CGAL lets pass) are counted
+// and listed too, not printed.
 // Caveat of checks in one TU: CGAL's inline templates instantiated here with checks (Epick
 // predicates, Polygon_2) may also be the copies the linker keeps for other TUs — an ODR
 // violation that only changes whether some CGAL assertions run elsewhere, never a result.
