@@ -7,6 +7,10 @@
 #include <array>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sciagraph::baselines::detail {
 
 namespace {
@@ -131,7 +135,26 @@ bool Bvh::occluded(const Vec3d& o, const Vec3d& d, double tnear, double tfar, in
   // within [tnear, tfar] (tfar is finite), and never NaN.
   double inv[3];
   for (int k = 0; k < 3; ++k) inv[k] = d[k] != 0 ? 1.0 / d[k] : 1e300;
-  // Entry parameter of the ray into the node's box within [tnear, tfar], or +inf if it misses.
+  // Entry parameters of the ray into the boxes of nodes a and b (within [tnear, tfar]; +inf
+  // where it misses), both at once with SSE2 where there is SSE2.
+#if defined(__SSE2__)
+  const __m128d ok[3] = {_mm_set1_pd(o[0]), _mm_set1_pd(o[1]), _mm_set1_pd(o[2])};
+  const __m128d ik[3] = {_mm_set1_pd(inv[0]), _mm_set1_pd(inv[1]), _mm_set1_pd(inv[2])};
+  const __m128d tn = _mm_set1_pd(tnear), tf = _mm_set1_pd(tfar), miss = _mm_set1_pd(INFINITY);
+  auto enter2 = [&](const Node& a, const Node& b, double& ta, double& tb) {
+    __m128d t0 = tn, t1 = tf;
+    for (int k = 0; k < 3; ++k) {
+      const __m128d x = _mm_mul_pd(_mm_sub_pd(_mm_set_pd(b.lo[k], a.lo[k]), ok[k]), ik[k]);
+      const __m128d y = _mm_mul_pd(_mm_sub_pd(_mm_set_pd(b.hi[k], a.hi[k]), ok[k]), ik[k]);
+      t0 = _mm_max_pd(t0, _mm_min_pd(x, y));
+      t1 = _mm_min_pd(t1, _mm_max_pd(x, y));
+    }
+    const __m128d hit = _mm_cmple_pd(t0, t1);
+    const __m128d t = _mm_or_pd(_mm_and_pd(hit, t0), _mm_andnot_pd(hit, miss));
+    _mm_storel_pd(&ta, t);
+    _mm_storeh_pd(&tb, t);
+  };
+#else
   auto enter = [&](const Node& nd) {
     double t0 = tnear, t1 = tfar;
     for (int k = 0; k < 3; ++k) {
@@ -141,15 +164,22 @@ bool Bvh::occluded(const Vec3d& o, const Vec3d& d, double tnear, double tfar, in
     }
     return t0 <= t1 ? t0 : INFINITY;
   };
-  if (enter(nodes_[0]) == INFINITY) return false;
+  auto enter2 = [&](const Node& a, const Node& b, double& ta, double& tb) { ta = enter(a), tb = enter(b); };
+#endif
   int stack[kStack];
   int top = 0;
+  {
+    double t_root, unused;
+    enter2(nodes_[0], nodes_[0], t_root, unused);
+    if (t_root == INFINITY) return false;
+  }
   stack[top++] = 0;
   while (top > 0) {
     const Node& nd = nodes_[stack[--top]];
     if (nd.count == 0) {  // push the children the ray enters, the nearer one on top
       const int l = nd.first, r = nd.first + 1;
-      const double tl = enter(nodes_[l]), tr = enter(nodes_[r]);
+      double tl, tr;
+      enter2(nodes_[l], nodes_[r], tl, tr);
       if (tl <= tr) {
         if (tr != INFINITY) stack[top++] = r;
         if (tl != INFINITY) stack[top++] = l;
