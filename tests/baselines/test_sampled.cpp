@@ -440,4 +440,23 @@ BOOST_AUTO_TEST_CASE(attached_faces_are_wholly_in_shadow) {
   }
 }
 
+// Nothing to occlude: an empty scene runs, and a lone ground quad is lit everywhere.
+BOOST_AUTO_TEST_CASE(empty_scene_and_lone_face) {
+  Scene empty, lone;
+  add_mesh(lone, ground(-2, -2, 2, 2));
+  for (const Light& light : {sun_from_angles(30, 40), point_light({0.5, 0.5, 3})}) {
+    std::vector<std::unique_ptr<Method>> methods = ray_methods(8);
+    methods.push_back(make_shadow_map({64}));
+    for (auto& m : methods) {
+      BOOST_TEST_CONTEXT(m->name() << " " << m->engine() << " " << light.name) {
+        m->run(empty, to_float(empty), light);
+        BOOST_CHECK(m->shadow_areas().empty());
+        m->run(lone, to_float(lone), light);
+        BOOST_REQUIRE_EQUAL(m->shadow_areas().size(), 1u);
+        BOOST_CHECK_EQUAL(m->shadow_areas()[0], 0.0);
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

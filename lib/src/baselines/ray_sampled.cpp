@@ -161,9 +161,13 @@ class RaySampled final : public Method {
       scene_ = rtcNewScene(device_);
       rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
       rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+      if (nt == 0) {  // nothing can occlude: an empty scene
+        rtcCommitScene(scene_);
+        return;
+      }
       RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                             3 * sizeof(float), std::max<std::size_t>(nv, 1)));
+                                                             3 * sizeof(float), nv));
       auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                 3 * sizeof(unsigned), nt));
       prim_face_.clear();
