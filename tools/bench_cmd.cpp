@@ -103,14 +103,14 @@ std::string secs(double v) {
 }
 
 void print_header(std::ostream& os) {
-  os << std::left << std::setw(16) << "scene" << std::setw(8) << "light" << std::setw(16) << "method" << std::setw(12)
+  os << std::left << std::setw(16) << "scene" << std::setw(11) << "light" << std::setw(16) << "method" << std::setw(12)
      << "param" << std::right << std::setw(10) << "time s" << std::setw(11) << "total err" << std::setw(11)
      << "mean face" << std::setw(11) << "max face" << std::setw(11) << "misclass" << std::setw(6) << "exc"
      << "  status\n";
 }
 
 void print_row(std::ostream& os, const AccuracyRow& r) {
-  os << std::left << std::setw(16) << r.scene << std::setw(8) << r.light << std::setw(16) << r.method << std::setw(12)
+  os << std::left << std::setw(16) << r.scene << std::setw(11) << r.light << std::setw(16) << r.method << std::setw(12)
      << (r.parameter.empty() ? r.engine : r.parameter) << std::right << std::setw(10) << secs(r.seconds)
      << std::setw(11) << sci(r.total_error) << std::setw(11) << sci(r.mean_face_error) << std::setw(11)
      << sci(r.max_face_error) << std::setw(11) << sci(r.misclassified_fraction()) << std::setw(6) << r.exceptions

@@ -21,7 +21,7 @@ namespace {
 struct SelftestArgs {
   std::string data;
   int points = 8;
-  bool stress = false, verbose = false;
+  bool stress = false, verbose = false, no_paths = false;
   std::vector<std::string> cases;
 };
 
@@ -30,6 +30,7 @@ int run(const SelftestArgs& a) {
   opt.data_dir = a.data;
   opt.points_per_face = a.points;
   opt.cases = a.cases;
+  opt.paths = !a.no_paths;
   if (a.verbose) opt.progress = [](const std::string& c) { std::cerr << "selftest: " << c << "\n"; };
   const SelftestReport rep = run_selftest(opt);
   rep.print_table(std::cout);
@@ -58,6 +59,8 @@ std::function<int()> add_selftest_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   sub->add_option("--case", a->cases, "run only this case (file stem; repeatable)");
   sub->add_flag("--stress", a->stress, "also run the near-degenerate stress families (eps = 1e-3 .. 1e-15)");
+  sub->add_flag("--no-paths", a->no_paths,
+                "skip re-running each variant on the light pass's other code paths (convex_hulls, fast_booleans, early_cover)");
   sub->add_flag("-v,--verbose", a->verbose, "name each case on stderr as it starts");
   return [a]() { return run(*a); };
 }

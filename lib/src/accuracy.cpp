@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -211,6 +212,8 @@ AccuracyRow run_isolated(const std::function<AccuracyRow()>& fn, const AccuracyR
     r.seconds = std::numeric_limits<double>::quiet_NaN();
     return r;
   };
+  // For a debugger: SCIAGRAPH_BENCH_IN_PROCESS=1 runs every measurement in this process.
+  if (const char* e = std::getenv("SCIAGRAPH_BENCH_IN_PROCESS"); e && *e && *e != '0') return fn();
   int fd[2];
   if (pipe(fd) != 0) return fn();
   std::cout.flush();
@@ -223,6 +226,8 @@ AccuracyRow run_isolated(const std::function<AccuracyRow()>& fn, const AccuracyR
   }
   if (pid == 0) {
     close(fd[0]);
+    // A crash must end the child: drop handlers the parent installed (a test framework's, say).
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
     std::string out;
     try {
       out = serialize(fn());

@@ -196,6 +196,43 @@ void check_map(const Scene& scene, const ShadowMap& map, const Light& light, int
               std::to_string(pts) + ")");
 }
 
+// The same map from the light pass's other code paths: generic per-face casts instead of convex
+// hulls, generic Polygon_set_2 instead of the convex-receiver shortcuts, early stop on cover. The
+// answers must be identical (states, exact areas, regions as sets), so a bug shows which path.
+void check_paths(const Scene& scene, const ShadowMap& map, int light, const std::string& where, Sink& sink) {
+  struct Alt {
+    const char* name;
+    ShadowOptions opt;
+  };
+  std::vector<Alt> alts(3);
+  alts[0].name = "convex_hulls=false";
+  alts[0].opt.convex_hulls = false;
+  alts[1].name = "fast_booleans=false";
+  alts[1].opt.fast_booleans = false;
+  alts[2].name = "early_cover=true";
+  alts[2].opt.early_cover = true;
+  for (const Alt& alt : alts) {
+    const ShadowMap other = compute_shadows(scene, light, alt.opt);
+    for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+      const FaceShadow& a = map.faces[i];
+      const FaceShadow& b = other.faces.at(i);
+      const std::string at = where + " [" + alt.name + "]: face " + std::to_string(i);
+      if (a.state != b.state) {
+        sink.fail(at + ": state " + to_string(b.state) + ", default path " + to_string(a.state));
+        continue;
+      }
+      if (a.shadow_area.planar != b.shadow_area.planar) {
+        sink.fail(at + ": shadow area " + rational_string(b.shadow_area.planar) + ", default path " +
+                  rational_string(a.shadow_area.planar));
+        continue;
+      }
+      if (!a.shadow.empty() && !is_whole_face(a.shadow, scene.faces[i].polygon) &&
+          !CGAL::is_zero(symmetric_difference_area(a.shadow, b.shadow)))
+        sink.fail(at + ": the same shadow area but a different region");
+    }
+  }
+}
+
 // ------------------------------------------------------------------------------- variants
 
 struct Variant {
@@ -565,6 +602,7 @@ SelftestCaseResult run_case(const fs::path& file, const SelftestOptions& opt) {
           maps.push_back(compute_shadows(s, static_cast<int>(l)));
           check_map(s, maps.back(), s.lights[l], opt.points_per_face, rng,
                     v.name + ": light " + std::to_string(l), sink);
+          if (opt.paths) check_paths(s, maps.back(), static_cast<int>(l), v.name + ": light " + std::to_string(l), sink);
         }
         if (v.kind == Variant::Kind::AsGiven) {
           cr.faces = r.faces;

@@ -77,7 +77,8 @@ AccuracyRow measure(const Scene& scene, const baselines::FloatScene& fs, int lig
                     baselines::Method& method);
 
 /// Run `fn` in a child process with a time limit; a crash (signal) or a timeout gives a row with
-/// status "crash: <signal>" / "timeout" and `fallback`'s names. Without fork support: in process.
+/// status "crash" / "timeout" and `fallback`'s names. In process when fork fails or the
+/// environment sets SCIAGRAPH_BENCH_IN_PROCESS=1 (for a debugger).
 AccuracyRow run_isolated(const std::function<AccuracyRow()>& fn, const AccuracyRow& fallback, double seconds_limit);
 
 /// CSV with a header line; one line per row.

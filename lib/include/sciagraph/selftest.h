@@ -15,7 +15,8 @@
 // every convex piece of its map (points on a map boundary are skipped and counted); for the
 // exact similarities, every face's state and lit and shadow area² (planar²·scale_sq) equal the
 // base case's times the factor (faces matched through the reordering; the triangles of a split
-// face summed). NAME.expected.json, when present, holds exact answers of the base case (states,
+// face summed); with `paths`, the light pass's other code paths give the identical map.
+// NAME.expected.json, when present, holds exact answers of the base case (states,
 // shadow and lit areas as ExactArea::exact_string(), dropped and triangulated face counts), or
 // the message fragment of the InputError that every variant must raise. Every exception is
 // caught and recorded with its message. Everything checked is exact; only the times are not.
@@ -53,6 +54,10 @@ struct SelftestOptions {
   unsigned seed = 1;                  ///< sampling seed
   std::vector<std::string> cases;     ///< only these case names (file stems); empty = all
   std::vector<std::string> variants;  ///< only these variants; empty = all ("as given" always runs)
+  /// Also run the light pass's other code paths (convex_hulls=false, fast_booleans=false,
+  /// early_cover=true) on every variant and require the identical map (states, exact areas,
+  /// regions as sets).
+  bool paths = true;
   std::function<void(const std::string&)> progress;  ///< called with each case name before it runs
 };
 
