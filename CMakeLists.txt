@@ -30,11 +30,37 @@ find_package(CLI11 CONFIG QUIET)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 
+# Checked builds (docs/robustness.md): sanitizers for every target (scripts/sanitize.sh), and the
+# libFuzzer targets of tests/fuzz (scripts/fuzz.sh). Both replace malloc, so tcmalloc is off.
+# UBSan's vptr check is off: CGAL's arrangement DCEL downcasts its base records (Arr_face, …) to
+# the derived types on every Boolean operation (CGAL issues #5241, #9140), which it reports, and
+# its slow path makes a small light pass take seconds. Every other UBSan check stays on.
+set(SCIAGRAPH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (tcmalloc off)")
+option(SCIAGRAPH_FUZZ "libFuzzer targets (Clang only; everything built with ASan and UBSan)" OFF)
+if(SCIAGRAPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SCIAGRAPH_FUZZ needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with CXX=clang++ (scripts/fuzz.sh)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)  # fuzz targets add -fsanitize=fuzzer
+endif()
+if(SCIAGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=${SCIAGRAPH_SANITIZE} -fno-omit-frame-pointer)
+  if(SCIAGRAPH_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined -fno-sanitize=vptr)  # UB fails the test
+  endif()
+  add_link_options(-fsanitize=${SCIAGRAPH_SANITIZE})
+endif()
+
 # Epeck allocates a small node per lazy operation; tcmalloc's thread caches cut the light pass's
 # time by about a quarter against glibc malloc (docs/benchmarks.md). Linked into executables only.
 option(SCIAGRAPH_TCMALLOC "Link executables with tcmalloc_minimal when found" ON)
 set(SCIAGRAPH_MALLOC_LIB "")
-if(SCIAGRAPH_TCMALLOC)
+if(SCIAGRAPH_TCMALLOC AND (SCIAGRAPH_FUZZ OR SCIAGRAPH_SANITIZE))
+  message(STATUS "sciagraph: tcmalloc off (sanitizers replace malloc)")
+elseif(SCIAGRAPH_TCMALLOC)
   find_library(TCMALLOC_MINIMAL_LIB NAMES tcmalloc_minimal)
   if(TCMALLOC_MINIMAL_LIB)
     set(SCIAGRAPH_MALLOC_LIB ${TCMALLOC_MINIMAL_LIB})
@@ -52,4 +78,7 @@ if(SCIAGRAPH_BUILD_TESTS)
 endif()
 if(SCIAGRAPH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SCIAGRAPH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

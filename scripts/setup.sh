@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Install the Debian packages sciagraph needs (idempotent, --no-install-recommends), then
 # configure (Ninja, ccache) and build into ./build. Usage: scripts/setup.sh [build-dir]
+# `scripts/setup.sh --packages-only [EXTRA_PACKAGE...]` installs the packages (and the extra ones,
+# e.g. clang for scripts/fuzz.sh) and stops: the checked builds reuse this list.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+packages_only=0
+extra=()
+if [[ ${1:-} == --packages-only ]]; then packages_only=1; shift; extra=("$@"); set --; fi
 build=${1:-$here/build}
 packages=(
   g++ cmake ninja-build ccache pkg-config
@@ -11,7 +16,7 @@ packages=(
   libgoogle-perftools-dev libembree-dev
 )
 missing=()
-for p in "${packages[@]}"; do
+for p in "${packages[@]}" ${extra[@]+"${extra[@]}"}; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -23,6 +28,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup: all Debian packages present"
 fi
+[ "$packages_only" -eq 1 ] && exit 0
 jobs=$(nproc)
 start=$(date +%s)
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null

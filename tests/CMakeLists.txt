@@ -3,6 +3,8 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 file(GLOB SCIAGRAPH_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# The libFuzzer mains (tests/fuzz/CMakeLists.txt, SCIAGRAPH_FUZZ); their entries are tested here.
+list(FILTER SCIAGRAPH_TEST_SOURCES EXCLUDE REGEX "/fuzz/fuzz_(mesh|scene|light_pass)\\.cpp$")
 add_executable(sciagraph_tests ${SCIAGRAPH_TEST_SOURCES})
 target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph Boost::unit_test_framework
                       nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -13,7 +15,8 @@ target_compile_definitions(sciagraph_tests PRIVATE
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
     shadows_invariants shadows_oracle shadows_degenerate view_pass depth_order_dag view_writers robustness accuracy
-    baselines_float_pipeline baselines_sampled)
+    baselines_float_pipeline baselines_sampled
+    fuzz_regressions)
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

@@ -55,14 +55,22 @@ bool oracle_in_shadow(const Scene& scene, int face, const Point2& p, const Light
   return false;
 }
 
+namespace {
+// Polygon_2::bounded_side requires a simple polygon; Boolean results may touch themselves at a
+// vertex (weakly simple), where the crossing count of the free function is still right.
+CGAL::Bounded_side side_of(const Polygon2& poly, const Point2& p) {
+  return CGAL::bounded_side_2(poly.vertices_begin(), poly.vertices_end(), p, Kernel());
+}
+}  // namespace
+
 int locate(const std::vector<PolygonWithHoles2>& region, const Point2& p) {
   for (const auto& pwh : region) {
-    const auto side = pwh.outer_boundary().bounded_side(p);
+    const auto side = side_of(pwh.outer_boundary(), p);
     if (side == CGAL::ON_BOUNDARY) return 0;
     if (side == CGAL::ON_UNBOUNDED_SIDE) continue;
     bool in_hole = false;
     for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
-      const auto hs = h->bounded_side(p);
+      const auto hs = side_of(*h, p);
       if (hs == CGAL::ON_BOUNDARY) return 0;
       if (hs == CGAL::ON_BOUNDED_SIDE) { in_hole = true; break; }
     }

@@ -104,7 +104,10 @@ VisibleMap compute_visibility(const Scene& scene, const ExactCamera& camera, con
     for (std::size_t l = 0; l < vm.shadows.size(); ++l) {
       const FaceShadow& fs = vm.shadows[l].faces[i];
       std::vector<std::pair<Region, std::vector<char>>> next;
-      for (auto& [reg, flags] : parts) {
+      for (auto& part : parts) {
+        // Not a structured binding: C++17 lambdas cannot capture one (Clang rejects `with`).
+        auto& reg = part.first;
+        auto& flags = part.second;
         if (whole_face && l == 0 && fs.state == FaceState::Lit && !fs.shadow.empty() && !fs.lit.empty()) {
           // The whole face is visible: its lit and shadow parts are the regions, no Boolean.
           std::vector<char> lit1{1}, lit0{0};
