@@ -38,3 +38,13 @@ foreach(bad ${SCIAGRAPH_BAD})
 endforeach()
 
 target_link_libraries(sciagraph_tests PRIVATE ${SCIAGRAPH_MALLOC_LIB})
+
+# The command line end to end: `sciagraph bench --quick --robustness` runs every method (each
+# float one in a child process) on the lecture scene, a city and the quick robustness set; it
+# exits non-zero if the exact method ever disagrees with the exact oracle.
+if(TARGET sciagraph_cli)
+  add_test(NAME cli:bench-quick
+           COMMAND sciagraph_cli bench --quick --robustness -o ${CMAKE_CURRENT_BINARY_DIR}/cli-bench)
+  set_tests_properties(cli:bench-quick PROPERTIES
+                       PASS_REGULAR_EXPRESSION "exact method 0 disagreements with the oracle" TIMEOUT 900)
+endif()

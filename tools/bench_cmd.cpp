@@ -2,8 +2,8 @@
 // baselines (shadow mapping R×R, ray-sampled G×G per face, the polygon pipeline on Epick and on
 // Simple_cartesian<double>) on generated cities and the bundled scenes; with --robustness, the
 // wrong answers, exceptions, crashes and timeouts of each method on every scene of the degenerate
-// suite and the stress families. Writes bench.csv, plot-SCENE-LIGHT.svg and robustness.csv, prints
-// tables and a one-line summary. Every float method runs in a child process with a time limit
+// suite and the stress families. Writes bench.csv, bench.md (the table), plot-SCENE-LIGHT.svg and
+// robustness.csv (+ robustness.md), prints tables and a one-line summary. Every float method runs in a child process with a time limit
 // (accuracy.h). See docs/benchmarks.md.
 #include "common.h"
 
@@ -123,6 +123,17 @@ std::string file_safe(std::string s) {
   return s;
 }
 
+// The rows as a Markdown table (docs/benchmarks.md takes it as is).
+void write_markdown(std::ostream& os, const std::vector<AccuracyRow>& rows) {
+  os << "| scene | light | faces | method | param | time s | total err | mean face err | max face err | "
+        "misclassified | exceptions | status |\n|---|---|---:|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const auto& r : rows)
+    os << "| " << r.scene << " | " << r.light << " | " << r.faces << " | " << r.method << " | "
+       << (r.parameter.empty() ? r.engine : r.parameter) << " | " << secs(r.seconds) << " | " << sci(r.total_error)
+       << " | " << sci(r.mean_face_error) << " | " << sci(r.max_face_error) << " | " << sci(r.misclassified_fraction())
+       << " | " << r.exceptions << " | " << r.status << " |\n";
+}
+
 struct NamedScene {
   std::string name;
   Scene scene;
@@ -150,9 +161,9 @@ std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
   for (int n : cities) {
     Scene s = generate_city(n, 1);
     s.lights.push_back(sun_from_angles(135, 35, "sun"));
-    // A street lamp among the buildings, above the roofs' mean height.
+    // A floodlight above the roofs (heights are at most 40), off the city's centre.
     const double ext = 30 * std::sqrt(static_cast<double>(n));
-    s.lights.push_back(point_light({ext * 0.1, ext * 0.05, 25}, 1.0, "lamp"));
+    s.lights.push_back(point_light({ext * 0.1, ext * 0.05, 60}, 1.0, "lamp"));
     out.push_back({"city-" + std::to_string(n), std::move(s)});
   }
   return out;
@@ -286,17 +297,26 @@ int run_robustness(const BenchArgs& a, std::vector<AccuracyRow>& rows, std::map<
   return visited;
 }
 
-void print_tally(std::ostream& os, const std::map<std::string, Tally>& tally, const std::vector<std::string>& order) {
-  os << std::left << std::setw(22) << "method" << std::right << std::setw(8) << "runs" << std::setw(14)
-     << "misclassify" << std::setw(12) << "area>1e-9" << std::setw(12) << "exceptions" << std::setw(9) << "crashes"
-     << std::setw(10) << "timeouts" << std::setw(14) << "bad points" << "\n";
+void print_tally(std::ostream& os, const std::map<std::string, Tally>& tally, const std::vector<std::string>& order,
+                 bool markdown = false) {
+  if (markdown)
+    os << "| method | runs | misclassify | area error > 1e-9 | exceptions | crashes | timeouts | misclassified points |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  else
+    os << std::left << std::setw(22) << "method" << std::right << std::setw(8) << "runs" << std::setw(14)
+       << "misclassify" << std::setw(12) << "area>1e-9" << std::setw(12) << "exceptions" << std::setw(9) << "crashes"
+       << std::setw(10) << "timeouts" << std::setw(14) << "bad points" << "\n";
   for (const auto& k : order) {
     const Tally& t = tally.at(k);
     std::ostringstream pts;
     pts << t.misclassified << "/" << t.points;
-    os << std::left << std::setw(22) << k << std::right << std::setw(8) << t.scenes << std::setw(14)
-       << t.misclassifies << std::setw(12) << t.area_off << std::setw(12) << t.exceptions << std::setw(9)
-       << t.crashes << std::setw(10) << t.timeouts << std::setw(14) << pts.str() << "\n";
+    if (markdown)
+      os << "| " << k << " | " << t.scenes << " | " << t.misclassifies << " | " << t.area_off << " | " << t.exceptions
+         << " | " << t.crashes << " | " << t.timeouts << " | " << pts.str() << " |\n";
+    else
+      os << std::left << std::setw(22) << k << std::right << std::setw(8) << t.scenes << std::setw(14)
+         << t.misclassifies << std::setw(12) << t.area_off << std::setw(12) << t.exceptions << std::setw(9)
+         << t.crashes << std::setw(10) << t.timeouts << std::setw(14) << pts.str() << "\n";
   }
 }
 
@@ -314,7 +334,9 @@ int run(BenchArgs a) {
     const std::string csv = (fs::path(a.out) / "bench.csv").string();
     std::ofstream o(csv);
     write_csv(o, rows);
-    std::cout << "bench: wrote " << csv << " and plot-*.svg in " << a.out << "\n";
+    std::ofstream md(fs::path(a.out) / "bench.md");
+    write_markdown(md, rows);
+    std::cout << "bench: wrote " << csv << ", bench.md and plot-*.svg in " << a.out << "\n";
   }
   std::size_t robust_runs = 0;
   std::map<std::string, Tally> tally;
@@ -327,7 +349,9 @@ int run(BenchArgs a) {
     const std::string csv = (fs::path(a.out) / "robustness.csv").string();
     std::ofstream o(csv);
     write_csv(o, rrows);
-    std::cout << "bench: wrote " << csv << "\n";
+    std::ofstream md(fs::path(a.out) / "robustness.md");
+    print_tally(md, tally, order, true);
+    std::cout << "bench: wrote " << csv << " and robustness.md\n";
     robust_runs = rrows.size();
     if (tally.count("exact")) {
       const Tally& t = tally.at("exact");

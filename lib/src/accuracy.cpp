@@ -326,7 +326,7 @@ std::string series_key(const AccuracyRow& r) {
 }  // namespace
 
 void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, const std::string& title) {
-  const double W = 1160, H = 520;
+  const double W = 1340, H = 520;
   const char* colours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
   std::vector<std::string> keys;
   for (const auto& r : rows)
@@ -347,8 +347,10 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
      << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   os << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << esc(title) << "</text>\n";
-  for (int panel = 0; panel < 2; ++panel) {
-    auto value = [&](const AccuracyRow& r) { return panel == 0 ? r.total_error : r.misclassified_fraction(); };
+  for (int panel = 0; panel < 3; ++panel) {
+    auto value = [&](const AccuracyRow& r) {
+      return panel == 0 ? r.total_error : panel == 1 ? r.mean_face_error : r.misclassified_fraction();
+    };
     double emin = 1e300, emax = 0;
     for (const auto& r : rows) {
       const double v = value(r);
@@ -356,7 +358,7 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
     }
     if (emax <= 0) emin = 1e-6, emax = 1;
     const double ly0 = std::floor(std::log10(emin)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(emax)));
-    const Panel P{70.0 + panel * 520.0, 50, 400, 360, lx0, lx1, ly0, ly1};
+    const Panel P{70.0 + panel * 390.0, 50, 310, 360, lx0, lx1, ly0, ly1};
     os << "<g>\n<rect x=\"" << P.x0 << "\" y=\"" << P.y0 << "\" width=\"" << P.w << "\" height=\"" << P.h
        << "\" fill=\"none\" stroke=\"#444\"/>\n";
     for (double e = lx0; e <= lx1 + 1e-9; e += 1) {
@@ -379,7 +381,9 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
        << "\" text-anchor=\"middle\">run time (s), log scale</text>\n";
     os << "<text transform=\"translate(" << P.x0 - 50 << "," << P.y0 + P.h / 2
        << ") rotate(-90)\" text-anchor=\"middle\">"
-       << (panel == 0 ? "total relative shadow-area error" : "misclassified sample fraction") << "</text>\n";
+       << (panel == 0 ? "total shadow-area error |ΣŜ−ΣS|/ΣS"
+                      : panel == 1 ? "mean per-face error |Ŝ−S|/A" : "misclassified sample fraction")
+       << "</text>\n";
     for (const auto& k : keys) {
       std::vector<const AccuracyRow*> pts;
       for (const auto& r : rows)
@@ -391,8 +395,14 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
         const double v = value(*pts[i]);
         const double x = P.px(pts[i]->seconds), y = v > 0 ? P.py(v) : zero_y;
         path << (i ? " L" : "M") << x << " " << y;
-        os << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"3.5\" fill=\"" << colour(k) << "\"><title>"
-           << esc(k + " " + pts[i]->parameter) << "</title></circle>\n";
+        // A partial answer (faces without an answer, or exceptions) is drawn hollow.
+        const bool partial = pts[i]->status != "ok" || pts[i]->exceptions > 0;
+        os << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"3.5\" fill=\"" << (partial ? "white" : colour(k))
+           << "\" stroke=\"" << colour(k) << "\" stroke-width=\"1.5\"><title>"
+           << esc(k + " " + pts[i]->parameter + (partial ? " (" + pts[i]->status + ", " +
+                                                             std::to_string(pts[i]->exceptions) + " exceptions)"
+                                                       : std::string()))
+           << "</title></circle>\n";
         if (!pts[i]->parameter.empty() && (i == 0 || i + 1 == pts.size()))
           os << "<text x=\"" << x + 5 << "\" y=\"" << y - 5 << "\" font-size=\"10\" fill=\"" << colour(k) << "\">"
              << esc(pts[i]->parameter) << "</text>\n";
@@ -404,10 +414,13 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
   }
   double ly = 60;
   for (const auto& k : keys) {
-    os << "<rect x=\"" << W - 155 << "\" y=\"" << ly - 9 << "\" width=\"10\" height=\"10\" fill=\"" << colour(k)
-       << "\"/><text x=\"" << W - 140 << "\" y=\"" << ly << "\" font-size=\"11\">" << esc(k) << "</text>\n";
+    os << "<rect x=\"" << W - 180 << "\" y=\"" << ly - 9 << "\" width=\"10\" height=\"10\" fill=\"" << colour(k)
+       << "\"/><text x=\"" << W - 165 << "\" y=\"" << ly << "\" font-size=\"11\">" << esc(k) << "</text>\n";
     ly += 18;
   }
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 10 << "\" font-size=\"10\">hollow: partial answer</text>\n";
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 24 << "\" font-size=\"10\">(exceptions, faces without</text>\n";
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 36 << "\" font-size=\"10\">an answer)</text>\n";
   os << "</svg>\n";
 }
 

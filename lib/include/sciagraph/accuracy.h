@@ -83,8 +83,9 @@ AccuracyRow run_isolated(const std::function<AccuracyRow()>& fn, const AccuracyR
 
 /// CSV with a header line; one line per row.
 void write_csv(std::ostream& os, const std::vector<AccuracyRow>& rows);
-/// SVG log–log plots of run time against total area error and against the misclassified
-/// fraction, one series per method (the exact method drawn on the "0" line below the axes).
+/// SVG log–log plots of run time against the total area error, the mean per-face area error and
+/// the misclassified fraction, one series per method (error 0 — the exact method — drawn on a
+/// "0" line below the axes; partial answers hollow).
 void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, const std::string& title);
 
 }  // namespace sciagraph
