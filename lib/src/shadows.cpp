@@ -353,8 +353,15 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
       }
       const Unit& unit = units[u];
       if (unit.mesh >= 0) {
-        if (unit.mesh == R.mesh_id) continue;  // a convex solid does not shadow its own front faces
         const Mesh& M = scene.meshes[unit.mesh];
+        if (unit.mesh == R.mesh_id) {
+          // A convex solid does not shadow its own front faces. A two-sided face of it lit from
+          // behind receives the light through the solid: the solid's front faces occlude it.
+          if (!back) continue;
+          for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+            if (j != i && sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
+          continue;
+        }
         if (rec.cast_convex_mesh(M, scene.faces, sgn, silhouette[unit.mesh], casts, occ, opt.occluder_lists)) {
           ++hull_count;
           continue;
