@@ -359,7 +359,8 @@ ShadowMap compute_shadows(const Scene& scene, const Light& light, const ShadowOp
           // behind receives the light through the solid: the solid's front faces occlude it.
           if (!back) continue;
           for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
-            if (j != i && sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
+            if (j != i && sgn[j] == CGAL::POSITIVE && (opt.occluders.empty() || opt.occluders[j]))
+              rec.cast_face(j, scene.faces[j], casts, occ);
           continue;
         }
         if (rec.cast_convex_mesh(M, scene.faces, sgn, silhouette[unit.mesh], casts, occ, opt.occluder_lists)) {
