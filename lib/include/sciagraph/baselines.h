@@ -74,7 +74,8 @@ class Method {
   /// The parameter as printed: "R=1024", "G=16", "" — and as a number (R, G, 0) for plots.
   virtual std::string parameter() const = 0;
   virtual double parameter_value() const = 0;
-  /// Compute everything for one light (what the benchmark times).
+  /// Compute everything for one light (what the benchmark times). The method keeps what it
+  /// needs: `fs` may go away after run().
   virtual void run(const Scene& scene, const FloatScene& fs, const Light& light) = 0;
   /// Per face, the estimated 3D shadow area; NaN where the method gave no answer.
   virtual const std::vector<double>& shadow_areas() const = 0;

@@ -53,6 +53,7 @@
 #include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -169,7 +170,8 @@ class FloatPipeline final : public FloatPipelineBase {
   }
 
   std::string name_, engine_;
-  const FloatScene* fs_ = nullptr;
+  const FloatScene* fs_ = nullptr;  // valid during run() only
+  std::vector<std::array<int, 2>> chart_axes_;  // per face (ua, ub), for in_shadow after run()
   FloatLight light_;
   std::vector<double> areas_;
   std::vector<char> whole_;  // attached or edge-on: wholly in shadow
@@ -387,6 +389,8 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
   fs_ = &fs;
   light_ = to_float(light);
   const int nf = static_cast<int>(fs.faces.size());
+  chart_axes_.clear();
+  for (const FloatFace& f : fs.faces) chart_axes_.push_back({f.ua, f.ub});
   counts = FloatPipelineCounts{};
   warning_messages.clear();
   const WarningScope warnings(this);
@@ -525,8 +529,8 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
 template <class K>
 bool FloatPipeline<K>::in_shadow(int face, const Vec3d& p) const {
   if (whole_[face]) return true;
-  const FloatFace& f = fs_->faces[face];
-  const P2 q(p[f.ua], p[f.ub]);
+  const auto [ua, ub] = chart_axes_[face];
+  const P2 q(p[ua], p[ub]);
   const K k;
   for (const auto& s : shadow_[face]) {
     const Poly& o = s.outer_boundary();
