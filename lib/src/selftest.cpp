@@ -153,7 +153,7 @@ void check_map(const Scene& scene, const ShadowMap& map, const Light& light, int
         sink.fail(at + ": area scale differs from the face's");
     for (const auto* region : {&fs.lit, &fs.shadow})
       for (const auto& piece : *region)
-        if (!CGAL::is_positive(area(piece)) || piece.outer_boundary().orientation() != CGAL::COUNTERCLOCKWISE)
+        if (!CGAL::is_positive(area(piece)) || !CGAL::is_positive(piece.outer_boundary().area()))
           sink.fail(at + ": a piece with non-positive area or a clockwise outer boundary");
     if (fs.state != FaceState::Lit && !fs.lit.empty()) sink.fail(at + ": not lit but has lit pieces");
     // lit ∪ shadow == face, lit ∩ shadow of zero area (exact Booleans unless trivially so).
