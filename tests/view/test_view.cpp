@@ -72,7 +72,11 @@ ViewCounts check_view(const Scene& s, const ExactCamera& cam, int samples, unsig
   // of each face sum to the regions' chart areas.
   std::map<int, FT> per_face;
   for (const auto& r : vm.regions) per_face[r.face] += area(r.chart);
-  for (const auto& [f, a] : per_face) BOOST_CHECK(a == vm.faces[f].visible_area.planar);
+  for (const auto& [f, a] : per_face)
+    BOOST_CHECK_MESSAGE(a == vm.faces[f].visible_area.planar,
+                        "face " << f << ": regions " << rational_string(a) << ", visible "
+                                << rational_string(vm.faces[f].visible_area.planar) << ", "
+                                << vm.faces[f].visible.size() << " visible pieces");
   // The oracle.
   std::mt19937 rng(seed);
   for (const Point2& p : sample_window(cam, samples, rng)) {
