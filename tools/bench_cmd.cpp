@@ -169,14 +169,27 @@ std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
   return out;
 }
 
-AccuracyRow fallback_row(const std::string& scene, const std::string& light, const Config& c, int faces) {
-  AccuracyRow r;
-  r.scene = scene;
-  r.light = light;
-  r.method = c.method;
-  r.parameter = c.parameter;
-  r.faces = faces;
-  return r;
+// One configuration measured in a child process (accuracy.h run_isolated); a crash or a timeout
+// gives a row with the configuration's names. The row's parameter is the configuration's ("G=16
+// bvh" where the method says "G=16").
+AccuracyRow measure_isolated(const std::string& scene_name, const Scene& s, const baselines::FloatScene& fsc,
+                             int light, const Reference& ref, const Config& c, const std::string& light_name,
+                             double timeout) {
+  AccuracyRow fallback;
+  fallback.scene = scene_name;
+  fallback.light = light_name;
+  fallback.method = c.method;
+  fallback.parameter = c.parameter;
+  fallback.faces = static_cast<int>(s.faces.size());
+  return run_isolated(
+      [&] {
+        auto m = c.make();
+        AccuracyRow x = measure(s, fsc, light, ref, *m);
+        x.scene = scene_name;
+        x.parameter = c.parameter;
+        return x;
+      },
+      fallback, timeout);
 }
 
 int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
@@ -193,26 +206,16 @@ int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
       const int li = static_cast<int>(l);
       const Reference ref = make_reference(ns.scene, li, ao);
       std::vector<AccuracyRow> mine;
+      AccuracyRow ex = exact_row(ns.scene, ref);
+      ex.scene = ns.name;
+      const std::string light = ex.light;
       if (wants(a, "exact")) {
-        AccuracyRow r = exact_row(ns.scene, ref);
-        r.scene = ns.name;
-        if (r.misclassified > 0) ++problems;  // the exact map disagrees with the exact oracle: a bug
-        mine.push_back(r);
-        print_row(std::cout, r);
+        if (ex.misclassified > 0) ++problems;  // the exact map disagrees with the exact oracle: a bug
+        mine.push_back(ex);
+        print_row(std::cout, ex);
       }
-      const std::string light = mine.empty() ? exact_row(ns.scene, ref).light : mine.front().light;
       for (const Config& c : cfgs) {
-        const AccuracyRow fb = fallback_row(ns.name, light, c, static_cast<int>(ns.scene.faces.size()));
-        AccuracyRow r = run_isolated(
-            [&] {
-              auto m = c.make();
-              AccuracyRow x = measure(ns.scene, fsc, li, ref, *m);
-              x.scene = ns.name;
-              if (x.parameter.empty()) x.parameter = c.parameter;
-              else if (c.parameter.size() > x.parameter.size()) x.parameter = c.parameter;  // "G=16 bvh"
-              return x;
-            },
-            fb, a.timeout);
+        const AccuracyRow r = measure_isolated(ns.name, ns.scene, fsc, li, ref, c, light, a.timeout);
         print_row(std::cout, r);
         mine.push_back(r);
       }
@@ -268,15 +271,7 @@ int run_robustness(const BenchArgs& a, std::vector<AccuracyRow>& rows, std::map<
         rows.push_back(ex);
       }
       for (const Config& c : cfgs) {
-        AccuracyRow r = run_isolated(
-            [&] {
-              auto m = c.make();
-              AccuracyRow x = measure(s, fsc, li, ref, *m);
-              x.scene = name;
-              x.parameter = c.parameter;
-              return x;
-            },
-            fallback_row(name, ex.light, c, static_cast<int>(s.faces.size())), std::min(a.timeout, 30.0));
+        const AccuracyRow r = measure_isolated(name, s, fsc, li, ref, c, ex.light, std::min(a.timeout, 30.0));
         add(c.method + (c.parameter.empty() ? "" : " " + c.parameter), r);
         rows.push_back(r);
       }

@@ -123,7 +123,7 @@ AccuracyRow measure(const Scene& scene, const baselines::FloatScene& fs, int lig
   const auto msgs = method.messages();
   if (!msgs.empty()) r.message = msgs.front();
   const std::vector<double>& est = method.shadow_areas();
-  double sum_abs = 0, sum_area = 0, sum_err = 0;
+  double sum_abs = 0, sum_area = 0, sum_err = 0, exact_counted = 0;  // over the answered faces
   int counted = 0;
   for (std::size_t i = 0; i < ref.shadow_area.size(); ++i) {
     const double e = i < est.size() ? est[i] : std::numeric_limits<double>::quiet_NaN();
@@ -134,15 +134,13 @@ AccuracyRow measure(const Scene& scene, const baselines::FloatScene& fs, int lig
     const double d = std::abs(e - ref.shadow_area[i]);
     const double fe = ref.face_area[i] > 0 ? d / ref.face_area[i] : 0;
     r.shadow_estimated += e;
+    exact_counted += ref.shadow_area[i];
     sum_abs += d;
     sum_area += ref.face_area[i];
     sum_err += fe;
     r.max_face_error = std::max(r.max_face_error, fe);
     ++counted;
   }
-  double exact_counted = 0;
-  for (std::size_t i = 0; i < ref.shadow_area.size(); ++i)
-    if (i < est.size() && std::isfinite(est[i])) exact_counted += ref.shadow_area[i];
   r.mean_face_error = counted ? sum_err / counted : 0;
   r.total_error = exact_counted > 0 ? std::abs(r.shadow_estimated - exact_counted) / exact_counted
                                     : (sum_area > 0 ? sum_abs / sum_area : 0);
