@@ -1,8 +1,8 @@
 // Light-pass benchmark: generated cities of N boxes (roof + 4 walls) on a ground quad, one sun.
 // Prints faces, candidate pairs, exact pairs and times for each configuration; no assertions.
 // Usage: bench_light_pass [N ...] [--sun X,Y,Z] [--point X,Y,Z] [--repeat K] [--naive]
-#include "sciagraph/generate.h"
-#include "sciagraph/shadows.h"
+#include "sciagraph/core/generate.h"
+#include "sciagraph/light/occlusion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -49,13 +49,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench: city of %d boxes built in %.2f s\n", n, gen);
     for (int par = 0; par < 2; ++par) {
       for (int mode = naive ? 0 : 1; mode < 2; ++mode) {
-        ShadowOptions opt;
+        OcclusionOptions opt;
         opt.parallel = par == 1;
         opt.convex_hulls = mode == 1;
         double best = 1e300;
-        ShadowStats st;
+        OcclusionStats st;
         for (int r = 0; r < repeat; ++r) {
-          ShadowMap m = compute_shadows(s, 0, opt);
+          OcclusionMap m = compute_shadows(s, 0, opt);
           if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; }
         }
         grand += best;

@@ -2,9 +2,9 @@
 // camera. Prints the light pass alone (every face) and the full view (view pass, light pass on
 // visible faces only, regions), and the ratio of the two. No assertions.
 // Usage: bench_view [N ...] [--repeat K]
-#include "sciagraph/camera.h"
-#include "sciagraph/generate.h"
-#include "sciagraph/visibility.h"
+#include "sciagraph/view/camera.h"
+#include "sciagraph/core/generate.h"
+#include "sciagraph/view/visibility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,9 +32,9 @@ int main(int argc, char** argv) {
     const double extent = 30.0 * std::sqrt(static_cast<double>(n));
     double light = 1e300;
     for (int r = 0; r < repeat; ++r) light = std::min(light, compute_shadows(s, 0).stats.seconds_total);
-    struct Cam { const char* name; Camera c; };
-    Camera street, aerial;
-    street.type = aerial.type = Camera::Type::Perspective;
+    struct Cam { const char* name; CameraSpec c; };
+    CameraSpec street, aerial;
+    street.type = aerial.type = CameraSpec::Type::Perspective;
     street.eye = {-10, -10, 1.7};
     street.target = {extent / 2, extent / 2, 5};
     street.fov_deg = 60;
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     aerial.target = {extent / 2, extent / 2, 0};
     aerial.fov_deg = 50;
     for (const Cam& cam : {Cam{"street", street}, Cam{"aerial", aerial}}) {
-      const ExactCamera ec = make_camera(cam.c);
+      const Camera ec = make_camera(cam.c);
       VisibleMap best;
       double total = 1e300;
       for (int r = 0; r < repeat; ++r) {

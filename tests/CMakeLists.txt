@@ -1,25 +1,48 @@
-# One test executable (few link steps on 2 cores); CTest runs it once per suite so that every
-# suite, and every data scene with an expected answer, is its own named test.
+# Two test executables (few link steps on 2 cores), mirroring the stages (tests/<stage>/):
+#   sciagraph_exact_tests  core, light, view — linked against the exact stages only (CGAL, GMP),
+#                          no VTK, OpenMesh, PNG or Embree (checked: test layering:exact-link);
+#   sciagraph_tests        render, io, baselines, check, fuzz regressions.
+# CTest runs each suite as its own named test, and every data file with an expected answer too.
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
-file(GLOB SCIAGRAPH_TEST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-# The libFuzzer mains (tests/fuzz/CMakeLists.txt, SCIAGRAPH_FUZZ); their entries are tested here.
-list(FILTER SCIAGRAPH_TEST_SOURCES EXCLUDE REGEX "/fuzz/fuzz_(mesh|scene|light_pass)\\.cpp$")
-add_executable(sciagraph_tests ${SCIAGRAPH_TEST_SOURCES})
-target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph Boost::unit_test_framework
-                      nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-target_include_directories(sciagraph_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
-target_compile_definitions(sciagraph_tests PRIVATE
+
+add_library(sciagraph_test_support STATIC support.cpp)
+target_link_libraries(sciagraph_test_support PUBLIC sciagraph_invariants Boost::unit_test_framework)
+target_include_directories(sciagraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/src)
+target_compile_definitions(sciagraph_test_support PUBLIC
   SCIAGRAPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data" BOOST_TEST_DYN_LINK)
 
+file(GLOB SCIAGRAPH_EXACT_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/light/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+add_executable(sciagraph_exact_tests main.cpp ${SCIAGRAPH_EXACT_TEST_SOURCES})
+target_link_libraries(sciagraph_exact_tests PRIVATE sciagraph_view sciagraph_test_support ${SCIAGRAPH_MALLOC_LIB})
+
+file(GLOB SCIAGRAPH_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+# The libFuzzer mains (tests/fuzz/CMakeLists.txt, SCIAGRAPH_FUZZ); their entries are tested here.
+list(FILTER SCIAGRAPH_TEST_SOURCES EXCLUDE REGEX "/fuzz/fuzz_(mesh|scene|light_pass)\\.cpp$")
+add_executable(sciagraph_tests main.cpp ${SCIAGRAPH_TEST_SOURCES})
+target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph sciagraph_test_support
+                      nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+                      ${SCIAGRAPH_MALLOC_LIB})
+
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
-set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
-    shadows_invariants shadows_oracle shadows_degenerate view_pass depth_order_dag view_writers robustness accuracy
-    baselines_float_pipeline baselines_sampled
-    fuzz_regressions)
+set(SCIAGRAPH_EXACT_SUITES kernel scene shadows_analytic shadows_invariants shadows_oracle
+    shadows_degenerate view_pass depth_order_dag)
+set(SCIAGRAPH_SUITES mesh_io scene_json writers raster view_writers robustness accuracy
+    baselines_float_pipeline baselines_sampled fuzz_regressions)
+foreach(suite ${SCIAGRAPH_EXACT_SUITES})
+  add_test(NAME ${suite} COMMAND sciagraph_exact_tests --run_test=${suite} --log_level=test_suite)
+endforeach()
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()
+
+# The exact stages' tests link no VTK, OpenMesh, PNG or Embree (issue: the house).
+add_test(NAME layering:exact-link
+         COMMAND sh -c "! ldd $<TARGET_FILE:sciagraph_exact_tests> | grep -Ei 'vtk|openmesh|png|embree'")
 
 # Every data scene with an expected answer is its own test.
 file(GLOB SCIAGRAPH_EXPECTED CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.expected.json)
@@ -36,8 +59,6 @@ foreach(bad ${SCIAGRAPH_BAD})
   get_filename_component(name ${bad} NAME)
   add_test(NAME bad:${name} COMMAND sciagraph_tests --run_test=bad_input -- ${bad})
 endforeach()
-
-target_link_libraries(sciagraph_tests PRIVATE ${SCIAGRAPH_MALLOC_LIB})
 
 # The command line end to end: `sciagraph bench --quick --robustness` runs every method (each
 # float one in a child process) on the lecture scene, a city and the quick robustness set; it

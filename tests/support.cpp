@@ -1,6 +1,6 @@
 #include "support.h"
 
-#include "sciagraph/generate.h"
+#include "sciagraph/core/generate.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -39,55 +39,22 @@ RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name)
 
 Scene random_city(int n, unsigned seed, double extent) { return generate_city(n, seed, extent); }
 
-void check_partition(const Scene& scene, const ShadowMap& map) {
-  BOOST_REQUIRE_EQUAL(map.faces.size(), scene.faces.size());
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
-    const Face& f = scene.faces[i];
-    const FaceShadow& fs = map.faces[i];
-    const FT fa = f.polygon.area();
-    BOOST_TEST_CONTEXT("face " << i << " (id " << f.face_id << ")") {
-      BOOST_CHECK(fs.area.planar == fa);
-      BOOST_CHECK(fs.lit_area.planar + fs.shadow_area.planar == fa);
-      BOOST_CHECK(fs.lit_area.planar == area(fs.lit));
-      BOOST_CHECK(fs.shadow_area.planar == area(fs.shadow));
-      BOOST_CHECK(CGAL::is_positive(area(fs.lit)) || fs.lit.empty());
-      const Region face{PolygonWithHoles2(f.polygon)};
-      BOOST_CHECK(union_area({fs.lit, fs.shadow, face}) == fa);  // nothing outside the face
-      BOOST_CHECK(intersection_area(fs.lit, fs.shadow) == 0);
-      if (fs.state != FaceState::Lit) BOOST_CHECK(fs.lit.empty());
-    }
-  }
-}
-
-CheckCounts check_oracle(const Scene& scene, const ShadowMap& map, int per_face, unsigned seed) {
+CheckCounts check_map(const Scene& scene, const OcclusionMap& map, int per_face, unsigned seed) {
   std::mt19937 rng(seed);
-  CheckCounts c;
-  const Light& light = scene.lights[map.light];
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
-    for (const Point2& p : sample_face(scene.faces[i], per_face, rng)) {
-      ++c.points;
-      const int in_shadow = locate(map.faces[i].shadow, p);
-      const int in_lit = locate(map.faces[i].lit, p);
-      if (in_shadow == 0 || in_lit == 0) { ++c.on_boundary; continue; }
-      BOOST_TEST_CONTEXT("face " << i << " point " << p) {
-        BOOST_CHECK((in_shadow == 1) != (in_lit == 1));  // exactly one of the two
-        const bool oracle = oracle_in_shadow(scene, static_cast<int>(i), p, light);
-        if (oracle != (in_shadow == 1)) ++c.disagreements;
-        BOOST_CHECK_EQUAL(oracle, in_shadow == 1);
-      }
-    }
-  }
-  return c;
+  MapCheck mc;
+  mc.on_failure = [](const std::string& m) { BOOST_ERROR(m); };
+  mc.on_disagreement = [](const std::string& m) { BOOST_ERROR(m); };
+  const Light& light = scene.lights.at(static_cast<std::size_t>(map.light));
+  check_map(scene, map, light, MapCheckOptions{per_face, 0, true}, rng, "light " + std::to_string(map.light), mc);
+  return {mc.points, mc.on_boundary, mc.disagreements};
 }
 
-std::vector<ShadowMap> check_scene(const Scene& scene, int per_face, unsigned seed) {
-  std::vector<ShadowMap> maps;
+std::vector<OcclusionMap> check_scene(const Scene& scene, int per_face, unsigned seed) {
+  std::vector<OcclusionMap> maps;
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     maps.push_back(compute_shadows(scene, static_cast<int>(l)));
-    check_partition(scene, maps.back());
-    const CheckCounts c = check_oracle(scene, maps.back(), per_face, seed + static_cast<unsigned>(l));
+    const CheckCounts c = check_map(scene, maps.back(), per_face, seed + static_cast<unsigned>(l));
     BOOST_CHECK_EQUAL(c.disagreements, 0);
-    BOOST_CHECK_LT(c.on_boundary, c.points / 10 + 1);
   }
   return maps;
 }

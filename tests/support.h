@@ -2,10 +2,11 @@
 // and the checks every light-pass test repeats (partition of each face, the exact oracle).
 #pragma once
 
-#include "sciagraph/polygons.h"
-#include "sciagraph/scene.h"
-#include "sciagraph/selftest.h"
-#include "sciagraph/shadows.h"
+#include "sciagraph/core/polygons.h"
+#include "sciagraph/core/scene.h"
+#include "sciagraph/check/invariants.h"
+#include "sciagraph/core/generate.h"
+#include "sciagraph/light/occlusion.h"
 
 #include <filesystem>
 #include <random>
@@ -34,21 +35,16 @@ RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name 
 /// Deterministic city of n boxes on a ground quad (bench and tests share it).
 Scene random_city(int n, unsigned seed, double extent = 0);
 
-// Random rational points of a face: sciagraph::sample_face (selftest.h), shared with the library's
-// selftest.
-
 struct CheckCounts {
   long long points = 0, on_boundary = 0, disagreements = 0;
 };
 
-/// For every face: lit_area + shadow_area == area exactly, union(lit, shadow) == face and
-/// lit ∩ shadow has zero area (exact Booleans), areas match the polygons. BOOST_CHECKs inside.
-void check_partition(const Scene& scene, const ShadowMap& map);
+/// The map invariants (check/invariants.h) with `per_face` oracle samples per face: each
+/// violation and each disagreement with the oracle is a BOOST_ERROR; fewer than a tenth (+1)
+/// of the samples may fall on map boundaries.
+CheckCounts check_map(const Scene& scene, const OcclusionMap& map, int per_face, unsigned seed);
 
-/// At `per_face` sampled points of every face: the map's classification equals the oracle's.
-CheckCounts check_oracle(const Scene& scene, const ShadowMap& map, int per_face, unsigned seed);
-
-/// Full check of every light of a scene: partition + oracle; returns the maps.
-std::vector<ShadowMap> check_scene(const Scene& scene, int per_face = 6, unsigned seed = 1);
+/// check_map for every light of a scene (seed + light index); returns the maps.
+std::vector<OcclusionMap> check_scene(const Scene& scene, int per_face = 6, unsigned seed = 1);
 
 }  // namespace sciagraph::test

@@ -7,10 +7,10 @@
 // (accuracy.h). See docs/benchmarks.md.
 #include "common.h"
 
-#include "sciagraph/accuracy.h"
-#include "sciagraph/baselines.h"
-#include "sciagraph/generate.h"
-#include "sciagraph/selftest.h"
+#include "sciagraph/check/accuracy.h"
+#include "sciagraph/baselines/baselines.h"
+#include "sciagraph/core/generate.h"
+#include "sciagraph/check/selftest.h"
 
 #include <CLI/CLI.hpp>
 

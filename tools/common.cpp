@@ -1,6 +1,6 @@
 #include "common.h"
 
-#include "sciagraph/error.h"
+#include "sciagraph/core/error.h"
 #include "sciagraph/io/mesh.h"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "sciagraph/io/scene_json.h"
-#include "sciagraph/scene.h"
+#include "sciagraph/core/scene.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 #include "commands.h"
 
-#include "sciagraph/error.h"
+#include "sciagraph/core/error.h"
 
 #include <iostream>
 

@@ -1,7 +1,7 @@
 // `sciagraph selftest` — the degenerate-scene suite (data/degenerate/) in every variant, and with
 // --stress the near-degenerate stress families; prints the tables of lib/src/selftest.cpp and
 // exits non-zero when anything failed. See docs/robustness.md.
-#include "sciagraph/selftest.h"
+#include "sciagraph/check/selftest.h"
 
 #include <CLI/CLI.hpp>
 

@@ -7,8 +7,8 @@
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
-#include "sciagraph/raster.h"
-#include "sciagraph/shadows.h"
+#include "sciagraph/render/raster.h"
+#include "sciagraph/light/occlusion.h"
 
 #include <chrono>
 #include <filesystem>
@@ -39,9 +39,9 @@ int run(const ShadowsArgs& a) {
   for (const auto& d : scene.diagnostics)
     if (!a.quiet) std::cerr << "note: " << d.where << ": " << d.what << "\n";
 
-  ShadowOptions opt;
+  OcclusionOptions opt;
   opt.parallel = !a.serial;
-  std::vector<ShadowMap> maps;
+  std::vector<OcclusionMap> maps;
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     if (!a.quiet && scene.faces.size() > 2000) {
       opt.progress = [&, l](long long done, long long total) {
@@ -77,7 +77,7 @@ int run(const ShadowsArgs& a) {
   for (const auto& m : maps) {
     pairs += m.stats.exact_pairs;
     light_pass += m.stats.seconds_total;
-    for (const auto& f : m.faces) shadowed += !f.shadow.empty();
+    for (const auto& f : m.faces) shadowed += !f.hidden.empty();
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "

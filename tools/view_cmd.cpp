@@ -3,13 +3,15 @@
 #include "commands.h"
 #include "common.h"
 
-#include "sciagraph/camera.h"
-#include "sciagraph/depth_order.h"
-#include "sciagraph/error.h"
+#include "sciagraph/view/camera.h"
+#include "sciagraph/view/depth_order.h"
+#include "sciagraph/core/error.h"
 #include "sciagraph/io/png.h"
-#include "sciagraph/io/view.h"
-#include "sciagraph/raster.h"
-#include "sciagraph/visibility.h"
+#include "sciagraph/io/svg.h"
+#include "sciagraph/io/vtk.h"
+#include "sciagraph/io/json.h"
+#include "sciagraph/render/raster.h"
+#include "sciagraph/view/visibility.h"
 
 #include <chrono>
 #include <cstdio>
@@ -37,9 +39,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 // The camera: --camera NAME (a preset fitted to the scene), else the scene file's camera, else the
 // "perspective" preset; then --eye/--target/--up/--fov/--parallel/--width/--height override it.
-Camera resolve_camera(const ViewArgs& a, const Scene& scene) {
+CameraSpec resolve_camera(const ViewArgs& a, const Scene& scene) {
   const int w = a.width > 0 ? a.width : 1000, h = a.height > 0 ? a.height : 750;
-  Camera c;
+  CameraSpec c;
   if (!a.camera.empty()) {
     c = camera_preset(a.camera, scene, w, h);
   } else if (scene.camera) {
@@ -48,13 +50,13 @@ Camera resolve_camera(const ViewArgs& a, const Scene& scene) {
     c = camera_preset("perspective", scene, w, h);
   }
   const bool perspective_args = !a.eye.empty() || !a.target.empty() || a.fov != 0;
-  if (perspective_args && a.parallel.empty()) c.type = Camera::Type::Perspective;
+  if (perspective_args && a.parallel.empty()) c.type = CameraSpec::Type::Perspective;
   if (!a.eye.empty()) c.eye = parse_triple(a.eye, "--eye");
   if (!a.target.empty()) c.target = parse_triple(a.target, "--target");
   if (a.fov != 0) c.fov_deg = a.fov;
   if (!a.up.empty()) c.up = parse_triple(a.up, "--up");
   if (!a.parallel.empty()) {
-    c.type = Camera::Type::Parallel;
+    c.type = CameraSpec::Type::Parallel;
     c.direction = parse_triple(a.parallel, "--parallel");
     c.image_normal = {0, 0, 0};
     if (a.up.empty()) {
@@ -80,16 +82,16 @@ int run(const ViewArgs& a) {
   if (!a.quiet && scene.lights.empty())
     std::cerr << "note: no light (--sun, --sun-angles, --point or lights in the scene file): ambient shading only\n";
 
-  const Camera cam_in = resolve_camera(a, scene);
-  const ExactCamera camera = make_camera(cam_in, &scene);
+  const CameraSpec cam_in = resolve_camera(a, scene);
+  const Camera camera = make_camera(cam_in, &scene);
 
   ViewOptions opt;
-  opt.shadow.parallel = !a.serial;
+  opt.occlusion.parallel = !a.serial;
   if (!a.quiet && scene.faces.size() > 2000) {
     // The passes report in turn: the view pass from the eye, then one light pass per light.
     auto pass = std::make_shared<int>(0);
     const std::size_t nl = scene.lights.size();
-    opt.shadow.progress = [pass, nl](long long done, long long total) {
+    opt.occlusion.progress = [pass, nl](long long done, long long total) {
       if (*pass == 0)
         std::cerr << "\rview pass: " << done << "/" << total << " faces" << std::flush;
       else
@@ -103,7 +105,7 @@ int run(const ViewArgs& a) {
   const VisibleMap vm = compute_visibility(scene, camera, opt);
   const auto td = Clock::now();
   if (!a.quiet && scene.faces.size() > 2000) std::cerr << "depth order ...\n";
-  const DepthOrder order = depth_order(scene, camera, vm.view_pass);
+  const DepthOrder order = depth_order(scene, camera, vm.from_eye);
   const double t_depth = since(td);
 
   const auto tw = Clock::now();
@@ -132,7 +134,7 @@ int run(const ViewArgs& a) {
     return std::string(buf);
   };
   std::cout << "view: " << scene.faces.size() << " faces, "
-            << (camera.type == Camera::Type::Perspective ? "perspective" : "parallel") << " camera "
+            << (camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel") << " camera "
             << camera.width << "x" << camera.height << ", " << scene.lights.size() << " light(s): "
             << vm.stats.visible_faces << " visible faces, " << vm.stats.regions << " regions; depth order "
             << order.pieces.size() << " pieces, " << order.edges.size() << " edges, " << order.cycles.size()

@@ -1,10 +1,10 @@
 // The floating-point polygon pipeline (baselines.h, make_float_pipeline) against the exact light
 // pass: areas on simple scenes agree to rounding, classifications agree away from the exact
 // boundaries, and failures are counted and never passed on.
-#include "../support.h"
+#include "support.h"
 
 #include "baselines/float_pipeline.h"
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 #include "sciagraph/io/scene_json.h"
 
 #include <boost/test/unit_test.hpp>
@@ -25,7 +25,7 @@ double scene_size(const FloatScene& fs) {
 }
 
 // Distance in face i's chart from p to the boundary of the exact shadow (edges of its pieces).
-double distance_to_boundary(const FaceShadow& fs, const Point2& p) {
+double distance_to_boundary(const FaceOcclusion& fs, const Point2& p) {
   const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y());
   double best = INFINITY;
   auto ring = [&](const Polygon2& poly) {
@@ -39,7 +39,7 @@ double distance_to_boundary(const FaceShadow& fs, const Point2& p) {
       best = std::min(best, std::hypot(px - ax - t * ux, py - ay - t * uy));
     }
   };
-  for (const auto& pwh : fs.shadow) {
+  for (const auto& pwh : fs.hidden) {
     ring(pwh.outer_boundary());
     for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) ring(*h);
   }
@@ -58,7 +58,7 @@ struct Comparison {
 // when the point is farther than `near` from the exact shadow's boundary.
 Comparison compare(const Scene& scene, int l, Method& m, int per_face, double near_rel) {
   const FloatScene fs = to_float(scene);
-  const ShadowMap exact = compute_shadows(scene, l);
+  const OcclusionMap exact = compute_shadows(scene, l);
   BOOST_REQUIRE_NO_THROW(m.run(scene, fs, scene.lights[l]));
   BOOST_REQUIRE_EQUAL(m.shadow_areas().size(), scene.faces.size());
   const double near = near_rel * scene_size(fs);
@@ -66,7 +66,7 @@ Comparison compare(const Scene& scene, int l, Method& m, int per_face, double ne
   std::mt19937 rng(7);
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
-    const double a = m.shadow_areas()[i], e = exact.faces[i].shadow_area.value();
+    const double a = m.shadow_areas()[i], e = exact.faces[i].hidden_area.value();
     if (std::isnan(a)) {  // no answer: nothing to compare, but it must have been counted
       ++c.unanswered;
       continue;
@@ -76,7 +76,7 @@ Comparison compare(const Scene& scene, int l, Method& m, int per_face, double ne
     c.total_float += a;
     c.total_exact += e;
     for (const Point2& p : sample_face(f, per_face, rng)) {
-      const int s = locate(exact.faces[i].shadow, p);
+      const int s = locate(exact.faces[i].hidden, p);
       if (s == 0) continue;  // on an exact boundary: either answer is right
       const bool exact_shadow = s > 0;
       const Vec3d q = to_doubles({f.lift(p)})[0];
@@ -123,8 +123,8 @@ BOOST_AUTO_TEST_CASE(unit_cube_under_rational_sun) {
   add_mesh(s, ground(-10, -10, 10, 10));
   add_mesh(s, box(0, 0, 0, 1, 1, 1, "cube"));
   s.lights.push_back(sun_from_direction({1, 2, 4}));
-  const ShadowMap exact = compute_shadows(s, 0);
-  BOOST_REQUIRE_EQUAL(exact.faces[0].shadow_area.exact_string(), "7/4");
+  const OcclusionMap exact = compute_shadows(s, 0);
+  BOOST_REQUIRE_EQUAL(exact.faces[0].hidden_area.exact_string(), "7/4");
   for (FloatKernel k : kKernels) {
     auto m = make_float_pipeline(k);
     BOOST_TEST_CONTEXT(m->name()) {
@@ -229,7 +229,7 @@ BOOST_AUTO_TEST_CASE(degenerate_cases_are_accounted) {
     const Scene s = io::read_scene(dir + name + ".json").scene;
     const FloatScene fs = to_float(s);
     for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
-      const ShadowMap exact = compute_shadows(s, l);
+      const OcclusionMap exact = compute_shadows(s, l);
       for (FloatKernel k : kKernels) {
         auto m = make_float_pipeline(k);
         BOOST_TEST_CONTEXT(name << ", light " << l << ", " << m->name()) {
@@ -239,10 +239,10 @@ BOOST_AUTO_TEST_CASE(degenerate_cases_are_accounted) {
           const FloatPipelineCounts n = float_pipeline_counts(*m);
           long long nan = 0, wrong = 0;
           for (std::size_t i = 0; i < a.size(); ++i) {
-            const double e = exact.faces[i].shadow_area.value();
+            const double e = exact.faces[i].hidden_area.value();
             if (std::isnan(a[i])) {
               ++nan;
-              BOOST_CHECK(exact.faces[i].state == FaceState::Lit);  // only receivers can fail
+              BOOST_CHECK(exact.faces[i].state == FaceState::Facing);  // only receivers can fail
             } else if (std::abs(a[i] - e) > 1e-9 * s.faces[i].area().value()) {
               ++wrong;
             }

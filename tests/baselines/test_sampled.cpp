@@ -1,10 +1,10 @@
 // The sampled floating-point baselines (baselines.h): shadow mapping and ray-sampled shadows,
 // against closed forms and against the exact light pass. Every tolerance is derived from the
 // method's texel or grid size (the comments give the derivation), none is tuned.
-#include "../support.h"
+#include "support.h"
 
 #include "baselines/sampling.h"
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -65,9 +65,9 @@ std::vector<std::vector<Vec3d>> region_loops(const FloatFace& g, const std::vect
 Vec3d to_vec(const Point3& p) { return {to_double(p.x()), to_double(p.y()), to_double(p.z())}; }
 
 // The exact classification of chart point p of face i: 1 shadow, 0 on a boundary, -1 lit.
-int exact_class(const ShadowMap& map, int i, const Point2& p) {
-  const int s = locate(map.faces[i].shadow, p);
-  if (s == 0 || locate(map.faces[i].lit, p) == 0) return 0;
+int exact_class(const OcclusionMap& map, int i, const Point2& p) {
+  const int s = locate(map.faces[i].hidden, p);
+  if (s == 0 || locate(map.faces[i].exposed, p) == 0) return 0;
   return s == 1 ? 1 : -1;
 }
 
@@ -240,7 +240,7 @@ BOOST_AUTO_TEST_CASE(square_occluder_under_vertical_sun) {
 BOOST_AUTO_TEST_CASE(oblique_sun_on_a_random_city) {
   Scene s = random_city(30, 1);
   s.lights.push_back(sun_from_angles(135, 35));
-  const ShadowMap exact = compute_shadows(s, 0);
+  const OcclusionMap exact = compute_shadows(s, 0);
   const FloatScene fs = to_float(s);
   const FloatLight fl = to_float(s.lights[0]);
   std::mt19937 rng(7);
@@ -255,7 +255,7 @@ BOOST_AUTO_TEST_CASE(oblique_sun_on_a_random_city) {
   auto distance_to_boundaries = [&](const Sample& x) {
     const FloatFace& g = fs.faces[x.face];
     double d = point_loop(x.p, g.v);
-    for (const auto& loop : region_loops(g, exact.faces[x.face].shadow)) d = std::min(d, point_loop(x.p, loop));
+    for (const auto& loop : region_loops(g, exact.faces[x.face].hidden)) d = std::min(d, point_loop(x.p, loop));
     for (std::size_t j = 0; j < fs.faces.size(); ++j)
       if (static_cast<int>(j) != x.face) d = std::min(d, point_face(x.p, fs.faces[j]));
     return d;
@@ -280,7 +280,7 @@ BOOST_AUTO_TEST_CASE(oblique_sun_on_a_random_city) {
     }
     frac[r] = static_cast<double>(wrong) / samples.size();
     for (std::size_t i = 0; i < s.faces.size(); ++i)
-      area_err[r] += std::abs(m->shadow_areas()[i] - exact.faces[i].shadow_area.value());
+      area_err[r] += std::abs(m->shadow_areas()[i] - exact.faces[i].hidden_area.value());
     BOOST_TEST_MESSAGE(m->parameter() << ": " << wrong << " of " << samples.size()
                                       << " points misclassified, total area error " << area_err[r]);
   }
@@ -307,14 +307,14 @@ BOOST_AUTO_TEST_CASE(oblique_sun_on_a_random_city) {
       }
       double err = 0;
       for (std::size_t i = 0; i < s.faces.size(); ++i) {
-        const double e = std::abs(m->shadow_areas()[i] - exact.faces[i].shadow_area.value());
+        const double e = std::abs(m->shadow_areas()[i] - exact.faces[i].hidden_area.value());
         err += e;
-        if (exact.faces[i].state != FaceState::Lit) {
+        if (exact.faces[i].state != FaceState::Facing) {
           BOOST_CHECK_EQUAL(m->shadow_areas()[i], fs.faces[i].area);
           continue;
         }
         BOOST_TEST_CONTEXT(m->engine() << " " << m->parameter() << " face " << i) {
-          BOOST_CHECK_LE(e, grid_area_bound(fs.faces[i], exact.faces[i].shadow, Gs[gi]));
+          BOOST_CHECK_LE(e, grid_area_bound(fs.faces[i], exact.faces[i].hidden, Gs[gi]));
         }
       }
       grid_err[gi] = err;
@@ -370,10 +370,10 @@ BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
   add_mesh(s, box(-1, -1, 1, 1, 1, 2));
   add_mesh(s, ground(-8, -8, 8, 8, 7, true));  // a ceiling beyond the light: occludes nothing
   s.lights.push_back(point_light({0.25, 0.125, 5}));
-  const ShadowMap exact = compute_shadows(s, 0);
+  const OcclusionMap exact = compute_shadows(s, 0);
   const FloatScene fs = to_float(s);
-  const double truth = exact.faces[0].shadow_area.value();
-  const double P = perimeter(region_loops(fs.faces[0], exact.faces[0].shadow));
+  const double truth = exact.faces[0].hidden_area.value();
+  const double P = perimeter(region_loops(fs.faces[0], exact.faces[0].hidden));
   BOOST_REQUIRE_GT(truth, 4.0);
   for (int R : {256, 1024}) {
     auto m = make_shadow_map({R});
@@ -383,7 +383,7 @@ BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
       const double h = 1.6 * t;
       BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), P * (t + h) + 4 * (t + h) * (t + h));
       for (std::size_t i = 1; i < s.faces.size(); ++i)
-        BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Lit ? 0.0 : fs.faces[i].area);
+        BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Facing ? 0.0 : fs.faces[i].area);
       BOOST_CHECK(m->in_shadow(0, {0.25, 0.125, 0}));
       BOOST_CHECK(!m->in_shadow(0, {3, 3, 0}));
       BOOST_CHECK(!m->in_shadow(0, {-6, 7, 0}));  // read from a side face of the cube
@@ -393,9 +393,9 @@ BOOST_AUTO_TEST_CASE(point_light_box_over_ground) {
     for (auto& m : ray_methods(G)) {
       m->run(s, fs, s.lights[0]);
       BOOST_TEST_CONTEXT(m->engine() << " " << m->parameter()) {
-        BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), grid_area_bound(fs.faces[0], exact.faces[0].shadow, G));
+        BOOST_CHECK_LE(std::abs(m->shadow_areas()[0] - truth), grid_area_bound(fs.faces[0], exact.faces[0].hidden, G));
         for (std::size_t i = 1; i < s.faces.size(); ++i)
-          BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Lit ? 0.0 : fs.faces[i].area);
+          BOOST_CHECK_EQUAL(m->shadow_areas()[i], exact.faces[i].state == FaceState::Facing ? 0.0 : fs.faces[i].area);
         BOOST_CHECK(m->in_shadow(0, {0.25, 0.125, 0}));
         BOOST_CHECK(!m->in_shadow(0, {3, 3, 0}));
       }
@@ -415,7 +415,7 @@ BOOST_AUTO_TEST_CASE(attached_faces_are_wholly_in_shadow) {
   s.lights.push_back(point_light({0, 3, 0.5}));       // behind every box face but +y
   const FloatScene fs = to_float(s);
   for (std::size_t l = 0; l < s.lights.size(); ++l) {
-    const ShadowMap exact = compute_shadows(s, static_cast<int>(l));
+    const OcclusionMap exact = compute_shadows(s, static_cast<int>(l));
     std::vector<std::unique_ptr<Method>> methods = ray_methods(8);
     methods.push_back(make_shadow_map({256}));
     int attached = 0;
@@ -423,7 +423,7 @@ BOOST_AUTO_TEST_CASE(attached_faces_are_wholly_in_shadow) {
       m->run(s, fs, s.lights[l]);
       for (std::size_t i = 0; i < s.faces.size(); ++i) {
         const FloatFace& g = fs.faces[i];
-        const bool whole = exact.faces[i].state != FaceState::Lit;
+        const bool whole = exact.faces[i].state != FaceState::Facing;
         attached += whole;
         BOOST_TEST_CONTEXT(s.lights[l].name << " " << m->name() << " face " << i << " " << to_string(exact.faces[i].state)) {
           if (whole) {

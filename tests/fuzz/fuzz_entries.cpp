@@ -1,13 +1,14 @@
 // fuzz_entries.cpp — see fuzz_entries.h. Shared by the fuzz targets and the test executable.
 #include "fuzz_entries.h"
+#include "sciagraph/check/invariants.h"
 
-#include "sciagraph/generate.h"
+#include "sciagraph/core/generate.h"
 #include "sciagraph/io/mesh.h"
 #include "sciagraph/io/scene_json.h"
-#include "sciagraph/polygons.h"
-#include "sciagraph/scene.h"
-#include "sciagraph/selftest.h"
-#include "sciagraph/shadows.h"
+#include "sciagraph/core/polygons.h"
+#include "sciagraph/core/scene.h"
+#include "sciagraph/check/selftest.h"
+#include "sciagraph/light/occlusion.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,10 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void violation(const std::string& what) { throw FuzzViolation(what); }
-
-std::string str(const Point2& p) {
-  return "(" + rational_string(p.x()) + ", " + rational_string(p.y()) + ")";
-}
 
 // A scratch file for the mesh readers, in memory when /dev/shm exists; removed on scope exit.
 struct ScratchFile {
@@ -65,7 +62,7 @@ struct LightPassInput {
   double offset = 0;        // every mesh and a point light translated by (offset, -offset, offset)
   bool point = false;
   Vec3d light{0, 0, 1};     // sun direction or point position (before the offset)
-  ShadowOptions fast;       // options of the first map (the second is generic)
+  OcclusionOptions fast;       // options of the first map (the second is generic)
 };
 
 // Layout: flags; the light (3 bytes); a box (6 bytes) if flags bit 5; a mesh count (0..3); per
@@ -117,44 +114,14 @@ LightPassInput decode(const std::uint8_t* data, std::size_t size) {
   return in;
 }
 
-// The exact invariants of one map (as selftest.cpp's check_map, without tolerance or counts).
-void check_map(const Scene& scene, const ShadowMap& map, const Light& light, const char* which) {
-  if (map.faces.size() != scene.faces.size()) violation(std::string(which) + ": map and scene sizes differ");
+// The exact invariants of one map (check/invariants.h): 4 oracle points per face, no limit on
+// boundary samples (random scenes put many points on boundaries); any failure throws.
+void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, const char* which) {
   std::mt19937 rng(1);
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
-    const Face& f = scene.faces[i];
-    const FaceShadow& fs = map.faces[i];
-    const std::string at = std::string(which) + " map, face " + std::to_string(i) + " (id " +
-                           std::to_string(f.face_id) + ", state " + to_string(fs.state) + ")";
-    const FT fa = f.polygon.area();
-    if (!(fs.area == f.area())) violation(at + ": area differs from the face's");
-    if (fs.lit_area.planar + fs.shadow_area.planar != fa)
-      violation(at + ": lit_area + shadow_area = " + rational_string(fs.lit_area.planar + fs.shadow_area.planar) +
-                " != area " + rational_string(fa));
-    if (fs.lit_area.planar != area(fs.lit)) violation(at + ": lit_area differs from the lit polygons' area");
-    if (fs.shadow_area.planar != area(fs.shadow)) violation(at + ": shadow_area differs from the shadow polygons' area");
-    for (const auto* region : {&fs.lit, &fs.shadow})
-      for (const auto& piece : *region)
-        // The signed area, not Polygon_2::orientation(): CGAL's Boolean results may have outer
-        // boundaries that touch themselves at a vertex (weakly simple), where orientation()'s
-        // precondition is_simple fails (found by this fuzzer with CGAL's assertions on).
-        if (!CGAL::is_positive(area(piece)) || !CGAL::is_positive(piece.outer_boundary().area()))
-          violation(at + ": a piece with non-positive area or a clockwise outer boundary");
-    if (fs.state != FaceState::Lit && !fs.lit.empty()) violation(at + ": not lit but has lit pieces");
-    const Region face{PolygonWithHoles2(f.polygon)};
-    if (union_area({fs.lit, fs.shadow, face}) != fa) violation(at + ": lit ∪ shadow extends outside the face");
-    if (!CGAL::is_zero(intersection_area(fs.lit, fs.shadow))) violation(at + ": lit ∩ shadow has area");
-    for (const Point2& p : sample_face(f, 4, rng)) {
-      const int s = locate(fs.shadow, p), l = locate(fs.lit, p);
-      if (s == 0 || l == 0) continue;  // on a map boundary: the oracle's answer is not defined
-      if ((s == 1) == (l == 1))
-        violation(at + ": point " + str(p) + (s == 1 ? " in both lit and shadow" : " in neither lit nor shadow"));
-      const bool oracle = oracle_in_shadow(scene, static_cast<int>(i), p, light);
-      if (oracle != (s == 1))
-        violation(at + ": point " + str(p) + ": map says " + (s == 1 ? "shadow" : "lit") + ", oracle " +
-                  (oracle ? "shadow" : "lit"));
-    }
-  }
+  MapCheck mc;
+  mc.on_failure = [](const std::string& m) { violation(m); };
+  mc.on_disagreement = [](const std::string& m) { violation(m); };
+  sciagraph::check_map(scene, map, light, MapCheckOptions{4, 0, false}, rng, std::string(which) + " map", mc);
 }
 
 std::string num(double x) {
@@ -219,20 +186,20 @@ int fuzz_light_pass_one(const std::uint8_t* data, std::size_t size) {
     return 0;  // a self-intersecting face, only zero-area faces, a zero sun direction
   }
   const Light& light = scene.lights[0];
-  const ShadowMap fast = compute_shadows(scene, 0, in.fast);
+  const OcclusionMap fast = compute_shadows(scene, 0, in.fast);
   check_map(scene, fast, light, "fast");
-  ShadowOptions generic;
+  OcclusionOptions generic;
   generic.parallel = false;
   generic.convex_hulls = false;
   generic.fast_booleans = false;
-  const ShadowMap slow = compute_shadows(scene, 0, generic);
+  const OcclusionMap slow = compute_shadows(scene, 0, generic);
   check_map(scene, slow, light, "generic");
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
-    const FaceShadow &a = fast.faces[i], &b = slow.faces[i];
-    if (a.state != b.state || !(a.lit_area == b.lit_area) || !(a.shadow_area == b.shadow_area))
+    const FaceOcclusion &a = fast.faces[i], &b = slow.faces[i];
+    if (a.state != b.state || !(a.exposed_area == b.exposed_area) || !(a.hidden_area == b.hidden_area))
       violation("face " + std::to_string(i) + ": fast map (" + to_string(a.state) + ", shadow " +
-                a.shadow_area.exact_string() + ") != generic map (" + to_string(b.state) + ", shadow " +
-                b.shadow_area.exact_string() + ")");
+                a.hidden_area.exact_string() + ") != generic map (" + to_string(b.state) + ", shadow " +
+                b.hidden_area.exact_string() + ")");
   }
   return 0;
 }

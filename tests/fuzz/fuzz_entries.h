@@ -34,7 +34,7 @@ int fuzz_scene_one(const std::uint8_t* data, std::size_t size);
 
 /// The light pass: the bytes are decoded into a small scene (decode_light_pass_scene) on the
 /// grid of multiples of 1/2 in [-4, 4]³, so coincidences are frequent; then compute_shadows and
-/// the exact invariants: per face lit_area + shadow_area == area, both equal their polygons'
+/// the exact invariants: per face exposed_area + hidden_area == area, both equal their polygons'
 /// areas, lit ∪ shadow = face and lit ∩ shadow has zero area, a face that is not lit has no lit
 /// part; at sampled points (sample_face) exactly one of lit and shadow holds and the map agrees
 /// with the exact oracle (oracle_in_shadow); and the map with the fast paths (convex-receiver

@@ -1,14 +1,14 @@
 // The observer's pass: exact visible-face map, the view oracle, the depth-sort DAG.
-#include "../support.h"
+#include "support.h"
 
-#include "sciagraph/camera.h"
-#include "sciagraph/depth_order.h"
-#include "sciagraph/generate.h"
-#include "sciagraph/visibility.h"
+#include "sciagraph/view/camera.h"
+#include "sciagraph/view/depth_order.h"
+#include "sciagraph/core/generate.h"
+#include "sciagraph/view/visibility.h"
 
 #include <boost/test/unit_test.hpp>
 
-#include "window.h"
+#include "sciagraph/view/window.h"
 
 #include <map>
 
@@ -17,9 +17,9 @@ using namespace sciagraph::test;
 
 namespace {
 
-Camera perspective(Vec3d eye, Vec3d target, double fov = 50, Vec3d up = {0, 0, 1}) {
-  Camera c;
-  c.type = Camera::Type::Perspective;
+CameraSpec perspective(Vec3d eye, Vec3d target, double fov = 50, Vec3d up = {0, 0, 1}) {
+  CameraSpec c;
+  c.type = CameraSpec::Type::Perspective;
   c.eye = eye;
   c.target = target;
   c.up = up;
@@ -29,9 +29,9 @@ Camera perspective(Vec3d eye, Vec3d target, double fov = 50, Vec3d up = {0, 0, 1
   return c;
 }
 
-Camera parallel(Vec3d dir, Vec3d up = {0, 0, 1}) {
-  Camera c;
-  c.type = Camera::Type::Parallel;
+CameraSpec parallel(Vec3d dir, Vec3d up = {0, 0, 1}) {
+  CameraSpec c;
+  c.type = CameraSpec::Type::Parallel;
   c.direction = dir;
   c.up = up;
   c.width = 400;
@@ -40,7 +40,7 @@ Camera parallel(Vec3d dir, Vec3d up = {0, 0, 1}) {
 }
 
 // Random rational points inside the window.
-std::vector<Point2> sample_window(const ExactCamera& cam, int n, std::mt19937& rng) {
+std::vector<Point2> sample_window(const Camera& cam, int n, std::mt19937& rng) {
   std::uniform_int_distribution<int> w(-999983, 999983);
   std::vector<Point2> out;
   for (int k = 0; k < n; ++k)
@@ -56,7 +56,7 @@ struct ViewCounts {
 // Every check of the issue on one scene and camera: disjoint regions, the union equals the
 // projected faces, the oracle at sampled image points (face and lit flags), a valid painter's
 // order.
-ViewCounts check_view(const Scene& s, const ExactCamera& cam, int samples, unsigned seed) {
+ViewCounts check_view(const Scene& s, const Camera& cam, int samples, unsigned seed) {
   const VisibleMap vm = compute_visibility(s, cam);
   ViewCounts c;
   // Disjoint: the union's area equals the sum of the areas.
@@ -104,7 +104,7 @@ ViewCounts check_view(const Scene& s, const ExactCamera& cam, int samples, unsig
     }
   }
   // Depth order: no piece drawn after a piece it hides.
-  const DepthOrder d = depth_order(s, cam, vm.view_pass);
+  const DepthOrder d = depth_order(s, cam, vm.from_eye);
   BOOST_CHECK(d.resolved);
   std::vector<int> pos(d.pieces.size(), -1);
   for (std::size_t k = 0; k < d.order.size(); ++k) pos[d.order[k]] = static_cast<int>(k);
@@ -169,7 +169,7 @@ BOOST_AUTO_TEST_SUITE(view_pass)
 
 BOOST_AUTO_TEST_CASE(camera_maps_are_exact) {
   Scene s = lecture_like();
-  const ExactCamera p = make_camera(perspective({3, -10, 2}, {3, 0, 2}, 60));
+  const Camera p = make_camera(perspective({3, -10, 2}, {3, 0, 2}, 60));
   // The target projects to the image centre; a point up and right lands up and right.
   BOOST_CHECK(p.image(Point3(3, 0, 2)) == Point2(0, 0));
   const Point2 q = p.image(Point3(4, 0, 3));
@@ -178,9 +178,9 @@ BOOST_AUTO_TEST_CASE(camera_maps_are_exact) {
   BOOST_CHECK(q.y() == 10 * q.x());
   const auto [o, d] = p.line_of_sight(q);
   BOOST_CHECK(p.image(o + 3 * d) == q);
-  const ExactCamera plan = make_camera(camera_preset("plan", s), &s);
+  const Camera plan = make_camera(camera_preset("plan", s), &s);
   BOOST_CHECK(plan.image(Point3(1, 2, 7)) == plan.image(Point3(1, 2, -3)));  // along the direction
-  const ExactCamera ob = make_camera(camera_preset("oblique", s), &s);
+  const Camera ob = make_camera(camera_preset("oblique", s), &s);
   const auto [o2, d2] = ob.line_of_sight(Point2(FT(1) / 3, FT(2) / 7));
   BOOST_CHECK(ob.image(o2 + FT(5) * d2) == Point2(FT(1) / 3, FT(2) / 7));
   BOOST_CHECK_THROW(make_camera(perspective({0, 0, 0}, {0, 0, 0})), InputError);
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(lecture_scene_all_cameras) {
   Scene s = lecture_like();
   for (const char* name : {"perspective", "plan", "front", "left", "isometric", "oblique"}) {
     BOOST_TEST_CONTEXT(name) {
-      const ExactCamera cam = make_camera(camera_preset(name, s), &s);
+      const Camera cam = make_camera(camera_preset(name, s), &s);
       const ViewCounts c = check_view(s, cam, 300, 3);
       BOOST_CHECK_GT(c.covered, 5);  // some samples see the scene, not only the background
     }
@@ -204,13 +204,13 @@ BOOST_AUTO_TEST_CASE(front_and_back_quads_exact_visible_area) {
   Scene s;
   add_mesh(s, polygons({{{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}}}, "front"));  // normal -y
   add_mesh(s, polygons({{{-2, 5, -2}, {2, 5, -2}, {2, 5, 2}, {-2, 5, 2}}}, "back"));
-  const ExactCamera par = make_camera(parallel({0, 1, 0}), &s);
+  const Camera par = make_camera(parallel({0, 1, 0}), &s);
   const VisibleMap vm = compute_visibility(s, par);
   BOOST_CHECK(vm.faces[0].visible_area.planar == 4);
   BOOST_CHECK(vm.faces[1].visible_area.planar == 12);
   BOOST_REQUIRE_EQUAL(vm.regions.size(), 2u);
   // Perspective from y = -5: the front quad's shadow on the back plane is scaled by 10/5 = 2.
-  const ExactCamera per = make_camera(perspective({0, -5, 0}, {0, 0, 0}, 90));
+  const Camera per = make_camera(perspective({0, -5, 0}, {0, 0, 0}, 90));
   const VisibleMap vp = compute_visibility(s, per);
   BOOST_CHECK(vp.faces[1].visible_area.planar == 0);  // 4x4 scaled front covers the 4x4 back
   check_view(s, par, 200, 5);
@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(eye_inside_a_room_and_faces_crossing_the_eye_plane) {
   add_mesh(s, make_box(4, 5, 0, 6, 6, 1, true, "table"));
   s.lights.push_back(point_light({5, 4, 3.5}));
   // The eye in the room: floor, walls and ceiling all cross the eye's plane.
-  const ExactCamera cam = make_camera(perspective({5, 1, 1.5}, {5, 7, 1}, 80));
+  const Camera cam = make_camera(perspective({5, 1, 1.5}, {5, 7, 1}, 80));
   check_view(s, cam, 400, 7);
   const VisibleMap vm = compute_visibility(s, cam);
   BOOST_CHECK(CGAL::is_positive(vm.faces[0].visible_area.planar));     // the floor
@@ -236,7 +236,7 @@ BOOST_AUTO_TEST_CASE(faces_edge_on_to_the_viewer_are_invisible) {
   Scene s;
   add_mesh(s, make_quad(-5, -5, 5, 5, 0, false, "ground"));
   add_mesh(s, polygons({{{0, -1, 0}, {0, 1, 0}, {0, 1, 2}, {0, -1, 2}}}, "fin"));  // plane x = 0
-  const ExactCamera plan = make_camera(camera_preset("plan", s), &s);
+  const Camera plan = make_camera(camera_preset("plan", s), &s);
   const VisibleMap vm = compute_visibility(s, plan);
   BOOST_CHECK(vm.faces[1].visible.empty());
   BOOST_CHECK(vm.faces[0].visible_area.planar == 100);  // an edge-on fin hides no area
@@ -264,9 +264,9 @@ BOOST_AUTO_TEST_CASE(pinwheel_of_four_strips_in_cyclic_overlap) {
   strip({{4, 3, 0.25}, {4, 4, 0.25}, {0, 4, 2.25}, {0, 3, 2.25}});           // z = 1/4 + (4-x)/2
   strip({{1, 4, 0.25}, {0, 4, 0.25}, {0, 0, 2.25}, {1, 0, 2.25}});           // z = 1/4 + (4-y)/2
   for (const auto& f : s.faces) BOOST_REQUIRE(CGAL::is_positive(f.normal.z()));
-  const ExactCamera plan = make_camera(camera_preset("plan", s), &s);
+  const Camera plan = make_camera(camera_preset("plan", s), &s);
   const VisibleMap vm = compute_visibility(s, plan);
-  const DepthOrder d = depth_order(s, plan, vm.view_pass);
+  const DepthOrder d = depth_order(s, plan, vm.from_eye);
   BOOST_REQUIRE_EQUAL(d.cycles.size(), 1u);
   BOOST_CHECK_EQUAL(d.cycles[0].size(), 4u);
   BOOST_CHECK_GT(d.splits, 0);
@@ -280,43 +280,16 @@ BOOST_AUTO_TEST_CASE(two_interpenetrating_faces) {
   Scene s;
   add_mesh(s, polygons({{{0, 0, 0}, {2, 0, 2}, {2, 1, 2}, {0, 1, 0}}}));  // z = x
   add_mesh(s, polygons({{{0, 0, 2}, {2, 0, 0}, {2, 1, 0}, {0, 1, 2}}}));  // z = 2 - x
-  const ExactCamera plan = make_camera(camera_preset("plan", s), &s);
+  const Camera plan = make_camera(camera_preset("plan", s), &s);
   const VisibleMap vm = compute_visibility(s, plan);
   BOOST_CHECK(vm.faces[0].visible_area.planar == 1);  // each visible on its upper half
   BOOST_CHECK(vm.faces[1].visible_area.planar == 1);
-  const DepthOrder d = depth_order(s, plan, vm.view_pass);
+  const DepthOrder d = depth_order(s, plan, vm.from_eye);
   BOOST_CHECK_EQUAL(d.cycles.size(), 1u);
   BOOST_CHECK(d.resolved);
   BOOST_CHECK_EQUAL(d.pieces.size(), 4u);  // each split once along x = 1
   check_view(s, plan, 300, 14);
   check_view(s, make_camera(perspective({1, -4, 6}, {1, 0.5, 1}, 60)), 300, 15);
-}
-
-BOOST_AUTO_TEST_SUITE_END()
-
-#include "sciagraph/io/scene_json.h"
-
-BOOST_AUTO_TEST_SUITE(view_pass)
-
-BOOST_AUTO_TEST_CASE(scene_file_cameras) {
-  const std::string mesh = R"("meshes": [{"vertices": [[0,0,0],[1,0,0],[1,1,0]], "faces": [[0,1,2]]}])";
-  const io::SceneFile sf = io::parse_scene(
-      "{" + mesh + R"(, "camera": {"type": "parallel", "direction": [1, 1, -2], "up": [0, 1, 0],
-          "image_normal": [0, 0, -1], "ortho_height": 12, "width": 640, "height": 480}})",
-      "cam.json", ".");
-  BOOST_REQUIRE(sf.scene.camera);
-  BOOST_CHECK(sf.scene.camera->image_normal == (Vec3d{0, 0, -1}));
-  BOOST_CHECK_EQUAL(sf.scene.camera->ortho_height, 12);
-  const ExactCamera cam = make_camera(*sf.scene.camera, &sf.scene);
-  // An oblique plan projection keeps the plan at true shape: horizontal points map by x, y.
-  BOOST_CHECK(cam.image(Point3(2, 3, 0)) - cam.image(Point3(0, 0, 0)) ==
-              cam.image(Point3(2, 3, 5)) - cam.image(Point3(0, 0, 5)));
-  try {
-    io::parse_scene("{" + mesh + R"(, "camera": {"type": "perspective", "image_normal": [0, 0, -1]}})", "bad.json", ".");
-    BOOST_ERROR("no error for image_normal on a perspective camera");
-  } catch (const InputError& e) {
-    BOOST_CHECK(std::string(e.what()).find("camera.image_normal") != std::string::npos);
-  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -3,7 +3,7 @@
 // axis, leaves of at most 4 triangles); any-hit traversal with slab tests and Möller–Trumbore.
 #pragma once
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 #include <vector>
 

@@ -36,13 +36,14 @@
 // rounding (1e-9 relative) — counted and reported in messages(); its area is kept as computed (it
 // is the method's answer). CGAL's warnings during run() (failed checks CGAL lets pass) are counted
 // and listed too, not printed.
-// Caveat of checks in one TU: CGAL's inline templates instantiated here with checks (Epick
-// predicates, Polygon_2) may also be the copies the linker keeps for other TUs — an ODR
-// violation that only changes whether some CGAL assertions run elsewhere, never a result.
+// Checks in one TU, and no ODR violation: this file is its own shared object
+// (lib/CMakeLists.txt, sciagraph_float_pipeline: hidden visibility, -Bsymbolic), so CGAL's
+// inline templates instantiated here with checks are never merged with the copies the exact
+// stages instantiate without them.
 // Nothing here is exact; nothing here throws for a geometric reason.
 #define CGAL_DEBUG 1  // CGAL preconditions and assertions even under NDEBUG (see above)
 
-#include "float_pipeline.h"
+#include "baselines/float_pipeline.h"
 
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/assertions_behaviour.h>
@@ -545,13 +546,13 @@ bool FloatPipeline<K>::in_shadow(int face, const Vec3d& p) const {
 
 }  // namespace
 
-std::unique_ptr<Method> make_float_pipeline(FloatKernel kernel) {
+__attribute__((visibility("default"))) std::unique_ptr<Method> make_float_pipeline(FloatKernel kernel) {
   if (kernel == FloatKernel::Epick)
     return std::make_unique<FloatPipeline<CGAL::Epick>>("float-epick", "epick");
   return std::make_unique<FloatPipeline<CGAL::Simple_cartesian<double>>>("float-cartesian", "cartesian");
 }
 
-FloatPipelineCounts float_pipeline_counts(const Method& m) {
+__attribute__((visibility("default"))) FloatPipelineCounts float_pipeline_counts(const Method& m) {
   return dynamic_cast<const FloatPipelineBase&>(m).counts;
 }
 

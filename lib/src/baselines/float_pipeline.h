@@ -3,7 +3,7 @@
 // 8 of each kind, in this order: "exception: face i: …", "garbage: face i: …", "warning: …".
 #pragma once
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 namespace sciagraph::baselines {
 

@@ -1,7 +1,7 @@
 // The scene and the lights rounded once to doubles, and the grid samples of a face (baselines.h).
 #include "baselines/sampling.h"
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 namespace sciagraph::baselines {
 

@@ -13,7 +13,7 @@
 #include "baselines/bvh.h"
 #include "baselines/sampling.h"
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 #include <stdexcept>
 

@@ -3,7 +3,7 @@
 // Doubles only; no CGAL here.
 #pragma once
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 #include <algorithm>
 #include <cmath>

@@ -24,7 +24,7 @@
 // point). Single-threaded. One map set per method, replaced by each run().
 #include "baselines/sampling.h"
 
-#include "sciagraph/baselines.h"
+#include "sciagraph/baselines/baselines.h"
 
 #include <algorithm>
 #include <cmath>

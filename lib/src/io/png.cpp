@@ -1,7 +1,7 @@
 // io/png.cpp — PNG output through libpng's simplified write API (see io/png.h).
 #include "sciagraph/io/png.h"
 
-#include "sciagraph/error.h"
+#include "sciagraph/core/error.h"
 
 #include <png.h>
 

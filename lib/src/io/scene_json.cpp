@@ -440,17 +440,17 @@ Light parse_light(const Checker& c, const json& j, const std::string& path, std:
 
 // --------------------------------------------------------------------------------- camera
 
-Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
+CameraSpec parse_camera(const Checker& c, const json& j, const std::string& path) {
   c.object(j, path);
   c.keys(j, path, {"comment", "type", "eye", "target", "up", "fov_deg", "width", "height", "direction",
                    "image_normal", "ortho_height"});
-  Camera cam;
+  CameraSpec cam;
   if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
   if (j.contains("type")) {
     const std::string p = key_path(path, "type");
     const std::string t = c.string(j["type"], p);
-    if (t == "perspective") cam.type = Camera::Type::Perspective;
-    else if (t == "parallel") cam.type = Camera::Type::Parallel;
+    if (t == "perspective") cam.type = CameraSpec::Type::Perspective;
+    else if (t == "parallel") cam.type = CameraSpec::Type::Parallel;
     else c.fail(p, "unknown camera type '" + t + "' (expected \"perspective\" or \"parallel\")");
   }
   if (j.contains("eye")) cam.eye = c.vec3(j["eye"], key_path(path, "eye"));
@@ -460,7 +460,7 @@ Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
   if (j.contains("width")) cam.width = static_cast<int>(c.integer(j["width"], key_path(path, "width"), 1, 100000));
   if (j.contains("height")) cam.height = static_cast<int>(c.integer(j["height"], key_path(path, "height"), 1, 100000));
   const Vec3d view{cam.target[0] - cam.eye[0], cam.target[1] - cam.eye[1], cam.target[2] - cam.eye[2]};
-  if (cam.type == Camera::Type::Perspective) {
+  if (cam.type == CameraSpec::Type::Perspective) {
     if (j.contains("direction"))
       c.fail(key_path(path, "direction"), "only for a parallel camera (a perspective camera looks from eye to target)");
     if (cam.eye == cam.target) c.fail(path, "eye and target coincide");
@@ -484,7 +484,7 @@ Camera parse_camera(const Checker& c, const json& j, const std::string& path) {
       cam.ortho_height = c.number_in(j["ortho_height"], key_path(path, "ortho_height"), 0, 1e12, true, false);
     if (parallel(cam.direction, cam.up)) c.fail(key_path(path, "up"), "up is parallel to the view direction");
   }
-  if (cam.type == Camera::Type::Perspective)
+  if (cam.type == CameraSpec::Type::Perspective)
     for (const char* k : {"image_normal", "ortho_height"})
       if (j.contains(k)) c.fail(key_path(path, k), "only for a parallel camera");
   return cam;

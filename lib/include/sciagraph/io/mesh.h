@@ -9,7 +9,7 @@
 // coordinate) throw InputError naming the file and the line or element. Nothing is exact here.
 #pragma once
 
-#include "sciagraph/scene.h"
+#include "sciagraph/core/scene.h"
 
 #include <string>
 

@@ -6,7 +6,7 @@
 // removes a file it could not finish.
 #pragma once
 
-#include "sciagraph/raster.h"
+#include "sciagraph/render/raster.h"
 
 #include <string>
 

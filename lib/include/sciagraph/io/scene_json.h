@@ -7,7 +7,7 @@
 // (e.g. "meshes[2].material.kz").
 #pragma once
 
-#include "sciagraph/scene.h"
+#include "sciagraph/core/scene.h"
 
 #include <string>
 

@@ -24,9 +24,38 @@
 // is drawn back to front by its farthest vertex along the view direction, ties by face index
 // (the exact visible map is the view pass's job). Coordinates are lifted exactly
 // (Face::lift) and converted to double here, at the end.
+//
+// The observer's pass (view.h before):
+// - `write_view_svg`: the visible-face map in pixel coordinates (viewBox = camera width ×
+//   height; Camera::to_pixel of every exact vertex of VisibleRegion::image). Layers per mesh
+//   (<g id="mesh-M">), inside them one <g id="face-N"> per face (N = index in Scene::faces) with
+//   one <path class="region …"> per region (fill-rule evenodd; data-face-id, data-part,
+//   data-mesh-id, data-lit = "1,0,…" per light; classes lit-L / shadow-L per light, and "lit"
+//   when lit by some light, else "shadow"), flat-shaded by shading_flat's formula (ambient
+//   kt·It plus, per light that lights the region, kr·IZ·max(0, n̂·l̂), divided by d + d0 for a
+//   point light, d from the light to the face's centroid). Then optionally every face's full
+//   outline clipped to the frustum, dashed (hidden edges, the drafting convention: above the fills,
+//   below the visible edges, so that they show where they run behind surfaces), then the visible
+//   edges: the boundary rings (outer and holes) of each face's visible part, FaceVisibility::visible.
+//   A legend (title, camera, counts, one line per light) sits in the top-left corner.
+// - `write_painter_svg`: the lecture's method, literally: every DepthOrder piece drawn whole, in
+//   DepthOrder::order (farthest first), its chart polygon clipped exactly to the camera's frustum
+//   planes (in the face's plane, before projecting, so pieces partly behind a perspective eye
+//   project correctly), filled with its colour when lit by every light that faces it, then the
+//   cells of the piece that some such light does not reach (its shadow polygons, intersected with
+//   the piece; one cell per combination of lights for several lights) on top, each in its own
+//   colour, then the piece's outline where it runs along the face's boundary (split lines are not
+//   edges). Same colours and stroke as the map, so both pictures rasterize alike where the order is
+//   right.
+// Exactness: geometry is exact up to the writers, which convert to double at the end (pixels,
+// VTK points); colours are doubles. Every writer throws InputError(path, "", "cannot write") on
+// an unwritable path and std::invalid_argument when its inputs do not match the scene.
 #pragma once
 
-#include "sciagraph/shadows.h"
+#include "sciagraph/light/occlusion.h"
+#include "sciagraph/view/visibility.h"
+#include "sciagraph/view/depth_order.h"
+#include "sciagraph/view/camera.h"
 
 #include <string>
 #include <vector>
@@ -43,6 +72,26 @@ struct SvgOptions {
 /// Write `maps` of `scene` as SVG to `path`. \throws InputError on an unknown view or an
 /// unwritable path.
 void write_shadows_svg(const std::string& path, const Scene& scene,
-                       const std::vector<ShadowMap>& maps, const SvgOptions& opt = {});
+                       const std::vector<OcclusionMap>& maps, const SvgOptions& opt = {});
+
+struct ViewSvgOptions {
+  std::string title;          ///< legend title (default "sciagraph view" / "sciagraph painter's view")
+  bool hidden_edges = false;  ///< draw every face's outline dashed (hidden edges)
+  bool edges = true;          ///< draw the visible edges (map) / piece outlines (painter)
+  bool legend = true;         ///< legend box in the top-left corner
+  double ambient = 1.0;       ///< It
+  double d0 = 1.0;            ///< point-light attenuation offset
+  double edge_width = 0.8;    ///< stroke width of visible edges, pixels
+};
+
+/// The visible-face map as SVG (see the contract above).
+void write_view_svg(const std::string& path, const Scene& scene, const Camera& camera,
+                    const VisibleMap& map, const ViewSvgOptions& opt = {});
+
+/// The painter's picture: `order`'s pieces back to front with their shadows (`shadows`: one map
+/// per light, VisibleMap::shadows).
+void write_painter_svg(const std::string& path, const Scene& scene, const Camera& camera,
+                       const DepthOrder& order, const std::vector<OcclusionMap>& shadows,
+                       const ViewSvgOptions& opt = {});
 
 }  // namespace sciagraph::io

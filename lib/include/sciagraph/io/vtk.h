@@ -5,9 +5,20 @@
 // hole-free convex cells (exact vertical decomposition) since VTK polygons have no holes. Cell
 // data: face_id (input face, 0-based across the scene), mesh_id, light_id, lit (1 lit, 0
 // shadow), area (of the cell, double). Field data: light names.
+//
+// The observer's pass (view.h before):
+// - `write_view_vtp`: every region as polygon cells in 3D (VisibleRegion::chart lifted exactly by
+//   Face::lift; a region with holes split into convex hole-free cells). Cell data: face_id, part,
+//   mesh_id, lit_L (1/0) per light L and `lit` (= lit_0, only when there are lights),
+//   visible_area (3D area of the cell, double; summed per face it is FaceVisibility::visible_area).
+//   Field data: light_names.
+// Exactness: geometry is exact up to the writers, which convert to double at the end (pixels,
+// VTK points); colours are doubles. Every writer throws InputError(path, "", "cannot write") on
+// an unwritable path and std::invalid_argument when its inputs do not match the scene.
 #pragma once
 
-#include "sciagraph/shadows.h"
+#include "sciagraph/light/occlusion.h"
+#include "sciagraph/view/visibility.h"
 
 #include <string>
 #include <vector>
@@ -15,6 +26,9 @@
 namespace sciagraph::io {
 
 /// Write `maps` of `scene` to `path` (.vtp). \throws InputError when the file cannot be written.
-void write_shadows_vtp(const std::string& path, const Scene& scene, const std::vector<ShadowMap>& maps);
+void write_shadows_vtp(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps);
+
+/// The visible regions as VTK PolyData (.vtp).
+void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMap& map);
 
 }  // namespace sciagraph::io

@@ -1,0 +1,64 @@
+// kernel.h — the one place where the exact kernel and the exact types are named.
+//
+// Contract: every geometric quantity of the exact pipeline is a CGAL::Epeck number (a lazily
+// evaluated GMP rational, mpq_class). Input doubles are converted once, exactly (a finite double
+// is a dyadic rational); nothing here rounds. `to_double` is for writers and shading only.
+// Areas of faces that are not axis-aligned are in general irrational in 3D; `ExactArea` keeps
+// them exact as  planar · sqrt(scale_sq)  where `planar` is the area of the face's 2D chart
+// (the plane with the normal's dominant axis dropped) and `scale_sq` = |n|² / n_axis².
+// This header pulls in the Epeck kernel and Polygon_2 only: Boolean operations, arrangements and
+// box intersection stay inside lib/src (they cost ~30 s per translation unit to compile).
+#pragma once
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <string>
+#include <vector>
+
+namespace sciagraph {
+
+using Kernel = CGAL::Epeck;
+using FT = Kernel::FT;
+using Point2 = Kernel::Point_2;
+using Point3 = Kernel::Point_3;
+using Vector2 = Kernel::Vector_2;
+using Vector3 = Kernel::Vector_3;
+using Segment2 = Kernel::Segment_2;
+using Segment3 = Kernel::Segment_3;
+using Plane3 = Kernel::Plane_3;
+using Polygon2 = CGAL::Polygon_2<Kernel>;
+using PolygonWithHoles2 = CGAL::Polygon_with_holes_2<Kernel>;
+
+/// The exact rational value of a finite double. \pre std::isfinite(x)
+FT exact(double x);
+
+/// "p/q" in lowest terms ("p" when q = 1), from the exact value.
+std::string rational_string(const FT& x);
+
+/// A double inside the value's interval enclosure (relative error about 1e-15, not always the
+/// nearest double; for writers, shading and reports only — no exact evaluation is forced).
+double to_double(const FT& x);
+
+/// The double nearest to the exact value (ties: either neighbour); forces the exact value.
+double nearest_double(const FT& x);
+
+/// Exact area of a planar region in 3D: planar · sqrt(scale_sq).
+struct ExactArea {
+  FT planar = 0;    ///< area in the face's 2D chart, exact
+  FT scale_sq = 1;  ///< |n|² / n_axis² of the face, exact, >= 1
+
+  double value() const;          ///< the 3D area as a double (from the interval enclosures)
+  /// True when the 3D area is rational (scale_sq is a square of a rational); then `out` = it.
+  bool rational(FT& out) const;
+  std::string exact_string() const;  ///< "p/q" when the 3D area is rational, else "p/q*sqrt(r/s)"
+  bool operator==(const ExactArea& o) const { return planar == o.planar && scale_sq == o.scale_sq; }
+};
+
+/// Exact signed area of a polygon with holes (outer minus holes).
+FT area(const PolygonWithHoles2& p);
+/// Exact sum of the areas of a set of polygons with holes.
+FT area(const std::vector<PolygonWithHoles2>& ps);
+
+}  // namespace sciagraph

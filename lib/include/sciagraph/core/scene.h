@@ -1,0 +1,162 @@
+// scene.h — the exact scene: faces, meshes, materials, lights and the camera.
+//
+// Inputs: meshes as raw polygons in doubles (from io/mesh.h or io/scene_json.h), an affine
+// transform per mesh, a material per mesh, lights. `add_mesh` converts every coordinate once,
+// exactly, into Epeck (a NaN or infinite coordinate is an InputError naming file and vertex), then
+// per input face: removes repeated consecutive vertices, computes the exact Newell normal, drops a
+// zero-area face (Diagnostic), triangulates a non-planar face exactly (Diagnostic; every triangle
+// keeps the input face id), and rejects a self-intersecting face (InputError).
+// Outputs: `Scene::faces`, each planar, simple, with non-zero area, its exact plane and its 2D
+// chart (the normal's dominant axis dropped, counter-clockwise). Faces are one-sided: the front is
+// the side the normal (right-hand rule on the vertex order) points to, unless the material is
+// two-sided. Everything geometric here is exact; materials, light intensities and the camera are
+// doubles (they feed shading only). A sun given by azimuth/altitude is rounded once to a double
+// direction, which is then exact.
+#pragma once
+
+#include "sciagraph/core/error.h"
+#include "sciagraph/core/kernel.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sciagraph {
+
+using Vec3d = std::array<double, 3>;
+
+/// The lecture's material coefficients; shading stages read them, the exact pipeline reads only
+/// `two_sided`.
+struct Material {
+  std::string name = "default";
+  double kt = 0.2;                ///< ambient reflection coefficient
+  double kr = 0.7;                ///< diffuse reflection coefficient
+  double kz = 0.0;                ///< specular (Phong) coefficient
+  double m = 10.0;                ///< Phong exponent, 1..200
+  double kp = 0.0;                ///< transparency
+  double refractive_index = 1.0;  ///< for Snell refraction
+  Vec3d color{0.8, 0.8, 0.8};     ///< linear RGB in [0,1]
+  bool two_sided = false;         ///< a single polygon that receives light on both sides
+};
+
+/// Polygons as read from a file, before exact conversion.
+struct RawMesh {
+  std::string name;                    ///< mesh name (file stem or scene key)
+  std::string source;                  ///< file the mesh came from, for messages
+  std::vector<Vec3d> vertices;
+  std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from the front
+  std::vector<int> face_lines;          ///< optional: the source line of each face, for messages
+  bool closed = false;                  ///< watertight, consistently oriented (from OpenMesh)
+};
+
+/// Affine map x -> A x + t, applied exactly (entries are the doubles given, as rationals).
+struct Transform {
+  std::array<double, 9> A{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major 3x3
+  Vec3d t{0, 0, 0};
+  bool is_identity() const;
+};
+
+struct Face {
+  std::vector<Point3> vertices;  ///< planar, counter-clockwise seen from the front
+  Vector3 normal;                ///< exact Newell normal (not unit; twice the area vector)
+  Plane3 plane;                  ///< oriented: positive side = front
+  int axis = 2;                  ///< dominant axis of `normal`, dropped for the 2D chart
+  int ua = 0, ub = 1;            ///< chart axes: chart(p) = (p[ua], p[ub]), counter-clockwise
+  std::vector<int> vidx;         ///< indices of `vertices` in Mesh::vertices
+  Polygon2 polygon;              ///< the face in its chart, counter-clockwise
+  bool convex = false;
+  std::vector<std::array<int, 3>> triangles;  ///< exact triangulation (indices into `vertices`)
+                                              ///< when the face is not convex, else empty
+  int face_id = 0;   ///< index of the input face across the scene, in input order, 0-based
+  int part = 0;      ///< triangle index when a non-planar input face was triangulated, else 0
+  int mesh_id = 0;
+  std::array<double, 6> bbox{};  ///< xmin ymin zmin xmax ymax zmax (enclosing, outward-rounded)
+
+  /// |n|² / n_axis²: the factor between chart area² and 3D area².
+  FT area_scale_sq() const;
+  /// 3D point of the face's plane above chart point p (exact).
+  Point3 lift(const Point2& p) const;
+  /// Chart coordinates of a 3D point (exact; drops `axis`).
+  Point2 chart(const Point3& p) const;
+  /// Exact 3D area of the face.
+  ExactArea area() const;
+};
+
+struct Mesh {
+  std::string name, source;
+  Material material;
+  /// Watertight and consistently oriented: back faces never occlude (for a light outside it).
+  bool closed = false;
+  /// Closed once its planar boundary loops are capped (a box without its bottom): `caps` holds
+  /// the outward normals of those caps. Back faces never occlude for a light that every cap
+  /// faces away from (or is edge-on to). Empty and false for a closed mesh.
+  bool capped = false;
+  std::vector<Vector3> caps;
+  std::vector<Plane3> cap_planes;
+  /// Every vertex on or behind every face's plane (exact), closed or capped: for a light that the
+  /// caps face away from, the mesh casts the hull of its projected vertices.
+  bool convex = false;
+  int first_face = 0, face_count = 0;  ///< range in Scene::faces
+  int first_face_id = 0, input_face_count = 0;  ///< range of input face ids
+  std::vector<Point3> vertices;  ///< exact, transformed (used for hulls)
+};
+
+struct Light {
+  enum class Type { Sun, Point };
+  Type type = Type::Sun;
+  std::string name;
+  Vector3 direction{0, 0, 1};  ///< Sun: direction toward the sun (not unit), exact
+  Point3 position{0, 0, 0};    ///< Point: position, exact
+  double intensity = 1.0;      ///< IZ
+  Vec3d color{1, 1, 1};
+  bool is_sun() const { return type == Type::Sun; }
+};
+
+/// Sun with the given direction toward the sun. \throws InputError on zero or non-finite input.
+Light sun_from_direction(const Vec3d& toward_sun, const std::string& name = "sun");
+/// Sun at azimuth (degrees clockwise from north = +y, east = +x) and altitude (degrees above the
+/// horizon z = 0). The direction is rounded to doubles once, then exact.
+Light sun_from_angles(double azimuth_deg, double altitude_deg, const std::string& name = "sun");
+/// Point light shining in all directions. \throws InputError on non-finite input.
+Light point_light(const Vec3d& position, double intensity = 1.0, const std::string& name = "point");
+
+/// A camera as specified (scene file, presets; doubles). view/camera.h builds the exact Camera
+/// from it (make_camera): perspective or parallel.
+struct CameraSpec {
+  enum class Type { Perspective, Parallel };
+  Type type = Type::Perspective;
+  Vec3d eye{10, -10, 10}, target{0, 0, 0}, up{0, 0, 1};
+  Vec3d direction{0, 0, -1};  ///< Parallel: viewing direction
+  double fov_deg = 45;        ///< Perspective: vertical field of view
+  Vec3d image_normal{0, 0, 0};  ///< Parallel: normal of the image plane; 0 = `direction`
+                                ///< (orthographic); another normal makes an oblique projection
+  double ortho_height = 0;    ///< Parallel: window height in scene units; 0 = fit to the scene
+  int width = 800, height = 600;
+};
+
+struct Scene {
+  std::vector<Mesh> meshes;
+  std::vector<Face> faces;
+  std::vector<Light> lights;
+  std::optional<CameraSpec> camera;
+  std::vector<Diagnostic> diagnostics;
+  int input_faces = 0;        ///< input faces seen, across meshes
+  int dropped_faces = 0;      ///< zero-area faces dropped
+  int triangulated_faces = 0; ///< non-planar faces triangulated
+};
+
+/// Convert `raw` exactly, apply `xf`, and append it to `scene` (see the contract above).
+/// \returns the new mesh id. \throws InputError naming raw.source and the element.
+int add_mesh(Scene& scene, const RawMesh& raw, const Material& material = {},
+             const Transform& xf = {});
+
+/// Append an open mesh of exact planar polygons (counter-clockwise seen from the front; pieces
+/// of faces, for instance). Zero-area polygons are dropped. \returns the new mesh id.
+int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& polygons,
+                       const std::string& name, const Material& material = {});
+
+/// The face's polygon as a 3D loop of doubles (for writers).
+std::vector<Vec3d> to_doubles(const std::vector<Point3>& pts);
+
+}  // namespace sciagraph

@@ -1,0 +1,384 @@
+#include "sciagraph/core/scene.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace sciagraph {
+
+namespace {
+
+std::string where(const RawMesh& raw, int f) {
+  std::ostringstream s;
+  s << "face " << f;
+  if (f < static_cast<int>(raw.face_lines.size()) && raw.face_lines[f] > 0)
+    s << " (line " << raw.face_lines[f] << ")";
+  return s.str();
+}
+
+FT coord(const Point3& p, int i) { return p.cartesian(i); }
+
+Vector3 newell(const std::vector<Point3>& v) {
+  FT x = 0, y = 0, z = 0;
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point3& a = v[i];
+    const Point3& b = v[(i + 1) % n];
+    x += (a.y() - b.y()) * (a.z() + b.z());
+    y += (a.z() - b.z()) * (a.x() + b.x());
+    z += (a.x() - b.x()) * (a.y() + b.y());
+  }
+  return Vector3(FT(CGAL::exact(x)), FT(CGAL::exact(y)), FT(CGAL::exact(z)));
+}
+
+int dominant_axis(const Vector3& n) {
+  int k = 0;
+  FT best = CGAL::abs(n.x());
+  for (int i = 1; i < 3; ++i) {
+    FT c = CGAL::abs(n.cartesian(i));
+    if (c > best) { best = c; k = i; }
+  }
+  return k;
+}
+
+// Chart axes (ua, ub) after dropping k, ordered so that the chart keeps the 3D orientation seen
+// from the side n points to (counter-clockwise stays counter-clockwise).
+void chart_axes(const Vector3& n, int k, int& ua, int& ub) {
+  ua = (k + 1) % 3;
+  ub = (k + 2) % 3;
+  if (CGAL::is_negative(n.cartesian(k))) std::swap(ua, ub);
+}
+
+Point2 to_chart(const Point3& p, int ua, int ub) { return Point2(p.cartesian(ua), p.cartesian(ub)); }
+
+// Exact ear clipping of a simple counter-clockwise polygon; returns index triples.
+bool ear_clip(const std::vector<Point2>& pts, std::vector<std::array<int, 3>>& tris) {
+  std::vector<int> idx(pts.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+  std::size_t guard = 0;
+  while (idx.size() > 3) {
+    bool found = false;
+    const std::size_t n = idx.size();
+    for (std::size_t i = 0; i < n && !found; ++i) {
+      int a = idx[(i + n - 1) % n], b = idx[i], c = idx[(i + 1) % n];
+      if (CGAL::orientation(pts[a], pts[b], pts[c]) != CGAL::LEFT_TURN) continue;
+      bool empty = true;
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        int q = idx[j];
+        if (q == a || q == b || q == c) continue;
+        if (CGAL::orientation(pts[a], pts[b], pts[q]) != CGAL::RIGHT_TURN &&
+            CGAL::orientation(pts[b], pts[c], pts[q]) != CGAL::RIGHT_TURN &&
+            CGAL::orientation(pts[c], pts[a], pts[q]) != CGAL::RIGHT_TURN)
+          empty = false;
+      }
+      if (!empty) continue;
+      tris.push_back({a, b, c});
+      idx.erase(idx.begin() + static_cast<long>(i));
+      found = true;
+    }
+    if (!found || ++guard > 100000) return false;
+  }
+  if (CGAL::orientation(pts[idx[0]], pts[idx[1]], pts[idx[2]]) == CGAL::LEFT_TURN)
+    tris.push_back({idx[0], idx[1], idx[2]});
+  return true;
+}
+
+void bbox_of(Face& f) {
+  CGAL::Bbox_3 b = f.vertices.front().bbox();
+  for (const auto& p : f.vertices) b += p.bbox();
+  f.bbox = {b.xmin(), b.ymin(), b.zmin(), b.xmax(), b.ymax(), b.zmax()};
+}
+
+// Build a planar face from exact vertices; returns false when its area is zero.
+bool make_face(Face& f) {
+  f.normal = newell(f.vertices);
+  if (f.normal == CGAL::NULL_VECTOR) return false;
+  f.axis = dominant_axis(f.normal);
+  chart_axes(f.normal, f.axis, f.ua, f.ub);
+  f.plane = Plane3(f.vertices[0], f.normal);
+  std::vector<Point2> c;
+  c.reserve(f.vertices.size());
+  for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
+  f.polygon = Polygon2(c.begin(), c.end());
+  f.convex = f.polygon.is_convex();
+  bbox_of(f);
+  if (!f.convex && f.polygon.is_simple()) ear_clip(c, f.triangles);
+  return true;
+}
+
+// Closedness from the faces' index lists: every directed edge used once and its reverse used
+// once. Otherwise, when the boundary edges form loops that are planar with non-zero area and the
+// mesh lies behind each loop's plane, the mesh is "capped": closed once those loops are capped.
+void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : faces)
+    for (std::size_t k = 0; k < f.vidx.size(); ++k)
+      directed[{f.vidx[k], f.vidx[(k + 1) % f.vidx.size()]}]++;
+  std::map<int, int> next;  // boundary edge a -> b, keyed by a
+  bool manifold = true;
+  for (const auto& [e, n] : directed) {
+    if (n != 1) manifold = false;
+    if (!directed.count({e.second, e.first})) {
+      if (next.count(e.first)) manifold = false;
+      next[e.first] = e.second;
+    }
+  }
+  if (!manifold) return;
+  if (next.empty()) {
+    mesh.closed = true;
+    return;
+  }
+  // Chain the boundary edges into loops; each cap runs against the boundary direction.
+  while (!next.empty()) {
+    std::vector<int> loop;
+    int start = next.begin()->first, v = start;
+    do {
+      auto it = next.find(v);
+      if (it == next.end()) return;  // open chain: not cappable
+      loop.push_back(v);
+      v = it->second;
+      next.erase(it);
+    } while (v != start && loop.size() <= mesh.vertices.size());
+    if (v != start) return;
+    std::vector<Point3> cap;
+    for (auto it = loop.rbegin(); it != loop.rend(); ++it) cap.push_back(mesh.vertices[*it]);
+    const Vector3 n = newell(cap);
+    if (n == CGAL::NULL_VECTOR) return;
+    const Plane3 pl(cap[0], n);
+    for (const auto& p : cap)
+      if (!pl.has_on(p)) return;
+    for (const auto& p : mesh.vertices)
+      if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) return;
+    mesh.caps.push_back(n);
+    mesh.cap_planes.push_back(pl);
+  }
+  mesh.capped = true;
+}
+
+}  // namespace
+
+bool Transform::is_identity() const {
+  static const std::array<double, 9> I{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return A == I && t == Vec3d{0, 0, 0};
+}
+
+FT Face::area_scale_sq() const {
+  const FT nk = normal.cartesian(axis);
+  return normal.squared_length() / (nk * nk);
+}
+
+Point3 Face::lift(const Point2& p) const {
+  // plane: a x + b y + c z + d = 0; solve for the dropped axis.
+  FT coef[3] = {plane.a(), plane.b(), plane.c()};
+  FT x[3];
+  x[ua] = p.x();
+  x[ub] = p.y();
+  x[axis] = -(coef[ua] * p.x() + coef[ub] * p.y() + plane.d()) / coef[axis];
+  return Point3(x[0], x[1], x[2]);
+}
+
+Point2 Face::chart(const Point3& p) const { return to_chart(p, ua, ub); }
+
+ExactArea Face::area() const { return ExactArea{polygon.area(), area_scale_sq()}; }
+
+int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const Transform& xf) {
+  for (double a : xf.A)
+    if (!std::isfinite(a)) throw InputError(raw.source, "transform", "non-finite matrix entry");
+  for (double a : xf.t)
+    if (!std::isfinite(a)) throw InputError(raw.source, "transform", "non-finite translation");
+  if (raw.faces.empty()) throw InputError(raw.source, "", "mesh has no faces");
+
+  Mesh mesh;
+  mesh.name = raw.name;
+  mesh.source = raw.source;
+  mesh.material = material;
+  mesh.first_face = static_cast<int>(scene.faces.size());
+  mesh.first_face_id = scene.input_faces;
+  mesh.input_face_count = static_cast<int>(raw.faces.size());
+  const int mesh_id = static_cast<int>(scene.meshes.size());
+
+  const bool identity = xf.is_identity();
+  FT A[9], t[3];
+  for (int i = 0; i < 9; ++i) A[i] = FT(xf.A[i]);
+  for (int i = 0; i < 3; ++i) t[i] = FT(xf.t[i]);
+  mesh.vertices.reserve(raw.vertices.size());
+  for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
+    const Vec3d& v = raw.vertices[i];
+    for (double c : v)
+      if (!std::isfinite(c))
+        throw InputError(raw.source, "vertex " + std::to_string(i), "non-finite coordinate");
+    if (identity) {
+      mesh.vertices.emplace_back(v[0], v[1], v[2]);
+    } else {
+      FT x[3];
+      for (int r = 0; r < 3; ++r)
+        x[r] = FT(CGAL::exact(A[3 * r] * FT(v[0]) + A[3 * r + 1] * FT(v[1]) + A[3 * r + 2] * FT(v[2]) + t[r]));
+      mesh.vertices.emplace_back(x[0], x[1], x[2]);
+    }
+  }
+
+  std::vector<Face> faces;
+  for (std::size_t fi = 0; fi < raw.faces.size(); ++fi) {
+    const int face_id = mesh.first_face_id + static_cast<int>(fi);
+    const std::string at = raw.source + ": " + where(raw, static_cast<int>(fi));
+    std::vector<int> ids;
+    for (int v : raw.faces[fi]) {
+      if (v < 0 || v >= static_cast<int>(mesh.vertices.size()))
+        throw InputError(raw.source, where(raw, static_cast<int>(fi)),
+                         "vertex index " + std::to_string(v) + " out of range");
+      if (ids.empty() || mesh.vertices[ids.back()] != mesh.vertices[v]) ids.push_back(v);
+    }
+    while (ids.size() > 1 && mesh.vertices[ids.front()] == mesh.vertices[ids.back()]) ids.pop_back();
+    if (ids.size() < raw.faces[fi].size())
+      scene.diagnostics.push_back({at, "repeated vertices removed"});
+    if (ids.size() < 3) {
+      scene.dropped_faces++;
+      scene.diagnostics.push_back({at, "zero-area face dropped (fewer than 3 distinct vertices)"});
+      continue;
+    }
+    Face f;
+    f.face_id = face_id;
+    f.mesh_id = mesh_id;
+    f.vidx = ids;
+    for (int v : ids) f.vertices.push_back(mesh.vertices[v]);
+    if (!make_face(f)) {
+      scene.dropped_faces++;
+      scene.diagnostics.push_back({at, "zero-area face dropped"});
+      continue;
+    }
+    bool planar = true;
+    for (const auto& p : f.vertices)
+      if (f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) { planar = false; break; }
+    if (planar && !f.polygon.is_simple())
+      throw InputError(raw.source, where(raw, static_cast<int>(fi)), "self-intersecting face");
+    if (planar) {
+      faces.push_back(std::move(f));
+      continue;
+    }
+    // Non-planar: triangulate exactly in the projection along the Newell normal's dominant axis.
+    std::vector<Point2> c;
+    for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
+    std::vector<std::array<int, 3>> tris;
+    Polygon2 proj(c.begin(), c.end());
+    if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE || !ear_clip(c, tris))
+      throw InputError(raw.source, where(raw, static_cast<int>(fi)),
+                       "non-planar face whose projection is not simple (cannot triangulate)");
+    scene.triangulated_faces++;
+    scene.diagnostics.push_back(
+        {at, "non-planar face triangulated into " + std::to_string(tris.size()) + " triangles"});
+    int part = 0;
+    for (const auto& tri : tris) {
+      Face t3;
+      t3.face_id = face_id;
+      t3.mesh_id = mesh_id;
+      t3.part = part;
+      for (int k : tri) {
+        t3.vertices.push_back(f.vertices[k]);
+        t3.vidx.push_back(f.vidx[k]);
+      }
+      if (!make_face(t3)) {
+        scene.diagnostics.push_back({at, "zero-area triangle of a non-planar face dropped"});
+        continue;
+      }
+      ++part;
+      faces.push_back(std::move(t3));
+    }
+  }
+  scene.input_faces += static_cast<int>(raw.faces.size());
+  if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
+
+  mesh.face_count = static_cast<int>(faces.size());
+  analyse_topology(mesh, faces);
+  // Convexity (exact): every vertex on or behind every face's plane. Bounded cost.
+  if ((mesh.closed || mesh.capped) && faces.size() * mesh.vertices.size() <= 4000000) {
+    bool convex = true;
+    for (const auto& f : faces) {
+      bool behind = false;  // a flat (zero-volume) mesh is no convex solid: its hull is not its shadow
+      for (const auto& p : mesh.vertices) {
+        const CGAL::Oriented_side side = f.plane.oriented_side(p);
+        if (side == CGAL::ON_POSITIVE_SIDE) { convex = false; break; }
+        if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
+      }
+      if (!behind) convex = false;
+      if (!convex) break;
+    }
+    mesh.convex = convex;
+  }
+  for (auto& f : faces) scene.faces.push_back(std::move(f));
+  scene.meshes.push_back(std::move(mesh));
+  return mesh_id;
+}
+
+int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& polygons,
+                       const std::string& name, const Material& material) {
+  Mesh mesh;
+  mesh.name = name;
+  mesh.source = name;
+  mesh.material = material;
+  mesh.first_face = static_cast<int>(scene.faces.size());
+  mesh.first_face_id = scene.input_faces;
+  mesh.input_face_count = static_cast<int>(polygons.size());
+  const int mesh_id = static_cast<int>(scene.meshes.size());
+  std::vector<Face> faces;
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    Face f;
+    f.face_id = mesh.first_face_id + static_cast<int>(k);
+    f.mesh_id = mesh_id;
+    for (const auto& p : polygons[k]) {
+      f.vidx.push_back(static_cast<int>(mesh.vertices.size()));
+      mesh.vertices.push_back(p);
+      f.vertices.push_back(p);
+    }
+    if (f.vertices.size() < 3 || !make_face(f)) continue;
+    faces.push_back(std::move(f));
+  }
+  scene.input_faces += static_cast<int>(polygons.size());
+  mesh.face_count = static_cast<int>(faces.size());
+  for (auto& f : faces) scene.faces.push_back(std::move(f));
+  scene.meshes.push_back(std::move(mesh));
+  return mesh_id;
+}
+
+Light sun_from_direction(const Vec3d& d, const std::string& name) {
+  for (double c : d)
+    if (!std::isfinite(c)) throw InputError("", "light '" + name + "'", "non-finite sun direction");
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+    throw InputError("", "light '" + name + "'", "zero sun direction");
+  Light l;
+  l.type = Light::Type::Sun;
+  l.name = name;
+  l.direction = Vector3(d[0], d[1], d[2]);
+  return l;
+}
+
+Light sun_from_angles(double az, double alt, const std::string& name) {
+  if (!std::isfinite(az) || !std::isfinite(alt))
+    throw InputError("", "light '" + name + "'", "non-finite azimuth or altitude");
+  if (alt < -90 || alt > 90)
+    throw InputError("", "light '" + name + "'", "altitude outside [-90, 90] degrees");
+  const double d2r = M_PI / 180.0;
+  const double ca = std::cos(alt * d2r);
+  return sun_from_direction({std::sin(az * d2r) * ca, std::cos(az * d2r) * ca, std::sin(alt * d2r)}, name);
+}
+
+Light point_light(const Vec3d& p, double intensity, const std::string& name) {
+  for (double c : p)
+    if (!std::isfinite(c)) throw InputError("", "light '" + name + "'", "non-finite position");
+  if (!std::isfinite(intensity) || intensity < 0)
+    throw InputError("", "light '" + name + "'", "intensity must be finite and >= 0");
+  Light l;
+  l.type = Light::Type::Point;
+  l.name = name;
+  l.position = Point3(p[0], p[1], p[2]);
+  l.intensity = intensity;
+  return l;
+}
+
+std::vector<Vec3d> to_doubles(const std::vector<Point3>& pts) {
+  std::vector<Vec3d> out;
+  out.reserve(pts.size());
+  for (const auto& p : pts) out.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  return out;
+}
+
+}  // namespace sciagraph

@@ -1,0 +1,167 @@
+// io/json.cpp — summary.json of a light pass (see io/json.h).
+//
+// Per-face areas are written as doubles and as exact strings (ExactArea::exact_string). A light's
+// total is a sum of terms planar_i · sqrt(scale_sq_i): it is written exactly (one rational) when
+// every face's scale_sq is a perfect square, and as null with a "total_exact_note" otherwise.
+#include "sciagraph/io/json.h"
+
+#include "sciagraph/core/error.h"
+
+#include <gmpxx.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sciagraph::io {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// A sum of ExactArea values: the double sum and, while every term is rational, the exact sum.
+struct Total {
+  double value = 0;
+  FT exact = 0;
+  bool rational = true;
+  void add(const ExactArea& a) {
+    value += a.value();
+    if (!rational) return;
+    FT r;
+    if (!a.rational(r)) {
+      rational = false;
+      return;
+    }
+    exact = FT(CGAL::exact(exact + r));
+  }
+  Json exact_json() const { return rational ? Json(rational_string(exact)) : Json(nullptr); }
+};
+
+Json vec3(const FT& x, const FT& y, const FT& z) { return Json::array({to_double(x), to_double(y), to_double(z)}); }
+Json vec3_exact(const FT& x, const FT& y, const FT& z) {
+  return Json::array({rational_string(x), rational_string(y), rational_string(z)});
+}
+
+Json stats_json(const OcclusionStats& s) {
+  Json j;
+  j["receivers"] = s.receivers;
+  j["attached"] = s.attached;
+  j["candidate_pairs"] = s.candidate_pairs;
+  j["exact_pairs"] = s.exact_pairs;
+  j["no_candidates"] = s.no_candidates;
+  j["booleans"] = s.booleans;
+  j["hull_casts"] = s.hull_casts;
+  j["seconds_broad"] = s.seconds_broad;
+  j["seconds_exact"] = s.seconds_exact;
+  j["seconds_total"] = s.seconds_total;
+  return j;
+}
+
+}  // namespace
+
+void write_summary_json(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
+  for (std::size_t m = 0; m < maps.size(); ++m)
+    if (maps[m].faces.size() != scene.faces.size())
+      throw std::invalid_argument("write_summary_json: shadow map " + std::to_string(m) + " has " +
+                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
+                                  std::to_string(scene.faces.size()));
+
+  Json root;
+  root["scene"] = {{"faces", scene.faces.size()},
+                   {"meshes", scene.meshes.size()},
+                   {"input_faces", scene.input_faces},
+                   {"dropped_faces", scene.dropped_faces},
+                   {"triangulated_faces", scene.triangulated_faces}};
+
+  Json lights = Json::array();
+  for (const OcclusionMap& map : maps) {
+    Json l;
+    l["light"] = map.light;
+    const bool known = map.light >= 0 && map.light < static_cast<int>(scene.lights.size());
+    if (known) {
+      const Light& L = scene.lights[map.light];
+      l["name"] = L.name;
+      l["type"] = L.is_sun() ? "sun" : "point";
+      if (L.is_sun()) {
+        l["direction"] = vec3(L.direction.x(), L.direction.y(), L.direction.z());
+        l["direction_exact"] = vec3_exact(L.direction.x(), L.direction.y(), L.direction.z());
+      } else {
+        l["position"] = vec3(L.position.x(), L.position.y(), L.position.z());
+        l["position_exact"] = vec3_exact(L.position.x(), L.position.y(), L.position.z());
+      }
+    } else {
+      l["name"] = nullptr;
+      l["type"] = nullptr;
+    }
+    Total area, lit, shadow;
+    for (const FaceOcclusion& fs : map.faces) {
+      area.add(fs.area);
+      lit.add(fs.exposed_area);
+      shadow.add(fs.hidden_area);
+    }
+    Json t;
+    t["area"] = area.value;
+    t["area_exact"] = area.exact_json();
+    t["lit_area"] = lit.value;
+    t["lit_area_exact"] = lit.exact_json();
+    t["shadow_area"] = shadow.value;
+    t["shadow_area_exact"] = shadow.exact_json();
+    if (!area.rational || !lit.rational || !shadow.rational)
+      t["total_exact_note"] =
+          "some faces are not axis-aligned and have an irrational area (planar * sqrt(scale)); a "
+          "total of such terms is not one rational, so the exact totals are null (per-face exact "
+          "areas are in \"faces\")";
+    l["totals"] = std::move(t);
+    l["stats"] = stats_json(map.stats);
+    lights.push_back(std::move(l));
+  }
+  root["lights"] = std::move(lights);
+
+  Json faces = Json::array();
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+    const Face& f = scene.faces[i];
+    Json jf;
+    jf["face_id"] = f.face_id;
+    jf["part"] = f.part;
+    jf["mesh_id"] = f.mesh_id;
+    jf["mesh"] = f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size())
+                     ? Json(scene.meshes[f.mesh_id].name)
+                     : Json(nullptr);
+    Json per = Json::array();
+    for (const OcclusionMap& map : maps) {
+      const FaceOcclusion& fs = map.faces[i];
+      Json p;
+      p["light"] = map.light;
+      p["state"] = to_string(fs.state);
+      p["area"] = fs.area.value();
+      p["area_exact"] = fs.area.exact_string();
+      p["lit_area"] = fs.exposed_area.value();
+      p["lit_area_exact"] = fs.exposed_area.exact_string();
+      p["shadow_area"] = fs.hidden_area.value();
+      p["shadow_area_exact"] = fs.hidden_area.exact_string();
+      Json occ = Json::array();
+      for (int j : fs.occluders)
+        occ.push_back(j >= 0 && j < static_cast<int>(scene.faces.size()) ? Json(scene.faces[j].face_id)
+                                                                         : Json(nullptr));
+      p["occluders"] = std::move(occ);
+      per.push_back(std::move(p));
+    }
+    jf["per_light"] = std::move(per);
+    faces.push_back(std::move(jf));
+  }
+  root["faces"] = std::move(faces);
+
+  Json diags = Json::array();
+  for (const Diagnostic& d : scene.diagnostics) diags.push_back({{"where", d.where}, {"what", d.what}});
+  root["diagnostics"] = std::move(diags);
+
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, "", "cannot write");
+  out << root.dump(2) << '\n';
+  out.flush();
+  if (!out) throw InputError(path, "", "cannot write");
+}
+
+}  // namespace sciagraph::io

@@ -1,0 +1,194 @@
+// io/view_painter.cpp — the painter's picture (see io/view.h): every piece of the depth order
+// drawn whole, farthest first, with its shadow cells on top.
+//
+// Per piece: the chart polygon is clipped exactly to the frustum planes in the face's chart
+// (Sutherland–Hodgman on the lines where the planes cut the face's plane, which is the 3D clip
+// of the lifted polygon; clipping before projecting is what makes a piece partly behind a
+// perspective eye project correctly), lifted, projected exactly and converted to pixels. Its
+// fill is the colour of the piece lit by every light that reaches the face (state Lit with a lit
+// part); the cells where some of those lights do not reach are cut exactly from the light maps
+// (polygons.h intersection / difference; a whole face under one such light needs no Boolean:
+// its shadow pieces are the cells) and drawn on top in their own colours, each ring clipped the
+// same way. Then the piece's outline where it runs along the face's boundary (exact tests), so
+// split lines and the window's border are not drawn as edges.
+#include "sciagraph/io/svg.h"
+#include "sciagraph/io/vtk.h"
+#include "sciagraph/io/json.h"
+
+#include "sciagraph/core/polygons.h"
+
+#include "io/svg_common.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace sciagraph::io {
+
+using namespace viewsvg;
+
+namespace {
+
+struct Cell {
+  Region region;
+  std::vector<char> flags;
+};
+
+// Is chart segment ab on the boundary of face f's polygon (within one of its edges)?
+bool on_face_boundary(const Face& f, const Point2& a, const Point2& b) {
+  const std::size_t n = f.polygon.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Segment2 s(f.polygon[k], f.polygon[(k + 1) % n]);
+    if (s.has_on(a) && s.has_on(b)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void write_painter_svg(const std::string& path, const Scene& scene, const Camera& camera, const DepthOrder& dord,
+                       const std::vector<OcclusionMap>& shadows, const ViewSvgOptions& opt) {
+  const int nf = static_cast<int>(scene.faces.size());
+  const int np = static_cast<int>(dord.pieces.size());
+  for (std::size_t l = 0; l < shadows.size(); ++l)
+    if (static_cast<int>(shadows[l].faces.size()) != nf)
+      throw std::invalid_argument("write_painter_svg: shadow map " + std::to_string(l) + " has " +
+                                  std::to_string(shadows[l].faces.size()) + " faces, the scene " +
+                                  std::to_string(nf));
+  for (int v = 0; v < np; ++v)
+    if (dord.pieces[v].face < 0 || dord.pieces[v].face >= nf)
+      throw std::invalid_argument("write_painter_svg: piece " + std::to_string(v) + " names face " +
+                                  std::to_string(dord.pieces[v].face) + ", the scene has " + std::to_string(nf));
+  for (const int v : dord.order)
+    if (v < 0 || v >= np)
+      throw std::invalid_argument("write_painter_svg: the order names piece " + std::to_string(v) + " of " +
+                                  std::to_string(np));
+
+  const std::vector<int> lights = light_indices(shadows);
+  const std::vector<Plane3> frustum = camera.frustum();
+  const int nl = static_cast<int>(shadows.size());
+  const std::string title = opt.title.empty() ? "sciagraph painter's view" : opt.title;
+  const std::string cam_name = camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel";
+
+  std::ostringstream o;
+  open_svg(o, camera, title,
+           "sciagraph painter's picture (" + cam_name +
+               " camera): every piece of the depth order drawn whole, farthest first, its shadows on top.",
+           "painter");
+
+  std::vector<std::array<double, 2>> px;
+  std::vector<int> pieces_of(nf, 0);
+  for (const auto& p : dord.pieces) pieces_of[p.face]++;
+  o << "<g id=\"pieces\">\n";
+  int drawn = 0;
+  for (std::size_t rank = 0; rank < dord.order.size(); ++rank) {
+    const int v = dord.order[rank];
+    const DepthPiece& piece = dord.pieces[v];
+    const int i = piece.face;
+    const Face& f = scene.faces[i];
+    const ChartWindow w = chart_window(f, frustum);
+    const std::vector<Point2> chart = ring_points(piece.chart);
+    const std::vector<Point2> outline = clip_ring(chart, w);
+    if (outline.size() < 3 || !to_pixels(camera, f, outline, px)) continue;
+    ++drawn;
+    const bool whole = pieces_of[i] == 1 && piece.chart.container() == f.polygon.container();
+    const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
+    const std::string fid = std::to_string(f.face_id), mid = std::to_string(f.mesh_id);
+
+    // Base flags: the lights that reach some of the face.
+    std::vector<char> base(nl, 0);
+    for (int l = 0; l < nl; ++l) {
+      const FaceOcclusion& fs = shadows[l].faces[i];
+      base[l] = fs.state == FaceState::Facing && !fs.exposed.empty();
+    }
+    std::ostringstream fill_d;
+    ring_d(fill_d, px);
+    o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
+      << "\" data-face-index=\"" << i << "\" data-face-id=\"" << fid << "\" data-part=\"" << f.part
+      << "\" data-mesh-id=\"" << mid << "\" data-split=\"" << (whole ? 0 : 1) << "\">\n";
+    o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
+      << fid << "\" data-mesh-id=\"" << mid << "\" data-lit=\"" << flags_string(base)
+      << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";
+
+    // Cells of the piece by lights that reach the face: lit / shadow of each.
+    Polygon2 ccw = piece.chart;
+    if (ccw.orientation() == CGAL::CLOCKWISE) ccw.reverse_orientation();
+    std::vector<Cell> cells{{Region{PolygonWithHoles2(ccw)}, base}};
+    bool first = true;
+    for (int l = 0; l < nl; ++l) {
+      const FaceOcclusion& fs = shadows[l].faces[i];
+      if (!base[l] || fs.hidden.empty()) continue;
+      std::vector<Cell> next;
+      for (Cell& c : cells) {
+        Region in, out;
+        if (whole && first) {
+          in = fs.hidden;
+          out = fs.exposed;
+        } else {
+          in = intersection(c.region, fs.hidden);
+          out = difference(c.region, fs.hidden);
+        }
+        if (!in.empty()) {
+          std::vector<char> fl = c.flags;
+          fl[l] = 0;
+          next.push_back({std::move(in), std::move(fl)});
+        }
+        if (!out.empty()) next.push_back({std::move(out), c.flags});
+      }
+      cells = std::move(next);
+      first = false;
+    }
+    int k = 0;
+    for (const Cell& c : cells) {
+      if (c.flags == base) continue;
+      std::ostringstream d;
+      auto ring = [&](const Polygon2& r) {
+        const std::vector<Point2> q = clip_ring(ring_points(r), w);
+        std::vector<std::array<double, 2>> qp;
+        if (q.size() >= 3 && to_pixels(camera, f, q, qp)) ring_d(d, qp);
+      };
+      for (const auto& pwh : c.region) {
+        ring(pwh.outer_boundary());
+        for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) ring(*h);
+      }
+      if (d.tellp() == 0) continue;
+      o << "<path id=\"piece-" << v << "-cell-" << k++ << "\" class=\"" << flag_classes("cell", c.flags)
+        << "\" data-face-id=\"" << fid << "\" data-mesh-id=\"" << mid << "\" data-lit=\"" << flags_string(c.flags)
+        << "\" fill-rule=\"evenodd\" d=\"" << d.str() << "\" " << fill_attrs(hex(shade.rgb(c.flags))) << "/>\n";
+    }
+
+    // Edges: the outline where it runs along the face's boundary.
+    if (opt.edges) {
+      std::ostringstream d;
+      const std::size_t n = outline.size();
+      const bool clipped = outline.size() != chart.size() || outline != chart;
+      edges_d(d, px, [&](std::size_t e) {
+        if (whole && !clipped) return true;
+        return on_face_boundary(f, outline[e], outline[(e + 1) % n]);
+      });
+      if (d.tellp() > 0)
+        o << "<path id=\"piece-" << v << "-edge\" class=\"edge\" " << edge_style(opt.edge_width) << " d=\"" << d.str()
+          << "\"/>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "</g>\n";
+
+  // Hidden edges: on top here (the pieces cover each other), dashed and light.
+  if (opt.hidden_edges) {
+    hidden_edges_layer(o, scene, camera, frustum);
+  }
+
+  if (opt.legend) {
+    int cycles = static_cast<int>(dord.cycles.size());
+    std::vector<std::string> info{
+        cam_name + " camera, " + std::to_string(camera.width) + " x " + std::to_string(camera.height) + " px",
+        std::to_string(drawn) + " of " + std::to_string(np) + " pieces drawn whole, farthest first",
+        std::to_string(cycles) + " cycle(s), " + std::to_string(dord.splits) + " split(s)" +
+            (dord.resolved ? "" : ", NOT resolved: the order is not a valid painter's order")};
+    legend(o, scene, lights, title, info, opt.ambient);
+  }
+  o << "</svg>\n";
+  save(path, o.str());
+}
+
+}  // namespace sciagraph::io

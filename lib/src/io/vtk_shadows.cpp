@@ -1,0 +1,114 @@
+// io/vtk.cpp — the shadow map as VTK PolyData (see io/vtk.h).
+//
+// A piece without holes is one polygon cell (its outer ring). A piece with holes is split exactly
+// into convex hole-free pieces by CGAL's vertical decomposition (convex_cells.h, shared with the
+// view writer io/view_vtk.cpp; compiled once in convex_cells.cpp). Rings are lifted
+// exactly with Face::lift (the chart keeps the face's orientation, so cells are counter-clockwise
+// seen from the front), and converted to double only when the points are stored.
+#include "io/vtk_write.h"
+#include "sciagraph/io/vtk.h"
+
+#include "sciagraph/core/error.h"
+
+#include "sciagraph/core/convex_cells.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sciagraph::io {
+
+namespace {
+
+struct Cells {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> face_id, part, mesh_id, light_id, lit;
+  vtkNew<vtkDoubleArray> area;
+
+  Cells() {
+    points->SetDataTypeToDouble();
+    face_id->SetName("face_id");
+    part->SetName("part");
+    mesh_id->SetName("mesh_id");
+    light_id->SetName("light_id");
+    lit->SetName("lit");
+    area->SetName("area");
+  }
+
+  void add(const Face& f, const Polygon2& ring, int light, bool is_lit) {
+    if (ring.size() < 3) return;
+    vtkNew<vtkIdList> ids;
+    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
+      const Point3 p = f.lift(*v);
+      ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
+    }
+    polys->InsertNextCell(ids);
+    face_id->InsertNextValue(f.face_id);
+    part->InsertNextValue(f.part);
+    mesh_id->InsertNextValue(f.mesh_id);
+    light_id->InsertNextValue(light);
+    lit->InsertNextValue(is_lit ? 1 : 0);
+    area->InsertNextValue(ExactArea{CGAL::abs(ring.area()), f.area_scale_sq()}.value());
+  }
+};
+
+}  // namespace
+
+void write_shadows_vtp(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
+  for (std::size_t m = 0; m < maps.size(); ++m)
+    if (maps[m].faces.size() != scene.faces.size())
+      throw std::invalid_argument("write_shadows_vtp: shadow map " + std::to_string(m) + " has " +
+                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
+                                  std::to_string(scene.faces.size()));
+
+  Cells c;
+  std::vector<Polygon2> parts;
+  for (const OcclusionMap& map : maps) {
+    for (std::size_t i = 0; i < scene.faces.size(); ++i) {
+      const Face& f = scene.faces[i];
+      const FaceOcclusion& fs = map.faces[i];
+      for (int kind = 0; kind < 2; ++kind) {
+        for (const PolygonWithHoles2& p : kind == 0 ? fs.exposed : fs.hidden) {
+          parts.clear();
+          detail::hole_free_cells(p, parts);
+          for (const Polygon2& q : parts) c.add(f, q, map.light, kind == 0);
+        }
+      }
+    }
+  }
+
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(c.points);
+  pd->SetPolys(c.polys);
+  vtkCellData* cd = pd->GetCellData();
+  cd->AddArray(c.face_id);
+  cd->AddArray(c.part);
+  cd->AddArray(c.mesh_id);
+  cd->AddArray(c.light_id);
+  cd->AddArray(c.lit);
+  cd->AddArray(c.area);
+  cd->SetActiveScalars("lit");
+
+  vtkNew<vtkStringArray> names;
+  names->SetName("light_names");
+  for (const Light& l : scene.lights) names->InsertNextValue(l.name);
+  pd->GetFieldData()->AddArray(names);
+
+  sciagraph::detail::write_vtp(path, pd);
+}
+
+}  // namespace sciagraph::io

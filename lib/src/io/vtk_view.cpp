@@ -1,0 +1,108 @@
+// io/view_vtk.cpp — the visible regions as VTK PolyData (see io/view.h).
+//
+// Each region's chart polygon is split into hole-free cells (convex_cells.h, the decomposition of
+// io/vtk.cpp), every ring lifted exactly with Face::lift and converted to double when stored.
+#include "io/vtk_write.h"
+#include "sciagraph/io/svg.h"
+#include "sciagraph/io/vtk.h"
+#include "sciagraph/io/json.h"
+
+#include "sciagraph/core/error.h"
+
+#include "sciagraph/core/convex_cells.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sciagraph::io {
+
+void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMap& map) {
+  const int nf = static_cast<int>(scene.faces.size());
+  const std::size_t nl = map.shadows.size();
+  for (std::size_t k = 0; k < map.regions.size(); ++k) {
+    const VisibleRegion& r = map.regions[k];
+    if (r.face < 0 || r.face >= nf)
+      throw std::invalid_argument("write_view_vtp: region " + std::to_string(k) + " names face " +
+                                  std::to_string(r.face) + ", the scene has " + std::to_string(nf));
+    if (r.lit.size() != nl)
+      throw std::invalid_argument("write_view_vtp: region " + std::to_string(k) + " has " +
+                                  std::to_string(r.lit.size()) + " lit flags for " + std::to_string(nl) +
+                                  " light maps");
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> face_id, part, mesh_id, lit;
+  vtkNew<vtkDoubleArray> visible_area;
+  face_id->SetName("face_id");
+  part->SetName("part");
+  mesh_id->SetName("mesh_id");
+  lit->SetName("lit");
+  visible_area->SetName("visible_area");
+  std::vector<vtkSmartPointer<vtkIntArray>> lit_l(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    lit_l[l] = vtkSmartPointer<vtkIntArray>::New();
+    lit_l[l]->SetName(("lit_" + std::to_string(l)).c_str());
+  }
+
+  std::vector<Polygon2> cells;
+  for (const VisibleRegion& r : map.regions) {
+    const Face& f = scene.faces[r.face];
+    cells.clear();
+    detail::hole_free_cells(r.chart, cells);
+    for (const Polygon2& ring : cells) {
+      if (ring.size() < 3) continue;
+      vtkNew<vtkIdList> ids;
+      for (const auto& v : ring.container()) {
+        const Point3 p = f.lift(v);
+        ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
+      }
+      polys->InsertNextCell(ids);
+      face_id->InsertNextValue(f.face_id);
+      part->InsertNextValue(f.part);
+      mesh_id->InsertNextValue(f.mesh_id);
+      for (std::size_t l = 0; l < nl; ++l) lit_l[l]->InsertNextValue(r.lit[l] ? 1 : 0);
+      if (nl > 0) lit->InsertNextValue(r.lit[0] ? 1 : 0);
+      visible_area->InsertNextValue(ExactArea{CGAL::abs(ring.area()), f.area_scale_sq()}.value());
+    }
+  }
+
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  vtkCellData* cd = pd->GetCellData();
+  cd->AddArray(face_id);
+  cd->AddArray(part);
+  cd->AddArray(mesh_id);
+  if (nl > 0) cd->AddArray(lit);
+  for (auto& a : lit_l) cd->AddArray(a);
+  cd->AddArray(visible_area);
+  cd->SetActiveScalars(nl > 0 ? "lit" : "face_id");
+
+  vtkNew<vtkStringArray> names;
+  names->SetName("light_names");
+  for (const OcclusionMap& m : map.shadows)
+    names->InsertNextValue(m.light >= 0 && m.light < static_cast<int>(scene.lights.size())
+                               ? scene.lights[m.light].name
+                               : "light " + std::to_string(m.light));
+  pd->GetFieldData()->AddArray(names);
+
+  sciagraph::detail::write_vtp(path, pd);
+}
+
+}  // namespace sciagraph::io

@@ -1,0 +1,209 @@
+// light/booleans.cpp — the Boolean step of the light pass: one aggregated join of a receiver's
+// casts, one intersection with the receiver and one difference (receiver.h), with exact shortcuts
+// for convex receivers. Instantiates CGAL's 2D Boolean operations (slow to compile).
+#include "light/receiver.h"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Polygon_set_2.h>
+
+#include <stdexcept>
+
+namespace sciagraph::detail {
+
+namespace {
+using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+
+bool contains_convex(const Polygon2& convex, const Polygon2& p) {
+  for (const auto& v : p.container())
+    if (convex.bounded_side(v) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  return true;
+}
+
+void validate(const Polygon2& p, const char* what) {
+#ifdef SCIAGRAPH_PARANOID
+  if (p.size() < 3 || !p.is_simple() || p.orientation() != CGAL::COUNTERCLOCKWISE)
+    throw std::logic_error(std::string("invalid polygon before a Boolean: ") + what);
+#else
+  (void)p;
+  (void)what;
+#endif
+}
+}  // namespace
+
+// The part of convex polygon `s` inside convex counter-clockwise polygon `r` (exact
+// Sutherland–Hodgman in 2D); empty when it has no area.
+std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r) {
+  std::vector<Point2> cur(s.vertices_begin(), s.vertices_end()), next;
+  const std::size_t m = r.size();
+  for (std::size_t e = 0; e < m && cur.size() >= 3; ++e) {
+    const Point2& a = r[e];
+    const Point2& b = r[(e + 1) % m];
+    next.clear();
+    const std::size_t n = cur.size();
+    std::vector<CGAL::Orientation> o(n);
+    bool all_in = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      o[i] = CGAL::orientation(a, b, cur[i]);
+      all_in &= o[i] != CGAL::RIGHT_TURN;
+    }
+    if (all_in) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      if (o[i] != CGAL::RIGHT_TURN) next.push_back(cur[i]);
+      if ((o[i] == CGAL::LEFT_TURN && o[k] == CGAL::RIGHT_TURN) ||
+          (o[i] == CGAL::RIGHT_TURN && o[k] == CGAL::LEFT_TURN)) {
+        const FT di = CGAL::determinant(b - a, cur[i] - a);
+        const FT dk = CGAL::determinant(b - a, cur[k] - a);
+        next.push_back(cur[i] + (di / (di - dk)) * (cur[k] - cur[i]));
+      }
+    }
+    cur.swap(next);
+  }
+  // Drop repeated and collinear vertices so that the result is a valid polygon.
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i < cur.size(); ++i) {
+    const Point2& p = cur[(i + cur.size() - 1) % cur.size()];
+    const Point2& q = cur[i];
+    const Point2& n = cur[(i + 1) % cur.size()];
+    if (CGAL::orientation(p, q, n) == CGAL::LEFT_TURN) out.push_back(q);
+  }
+  if (out.size() < 3) out.clear();
+  return out;
+}
+
+// lit = R − S for convex counter-clockwise R and a convex counter-clockwise S ⊂ R, built
+// directly (exact predicates, no arrangement). Returns false for the configurations it does not
+// handle (S touching ∂R at a single point); the caller then uses Polygon_set_2.
+bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>& S,
+                                   std::vector<PolygonWithHoles2>& lit) {
+  const std::size_t m = R.size(), n = S.size();
+  // For each S vertex: the R edge it lies on (-1: interior). A vertex at an R corner is given the
+  // edge that starts there.
+  std::vector<int> on(n, -1);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t e = 0; e < m; ++e) {
+      const Point2& a = R[e];
+      const Point2& b = R[(e + 1) % m];
+      if (S[i] == a) { on[i] = static_cast<int>(e); break; }
+      if (S[i] != b && CGAL::orientation(a, b, S[i]) == CGAL::COLLINEAR) { on[i] = static_cast<int>(e); break; }
+    }
+    any |= on[i] >= 0;
+  }
+  if (!any) {  // strictly inside: R with a hole
+    PolygonWithHoles2 p(R);
+    std::vector<Point2> hole(S.rbegin(), S.rend());
+    p.add_hole(Polygon2(hole.begin(), hole.end()));
+    lit.push_back(std::move(p));
+    return true;
+  }
+  // An S edge lies on ∂R iff both ends lie on ∂R and its midpoint does too (S is inside R).
+  auto edge_on_boundary = [&](std::size_t i) {
+    const std::size_t k = (i + 1) % n;
+    if (on[i] < 0 || on[k] < 0) return false;
+    const Point2 mid = CGAL::midpoint(S[i], S[k]);
+    return R.bounded_side(mid) == CGAL::ON_BOUNDARY;
+  };
+  // Interior chains: maximal runs of interior edges, from contact vertex A to contact vertex B
+  // (S counter-clockwise, so S lies to the left of a chain and the lit piece to its right).
+  std::size_t start = n;
+  for (std::size_t i = 0; i < n; ++i)
+    if (on[i] >= 0 && !edge_on_boundary(i)) { start = i; break; }
+  if (start == n) return false;  // every edge on ∂R: S = R (handled by the caller)
+  std::size_t i = start;
+  std::size_t guard = 0;
+  do {
+    std::vector<Point2> chain{S[i]};
+    std::size_t j = (i + 1) % n;
+    while (on[j] < 0) {
+      chain.push_back(S[j]);
+      j = (j + 1) % n;
+    }
+    chain.push_back(S[j]);
+    const Point2& A = S[i];
+    const Point2& B = S[j];
+    if (A == B) return false;
+    // The lit piece: from A along ∂R counter-clockwise to B, then back along the chain.
+    std::vector<Point2> piece{A};
+    const int ea = on[i], eb = on[j];
+    bool direct = false;
+    if (ea == eb) {
+      const Point2& a = R[ea];
+      const Vector2 dir = R[(ea + 1) % m] - a;
+      direct = (B - a) * dir > (A - a) * dir;  // B ahead of A along the same edge
+    }
+    if (!direct) {
+      int e = ea;
+      do {
+        e = (e + 1) % static_cast<int>(m);
+        piece.push_back(R[e]);
+      } while (e != eb);
+    }
+    piece.push_back(B);
+    for (std::size_t k = chain.size() - 2; k >= 1; --k) piece.push_back(chain[k]);
+    // drop repeated points (A or B at an R corner)
+    std::vector<Point2> clean;
+    for (const auto& p : piece)
+      if (clean.empty() || clean.back() != p) clean.push_back(p);
+    while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
+    if (clean.size() < 3) return false;
+    Polygon2 poly(clean.begin(), clean.end());
+    if (poly.orientation() != CGAL::COUNTERCLOCKWISE || !poly.is_simple()) return false;
+    lit.emplace_back(std::move(poly));
+    // continue past the on-boundary edges to the next chain start
+    i = j;
+    while (edge_on_boundary(i)) i = (i + 1) % n;
+    if (++guard > n) return false;
+  } while (i != start);
+  return true;
+}
+
+void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
+                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
+                     bool fast) {
+  validate(R, "receiver");
+  for (const auto& c : casts) {
+    validate(c, "cast");
+    if (contains_convex(c, R)) {  // one cast covers the receiver: wholly in shadow
+      shadow.emplace_back(R);
+      return;
+    }
+  }
+  PolygonSet S;
+  if (fast && R.is_convex()) {
+    // Clip every cast to the receiver first (exact, no arrangement): then shadow = their union
+    // and lit = receiver − shadow, one Boolean each (none for the union of a single cast).
+    std::vector<Polygon2> clipped;
+    for (const auto& c : casts) {
+      std::vector<Point2> p = clip_convex(c, R);
+      if (!p.empty()) clipped.emplace_back(p.begin(), p.end());
+    }
+    if (clipped.empty()) {
+      lit.emplace_back(R);
+      return;
+    }
+    for (const auto& c : clipped) validate(c, "clipped cast");
+    if (clipped.size() == 1) {
+      shadow.emplace_back(clipped.front());
+      std::vector<PolygonWithHoles2> direct;
+      const std::vector<Point2> sv(clipped.front().vertices_begin(), clipped.front().vertices_end());
+      if (fast && convex_minus_contained_convex(R, sv, direct)) {
+        lit = std::move(direct);
+        return;
+      }
+      S = PolygonSet(clipped.front());
+    } else {
+      S.join(clipped.begin(), clipped.end());
+      S.polygons_with_holes(std::back_inserter(shadow));
+    }
+  } else {
+    S.join(casts.begin(), casts.end());
+    S.intersection(R);
+    S.polygons_with_holes(std::back_inserter(shadow));
+  }
+  PolygonSet Lit(R);
+  Lit.difference(S);
+  Lit.polygons_with_holes(std::back_inserter(lit));
+}
+
+}  // namespace sciagraph::detail

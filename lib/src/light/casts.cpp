@@ -1,0 +1,345 @@
+// light/casts.cpp — the exact casts of the light pass (receiver.h): occluding parts clipped,
+// projected onto the receiver's plane, hulls and silhouettes of convex solids, overlap tests.
+#include "light/receiver.h"
+
+#include <CGAL/convex_hull_2.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <tuple>
+
+namespace sciagraph::detail {
+
+namespace {
+
+CGAL::Bbox_2 bbox(const Polygon2& p) { return p.bbox(); }
+
+bool boxes_strictly_apart(const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
+  return a.xmax() < b.xmin() || b.xmax() < a.xmin() || a.ymax() < b.ymin() || b.ymax() < a.ymin();
+}
+
+// Sutherland–Hodgman: the part of convex polygon `in` on the non-negative side of `pl`.
+std::vector<Point3> clip(const std::vector<Point3>& in, const Plane3& pl) {
+  std::vector<Point3> out;
+  const std::size_t n = in.size();
+  if (n == 0) return out;
+  std::vector<CGAL::Oriented_side> s(n);
+  for (std::size_t i = 0; i < n; ++i) s[i] = pl.oriented_side(in[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    if (s[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(in[i]);
+    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
+        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
+      const Point3& a = in[i];
+      const Point3& b = in[k];
+      const FT ha = pl.a() * a.x() + pl.b() * a.y() + pl.c() * a.z() + pl.d();
+      const FT hb = pl.a() * b.x() + pl.b() * b.y() + pl.c() * b.z() + pl.d();
+      const FT t = ha / (ha - hb);
+      out.push_back(a + t * (b - a));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool covers(const Polygon2& cast, const Polygon2& p) {
+  const std::size_t n = cast.size();
+  for (const auto& v : p.container())
+    for (std::size_t i = 0; i < n; ++i)
+      if (CGAL::orientation(cast[i], cast[(i + 1) % n], v) == CGAL::RIGHT_TURN) return false;
+  return true;
+}
+
+bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
+  auto separated_by_edges_of = [](const Polygon2& p, const Polygon2& q) {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& s = p[i];
+      const Point2& t = p[(i + 1) % n];
+      bool all_right = true;
+      for (const auto& v : q.container())
+        if (CGAL::orientation(s, t, v) == CGAL::LEFT_TURN) { all_right = false; break; }
+      if (all_right) return true;
+    }
+    return false;
+  };
+  return !separated_by_edges_of(a, b) && !separated_by_edges_of(b, a);
+}
+
+Receiver::Receiver(const Face& face, const Light& light, bool back)
+    : R_(face), L_(light), sun_(light.is_sun()), back_(back), P_(back ? face.plane.opposite() : face.plane) {
+  if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
+  box_ = face.polygon.bbox();
+  auto leaf = [](const FT& x) { return FT(CGAL::exact(x)); };
+  const Plane3& pl = face.plane;
+  pa_ = leaf(pl.a());
+  pb_ = leaf(pl.b());
+  pc_ = leaf(pl.c());
+  pd_ = leaf(pl.d());
+  if (sun_) {
+    const FT nd = leaf(face.normal * light.direction);
+    ra_ = leaf(light.direction.cartesian(face.ua) / nd);
+    rb_ = leaf(light.direction.cartesian(face.ub) / nd);
+  } else {
+    la_ = leaf(light.position.cartesian(face.ua));
+    lb_ = leaf(light.position.cartesian(face.ub));
+    hl_ = leaf(height(light.position));
+  }
+  ipa_ = CGAL::to_interval(pa_);
+  ipb_ = CGAL::to_interval(pb_);
+  ipc_ = CGAL::to_interval(pc_);
+  ipd_ = CGAL::to_interval(pd_);
+  if (sun_) {
+    ira_ = CGAL::to_interval(ra_);
+    irb_ = CGAL::to_interval(rb_);
+  } else {
+    ila_ = CGAL::to_interval(la_);
+    ilb_ = CGAL::to_interval(lb_);
+    ihl_ = CGAL::to_interval(hl_);
+  }
+  if (face.convex) {
+    convex_parts_.push_back(face.polygon);
+  } else {
+    for (const auto& t : face.triangles) {
+      Point2 p[3] = {face.polygon[t[0]], face.polygon[t[1]], face.polygon[t[2]]};
+      convex_parts_.emplace_back(p, p + 3);
+    }
+  }
+}
+
+Point2 Receiver::project(const Point3& q) const {
+  // Parallel: q − h(q)/(n·d) · d.  Central: L + h(L)/(h(L) − h(q)) · (q − L).  Chart coordinates.
+  const FT hq = height(q);
+  const FT qa = q.cartesian(R_.ua), qb = q.cartesian(R_.ub);
+  if (sun_) return Point2(qa - hq * ra_, qb - hq * rb_);
+  const FT s = hl_ / (hl_ - hq);
+  return Point2(la_ + s * (qa - la_), lb_ + s * (qb - lb_));
+}
+
+std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> Receiver::project_interval(const Point3& q) const {
+  using I = CGAL::Interval_nt<false>;
+  const I x = CGAL::to_interval(q.x()), y = CGAL::to_interval(q.y()), z = CGAL::to_interval(q.z());
+  const I c[3] = {x, y, z};
+  const I hq = ipa_ * x + ipb_ * y + ipc_ * z + ipd_;
+  const I qa = c[R_.ua], qb = c[R_.ub];
+  if (sun_) return {qa - hq * ira_, qb - hq * irb_};
+  const I s = ihl_ / (ihl_ - hq);  // throws nothing: Interval_nt<false> division by an interval
+                                   // containing 0 gives an unbounded interval
+  return {ila_ + s * (qa - ila_), ilb_ + s * (qb - ilb_)};
+}
+
+bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const {
+  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    CGAL::Interval_nt<false> u, v;
+    if (side[k] == CGAL::ON_NEGATIVE_SIDE) {
+      u = CGAL::to_interval(pts[k].cartesian(R_.ua));
+      v = CGAL::to_interval(pts[k].cartesian(R_.ub));
+    } else {
+      std::tie(u, v) = project_interval(pts[k]);
+    }
+    lo0 = std::min(lo0, u.inf());
+    hi0 = std::max(hi0, u.sup());
+    lo1 = std::min(lo1, v.inf());
+    hi1 = std::max(hi1, v.sup());
+  }
+  if (!(lo0 <= hi0 && lo1 <= hi1)) return false;  // NaN or unbounded: no decision
+  return hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1;
+}
+
+bool Receiver::overlaps(const Polygon2& cast) const {
+  if (boxes_strictly_apart(bbox(cast), box_)) return false;
+  for (const auto& part : convex_parts_)
+    if (convex_interiors_meet(cast, part)) return true;
+  return false;
+}
+
+const std::vector<Plane3>& Receiver::pyramid() const {
+  if (!pyramid_.empty()) return pyramid_;
+  // Planes through the light and each edge of the receiver's convex hull, interior positive.
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(R_.polygon.vertices_begin(), R_.polygon.vertices_end(), std::back_inserter(hull));
+  std::vector<Point3> w;
+  FT cx = 0, cy = 0;
+  for (const auto& p : hull) {
+    w.push_back(R_.lift(p));
+    cx += p.x();
+    cy += p.y();
+  }
+  const FT n = static_cast<int>(hull.size());
+  const Point3 inside = R_.lift(Point2(cx / n, cy / n));
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    Plane3 pl(L_.position, w[k], w[(k + 1) % w.size()]);
+    if (pl.oriented_side(inside) == CGAL::ON_NEGATIVE_SIDE) pl = pl.opposite();
+    pyramid_.push_back(pl);
+  }
+  return pyramid_;
+}
+
+void Receiver::cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q,
+                          std::vector<Polygon2>& casts, bool& any) const {
+  if (clip_q) {
+    // Parts at or above the light's level: keep only what lies in the pyramid over the receiver,
+    // where the light's level is reached at the light alone (see docs/pipeline.md).
+    for (const auto& pl : pyramid()) {
+      piece = clip(piece, pl);
+      if (piece.size() < 3) return;
+    }
+    bool above = false;
+    for (const auto& p : piece)
+      if (Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) { above = true; break; }
+    if (above) {
+      piece = clip(piece, Q_);
+      for (const auto& p : piece)
+        if (Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return;  // touches the light: no area
+      if (piece.size() < 3) return;
+    }
+  }
+  if (clip_p) {
+    piece = clip(piece, P_);
+    if (piece.size() < 3) return;
+  }
+  std::vector<Point2> proj;
+  proj.reserve(piece.size());
+  for (const auto& p : piece) proj.push_back(project(p));
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(proj.begin(), proj.end(), std::back_inserter(hull));
+  if (hull.size() < 3) return;  // edge-on to the light: a segment, no area
+  Polygon2 cast(hull.begin(), hull.end());
+  if (!overlaps(cast)) return;
+  casts.push_back(std::move(cast));
+  any = true;
+}
+
+void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const {
+  // Predicates first: which side of P (and of Q) each vertex is on.
+  bool any_pos = false, any_neg = false, q_pos = false, q_nonpos = false;
+  std::vector<CGAL::Oriented_side> sides;
+  sides.reserve(F.vertices.size());
+  for (const auto& p : F.vertices) {
+    const auto s = P_.oriented_side(p);
+    sides.push_back(s);
+    any_pos |= s == CGAL::ON_POSITIVE_SIDE;
+    any_neg |= s == CGAL::ON_NEGATIVE_SIDE;
+    if (!sun_) {
+      const auto q = Q_.oriented_side(p);
+      q_pos |= q == CGAL::ON_POSITIVE_SIDE;
+      q_nonpos |= q != CGAL::ON_POSITIVE_SIDE;
+    }
+  }
+  if (!any_pos) return;              // nothing strictly on the light's side
+  if (!sun_ && !q_pos) return;       // wholly at or above the light's level
+  if (!sun_ && F.plane.has_on(L_.position)) return;  // edge-on to the light
+  if ((sun_ || !q_nonpos) && certainly_apart(F.vertices, sides)) return;  // filtered
+  bool any = false;
+  if (F.convex) {
+    cast_piece(F.vertices, any_neg, q_nonpos, casts, any);
+  } else {
+    for (const auto& t : F.triangles)
+      cast_piece({F.vertices[t[0]], F.vertices[t[1]], F.vertices[t[2]]}, any_neg, q_nonpos, casts, any);
+  }
+  if (any) occ.push_back(j);
+}
+
+bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
+                                const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
+                                std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const {
+  // The occluding part of a convex solid is the convex solid M ∩ {P > 0}: its vertices are M's
+  // vertices on the light's side (or on P: a building standing on the ground) and the points
+  // where M's edges cross P. Its cast is the hull of their projections. Vertices must lie
+  // strictly below a point light's level, where the central projection is defined; otherwise
+  // the caller casts M's faces one by one (with the pyramid clip).
+  const std::size_t nv = M.vertices.size();
+  std::vector<CGAL::Oriented_side> side(nv);
+  bool any_pos = false, any_neg = false;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Point3& p = M.vertices[v];
+    side[v] = P_.oriented_side(p);
+    any_pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
+    any_neg |= side[v] == CGAL::ON_NEGATIVE_SIDE;
+    if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
+  }
+  if (!any_pos) return true;  // on or behind the plane: casts nothing of area
+  if (certainly_apart(M.vertices, side)) return true;  // filtered, before any construction
+  std::vector<Point2> proj(nv);
+  std::vector<char> used(nv, 0);
+  std::vector<Point2> pts;
+  pts.reserve(nv + 8);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (side[v] != CGAL::ON_NEGATIVE_SIDE) {
+      proj[v] = project(M.vertices[v]);
+      used[v] = 1;
+      pts.push_back(proj[v]);
+    }
+  // Wholly on the light's side and a silhouette known: the cast is the projected silhouette,
+  // counter-clockwise as seen from the light, so no hull (whose coordinate ties on axis-aligned
+  // models force exact evaluations) is needed.
+  Polygon2 cast;
+  const bool use_silhouette = !any_neg && !silhouette.empty();
+  if (use_silhouette) {
+    std::vector<Point2> loop;
+    loop.reserve(silhouette.size());
+    for (int v : silhouette) loop.push_back(proj[v]);
+    if (back_) std::reverse(loop.begin(), loop.end());
+    cast = Polygon2(loop.begin(), loop.end());
+#ifdef SCIAGRAPH_PARANOID
+    if (!cast.is_simple() || cast.orientation() != CGAL::COUNTERCLOCKWISE)
+      throw std::logic_error("silhouette cast is not a counter-clockwise simple polygon");
+#endif
+  }
+  // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
+  std::vector<std::pair<std::pair<int, int>, Point2>> crossings;
+  if (any_neg) {
+    for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+      const auto& vi = faces[j].vidx;
+      for (std::size_t k = 0; k < vi.size(); ++k) {
+        int a = vi[k], b = vi[(k + 1) % vi.size()];
+        if (a > b) std::swap(a, b);
+        const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
+                           (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
+        if (!cross) continue;
+        bool seen = false;
+        for (const auto& c : crossings) seen |= c.first == std::make_pair(a, b);
+        if (seen) continue;
+        const Point3& pa = M.vertices[a];
+        const Point3& pb = M.vertices[b];
+        const FT ha = height(pa), hb = height(pb);
+        const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
+        crossings.push_back({{a, b}, R_.chart(x)});
+        pts.push_back(crossings.back().second);
+      }
+    }
+  }
+  if (!use_silhouette) {
+    std::vector<Point2> hull;
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+    if (hull.size() < 3) return true;
+    cast = Polygon2(hull.begin(), hull.end());
+  }
+  if (!overlaps(cast)) return true;
+  casts.push_back(std::move(cast));
+  if (!lists) return true;
+  // Occluders: the front faces whose own occluding part overlaps the receiver.
+  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+    if (sgn[j] != CGAL::POSITIVE) continue;
+    const auto& vi = faces[j].vidx;
+    std::vector<Point2> fp, fh;
+    bool pos = false;
+    for (std::size_t k = 0; k < vi.size(); ++k) {
+      const int v = vi[k];
+      pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
+      if (used[v]) fp.push_back(proj[v]);
+      int a = v, b = vi[(k + 1) % vi.size()];
+      if (a > b) std::swap(a, b);
+      for (const auto& c : crossings)
+        if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
+    }
+    if (!pos) continue;
+    CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
+    if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
+  }
+  return true;
+}
+
+}  // namespace sciagraph::detail

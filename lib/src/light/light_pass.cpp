@@ -1,0 +1,190 @@
+// light/light_pass.cpp — the light pass's driver (occlusion.h has the contract; phases.h the
+// phases before the exact work; receiver.h the exact casts; docs/pipeline.md the outline).
+#include "sciagraph/light/occlusion.h"
+
+#include "light/phases.h"
+#include "light/receiver.h"
+
+#ifndef SCIAGRAPH_NO_THREADS
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+
+namespace sciagraph {
+
+const char* to_string(FaceState s) {
+  switch (s) {
+    case FaceState::Facing: return "lit";
+    case FaceState::TurnedAway: return "attached";
+    case FaceState::EdgeOn: return "edge-on";
+    case FaceState::Skipped: return "skipped";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// What the exact work of one receiver adds to the statistics.
+struct ReceiverCounts {
+  long long exact_pairs = 0, no_candidates = 0, booleans = 0, hulls = 0;
+};
+
+// Everything the exact per-receiver work reads.
+struct PassInputs {
+  const Scene& scene;
+  const Light& light;
+  const OcclusionOptions& opt;
+  const std::vector<CGAL::Sign>& sgn;
+  const detail::OccluderUnits& units;
+};
+
+// The casts of the candidate units of receiver i (in candidate order), and their faces in `occ`.
+// Stops early, when asked, once one cast covers the receiver. Returns the hull casts made.
+long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& rec, const std::vector<int>& cand,
+                          std::vector<Polygon2>& casts, std::vector<int>& occ) {
+  const Scene& scene = in.scene;
+  const OcclusionOptions& opt = in.opt;
+  const Face& R = scene.faces[i];
+  long long hulls = 0;
+  std::size_t examined = 0;
+  for (int u : cand) {
+    if (opt.early_cover && examined < casts.size()) {
+      // Stop as soon as one cast covers the receiver: wholly hidden, nothing more to learn.
+      bool covered = false;
+      for (; examined < casts.size() && !covered; ++examined) covered = detail::covers(casts[examined], R.polygon);
+      if (covered) break;
+    }
+    const detail::Unit& unit = in.units.units[u];
+    if (unit.mesh < 0) {
+      if (unit.face != i) rec.cast_face(unit.face, scene.faces[unit.face], casts, occ);
+      continue;
+    }
+    const Mesh& M = scene.meshes[unit.mesh];
+    if (unit.mesh == R.mesh_id) {
+      // A convex solid does not shadow its own front faces. A two-sided face of it lit from
+      // behind receives the light through the solid: the solid's front faces occlude it.
+      if (!rec.back()) continue;
+      for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+        if (j != i && in.sgn[j] == CGAL::POSITIVE && (opt.occluders.empty() || opt.occluders[j]))
+          rec.cast_face(j, scene.faces[j], casts, occ);
+      continue;
+    }
+    if (rec.cast_convex_mesh(M, scene.faces, in.sgn, in.units.silhouette[unit.mesh], casts, occ, opt.occluder_lists)) {
+      ++hulls;
+      continue;
+    }
+    for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+      if (in.sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
+  }
+  return hulls;
+}
+
+// The exact work of receiver i: its casts, then the Boolean step (or wholly exposed).
+ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<int>& cand, FaceOcclusion& out) {
+  const Face& R = in.scene.faces[i];
+  out.state = FaceState::Facing;
+  const bool back = in.sgn[i] == CGAL::NEGATIVE;  // a two-sided face lit from behind
+  const detail::Receiver rec(R, in.light, back);
+  std::vector<Polygon2> casts;
+  std::vector<int> occ;
+  ReceiverCounts c;
+  c.hulls = cast_candidates(in, i, rec, cand, casts, occ);
+  if (casts.empty()) {
+    out.exposed.emplace_back(R.polygon);
+    out.exposed_area = out.area;
+    out.hidden_area = ExactArea{0, out.area.scale_sq};
+    c.no_candidates = 1;
+  } else {
+    detail::shadow_booleans(R.polygon, casts, out.exposed, out.hidden, in.opt.fast_booleans);
+    out.hidden_area = ExactArea{area(out.hidden), out.area.scale_sq};
+    out.exposed_area = ExactArea{area(out.exposed), out.area.scale_sq};
+    c.booleans = 1;
+  }
+  std::sort(occ.begin(), occ.end());
+  occ.erase(std::unique(occ.begin(), occ.end()), occ.end());
+  c.exact_pairs = static_cast<long long>(occ.size());
+  if (in.opt.occluder_lists) out.occluders = std::move(occ);
+  return c;
+}
+
+// Phase 4: every receiver's exact work, serially or (thread-safe Epeck only) with TBB.
+void occlude_receivers(const PassInputs& in, const std::vector<int>& receivers,
+                       const std::vector<std::vector<int>>& cand, OcclusionMap& map) {
+  std::atomic<long long> done{0}, exact_pairs{0}, no_cand{0}, booleans{0}, hulls{0};
+  std::mutex progress_mutex;
+  const long long total = static_cast<long long>(receivers.size());
+  const long long step = std::max<long long>(1, total / 100);
+  auto work = [&](int i) {
+    const ReceiverCounts c = occlude_receiver(in, i, cand[i], map.faces[i]);
+    exact_pairs += c.exact_pairs;
+    no_cand += c.no_candidates;
+    booleans += c.booleans;
+    hulls += c.hulls;
+    const long long d = ++done;
+    if (in.opt.progress && (d % step == 0 || d == total)) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      in.opt.progress(d, total);
+    }
+  };
+#ifdef SCIAGRAPH_NO_THREADS
+  for (int i : receivers) work(i);  // Epeck built without thread safety
+#else
+  if (in.opt.parallel) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, receivers.size(), 4),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t k = r.begin(); k != r.end(); ++k) work(receivers[k]);
+                      });
+  } else {
+    for (int i : receivers) work(i);
+  }
+#endif
+  OcclusionStats& st = map.stats;
+  st.exact_pairs = exact_pairs;
+  st.no_candidates = no_cand;
+  st.booleans = booleans;
+  st.hull_casts = hulls;
+}
+
+}  // namespace
+
+OcclusionMap compute_shadows(const Scene& scene, int light_index, const OcclusionOptions& opt) {
+  OcclusionMap map = compute_occlusion(scene, scene.lights.at(static_cast<std::size_t>(light_index)), opt);
+  map.light = light_index;
+  return map;
+}
+
+OcclusionMap compute_occlusion(const Scene& scene, const Light& light, const OcclusionOptions& opt) {
+  const auto t0 = Clock::now();
+  OcclusionMap map;
+  map.light = -1;
+  map.faces.resize(scene.faces.size());
+  std::vector<CGAL::Sign> sgn;
+  const std::vector<int> receivers = detail::classify_faces(scene, light, opt, map, sgn);
+  map.stats.receivers = static_cast<long long>(receivers.size());
+  const detail::OccluderUnits units = detail::occluder_units(scene, light, opt, sgn);
+  const auto tb = Clock::now();
+  const auto cand = detail::broad_phase(scene, light, opt, receivers, units, map.stats);
+  map.stats.seconds_broad = since(tb);
+  const auto te = Clock::now();
+  occlude_receivers(PassInputs{scene, light, opt, sgn, units}, receivers, cand, map);
+  map.stats.seconds_exact = since(te);
+  map.stats.seconds_total = since(t0);
+  return map;
+}
+
+std::vector<OcclusionMap> compute_all_shadows(const Scene& scene, const OcclusionOptions& opt) {
+  std::vector<OcclusionMap> maps;
+  for (std::size_t l = 0; l < scene.lights.size(); ++l)
+    maps.push_back(compute_shadows(scene, static_cast<int>(l), opt));
+  return maps;
+}
+
+}  // namespace sciagraph

@@ -1,0 +1,82 @@
+// The exact oracle and point location (see shadows.h). Deliberately independent of the light
+// pass: no projection, no Boolean; one exact segment (or ray) against every other face.
+#include "sciagraph/light/occlusion.h"
+
+namespace sciagraph {
+
+namespace {
+
+// Does the open segment (X, X + t·v), t in (0, tmax) (tmax < 0: a ray) meet closed face F?
+bool meets(const Face& F, const Point3& X, const Vector3& v, bool ray) {
+  const Plane3& pl = F.plane;
+  const FT hx = pl.a() * X.x() + pl.b() * X.y() + pl.c() * X.z() + pl.d();
+  const FT nv = pl.a() * v.x() + pl.b() * v.y() + pl.c() * v.z();
+  if (CGAL::is_zero(nv)) {
+    if (!CGAL::is_zero(hx)) return false;  // parallel, off the plane
+    // In the plane: does the open 2D segment (a, b), or the ray from a through b, meet the
+    // closed polygon? Either it crosses or touches an edge at a point other than a (and b), or
+    // overlaps an edge along a piece, or lies wholly inside.
+    const Point2 a = F.chart(X);
+    const Point2 b = F.chart(X + v);
+    const std::size_t n = F.polygon.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Segment2 e(F.polygon[i], F.polygon[(i + 1) % n]);
+      const auto hit = ray ? CGAL::intersection(Kernel::Ray_2(a, b), e)
+                           : CGAL::intersection(Segment2(a, b), e);
+      if (!hit) continue;
+      if (const Point2* q = boost::get<Point2>(&*hit)) {
+        if (*q != a && (ray || *q != b)) return true;
+      } else {
+        return true;  // an overlap of positive length contains points of the open set
+      }
+    }
+    return F.polygon.bounded_side(CGAL::midpoint(a, b)) != CGAL::ON_UNBOUNDED_SIDE;
+  }
+  const FT t = -hx / nv;
+  if (!CGAL::is_positive(t)) return false;
+  if (!ray && !(t < 1)) return false;
+  const Point3 Y = X + t * v;
+  return F.polygon.bounded_side(F.chart(Y)) != CGAL::ON_UNBOUNDED_SIDE;
+}
+
+}  // namespace
+
+bool oracle_in_shadow(const Scene& scene, int face, const Point2& p, const Light& light) {
+  const Face& R = scene.faces[face];
+  const Point3 X = R.lift(p);
+  const bool two = scene.meshes[R.mesh_id].material.two_sided;
+  Vector3 v = light.is_sun() ? light.direction : light.position - X;
+  const CGAL::Sign s = CGAL::sign(R.normal * v);
+  if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) return true;
+  for (std::size_t j = 0; j < scene.faces.size(); ++j) {
+    if (static_cast<int>(j) == face) continue;
+    if (meets(scene.faces[j], X, v, light.is_sun())) return true;
+  }
+  return false;
+}
+
+namespace {
+// Polygon_2::bounded_side requires a simple polygon; Boolean results may touch themselves at a
+// vertex (weakly simple), where the crossing count of the free function is still right.
+CGAL::Bounded_side side_of(const Polygon2& poly, const Point2& p) {
+  return CGAL::bounded_side_2(poly.vertices_begin(), poly.vertices_end(), p, Kernel());
+}
+}  // namespace
+
+int locate(const std::vector<PolygonWithHoles2>& region, const Point2& p) {
+  for (const auto& pwh : region) {
+    const auto side = side_of(pwh.outer_boundary(), p);
+    if (side == CGAL::ON_BOUNDARY) return 0;
+    if (side == CGAL::ON_UNBOUNDED_SIDE) continue;
+    bool in_hole = false;
+    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
+      const auto hs = side_of(*h, p);
+      if (hs == CGAL::ON_BOUNDARY) return 0;
+      if (hs == CGAL::ON_BOUNDED_SIDE) { in_hole = true; break; }
+    }
+    if (!in_hole) return 1;
+  }
+  return -1;
+}
+
+}  // namespace sciagraph

@@ -1,0 +1,82 @@
+// light/receiver.h (private) — the exact per-receiver steps of the light pass (casts.cpp,
+// booleans.cpp).
+//
+// A Receiver holds one face i and one light. `cast_face` / `cast_convex_mesh` turn an occluder
+// into convex polygons in i's chart: the occluding part (strictly on the light's side of plane(i);
+// for a point light also strictly below the light's level, after clipping to the pyramid from the
+// light over i), projected exactly (parallel along the sun direction, or centrally from the
+// light), as the convex hull of the projected vertices; pieces whose interior does not meet i's
+// interior (exact separating-axis test) are dropped. `shadow_booleans` does the one aggregated
+// join, one intersection and one difference. All exact.
+#pragma once
+
+#include "sciagraph/core/kernel.h"
+#include "sciagraph/core/scene.h"
+
+#include <CGAL/Interval_nt.h>
+
+#include <vector>
+
+namespace sciagraph::detail {
+
+class Receiver {
+ public:
+  /// \pre face faces the light (or is two-sided and lit from behind: back = true).
+  Receiver(const Face& face, const Light& light, bool back);
+  bool back() const { return back_; }
+
+  /// Append the cast of face F (index j) to `casts` and j to `occ` when it overlaps.
+  void cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
+
+  /// A closed convex mesh wholly inside the occluding region casts the hull of its projected
+  /// vertices: appended, its overlapping front faces appended to `occ` (if `lists`), returns true.
+  /// Returns false (nothing appended) when the mesh is not wholly inside; cast its faces instead.
+  /// `silhouette`: the mesh's silhouette loop for this light (may be empty: then a hull).
+  bool cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
+                        const std::vector<int>& silhouette, std::vector<Polygon2>& casts,
+                        std::vector<int>& occ, bool lists) const;
+
+ private:
+  Point2 project(const Point3& q) const;
+  /// Interval enclosure of project(q) (no exact construction). \pre q strictly below the light.
+  std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> project_interval(const Point3& q) const;
+  /// Filter: is the cast of these points (projections of those on or beyond P, charts of those
+  /// behind it, which bound the crossing points) certainly apart from the receiver's box?
+  bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
+  bool overlaps(const Polygon2& convex_cast) const;
+  void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
+                  bool& any) const;
+  const std::vector<Plane3>& pyramid() const;
+
+  const Face& R_;
+  const Light& L_;
+  bool sun_;
+  bool back_;
+  Plane3 P_;  // receiver plane, light on its positive side
+  Plane3 Q_;  // point light: parallel through the light, receiver on its positive side
+  CGAL::Bbox_2 box_;
+  // Exact leaves (no lazy DAG below them), computed once per receiver: the plane's coefficients,
+  // and for the sun the direction divided by n·d, for a point light its coordinates and h(L).
+  FT pa_, pb_, pc_, pd_;
+  FT ra_, rb_;       // sun: d[ua] / (n·d), d[ub] / (n·d)
+  FT la_, lb_, hl_;  // point light: L[ua], L[ub], h(L)
+  CGAL::Interval_nt<false> ipa_, ipb_, ipc_, ipd_, ira_, irb_, ila_, ilb_, ihl_;
+  FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
+  std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
+  mutable std::vector<Plane3> pyramid_;
+};
+
+/// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate.
+/// `fast`: clip casts to a convex receiver and build R − S directly for a single cast; false:
+/// always the generic join / intersection / difference (the reference the tests compare with).
+void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
+                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
+                     bool fast = true);
+
+/// Exact: does convex polygon `cast` contain polygon `p` (closed)?
+bool covers(const Polygon2& cast, const Polygon2& p);
+
+/// Exact: do the interiors of two convex counter-clockwise polygons meet?
+bool convex_interiors_meet(const Polygon2& a, const Polygon2& b);
+
+}  // namespace sciagraph::detail

@@ -1,0 +1,470 @@
+// The light pass: analytic answers, invariants, the exact oracle, degenerate inputs.
+#include "support.h"
+
+#include "sciagraph/core/generate.h"
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+
+using namespace sciagraph;
+using namespace sciagraph::test;
+
+namespace {
+
+// Polygon equality up to the cyclic start (same orientation).
+bool same_cycle(const Polygon2& a, const std::vector<Point2>& b) {
+  if (a.size() != b.size()) return false;
+  const std::size_t n = b.size();
+  for (std::size_t s = 0; s < n; ++s) {
+    bool ok = true;
+    for (std::size_t k = 0; k < n && ok; ++k) ok = a[(s + k) % n] == b[k];
+    if (ok) return true;
+  }
+  return false;
+}
+
+FT q(long p, long r = 1) { return FT(p) / FT(r); }
+
+int ground_face(const Scene& s) { return 0; }
+
+// area² of a face's piece as an exact, chart-independent number
+FT area_sq(const ExactArea& a) { return a.planar * a.planar * a.scale_sq; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(shadows_analytic)
+
+BOOST_AUTO_TEST_CASE(unit_cube_on_ground_under_rational_sun) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  add_mesh(s, box(0, 0, 0, 1, 1, 1, "cube"));
+  s.lights.push_back(sun_from_direction({1, 2, 4}));
+  for (bool hulls : {true, false}) {
+    OcclusionOptions opt;
+    opt.convex_hulls = hulls;
+    const OcclusionMap m = compute_shadows(s, 0, opt);
+    const FaceOcclusion& g = m.faces[ground_face(s)];
+    BOOST_REQUIRE_EQUAL(g.hidden.size(), 1u);
+    BOOST_CHECK(!g.hidden[0].has_holes());
+    // The top square moves by -(1/4, 1/2) to the ground; the shadow is the hexagon hull.
+    std::vector<Point2> hex{{q(-1, 4), q(-1, 2)}, {q(3, 4), q(-1, 2)}, {1, 0}, {1, 1}, {0, 1}, {q(-1, 4), q(1, 2)}};
+    BOOST_CHECK(same_cycle(g.hidden[0].outer_boundary(), hex));
+    BOOST_CHECK(g.hidden_area.planar == q(7, 4));
+    BOOST_CHECK(g.exposed_area.planar == q(400) - q(7, 4));
+    BOOST_CHECK_EQUAL(g.hidden_area.exact_string(), "7/4");
+    BOOST_REQUIRE_EQUAL(g.exposed.size(), 1u);
+    BOOST_CHECK_EQUAL(g.exposed[0].number_of_holes(), 1u);
+    // Cube faces: bottom, -y and -x face away (attached); top, +x, +y are lit and unshadowed.
+    const int c0 = s.meshes[1].first_face;
+    const FaceState expect[6] = {FaceState::TurnedAway, FaceState::Facing, FaceState::TurnedAway,
+                                 FaceState::Facing, FaceState::Facing, FaceState::TurnedAway};
+    for (int k = 0; k < 6; ++k) {
+      BOOST_CHECK(m.faces[c0 + k].state == expect[k]);
+      if (expect[k] == FaceState::Facing) BOOST_CHECK(m.faces[c0 + k].hidden_area.planar == 0);
+      else BOOST_CHECK(m.faces[c0 + k].hidden_area.planar == 1);
+    }
+    // Occluders of the ground: the cube's lit faces that overlap its shadow (top, +x, +y).
+    BOOST_CHECK((g.occluders == std::vector<int>{c0 + 1, c0 + 3, c0 + 4}));
+    check_map(s, m, 0, 1);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(square_under_point_light_scales_by_two) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  add_mesh(s, ground(0, 0, 1, 1, 1, true));  // a square at z = 1 (facing down, toward the ground)
+  s.lights.push_back(point_light({0.5, 0.5, 2}));
+  const OcclusionMap m = compute_shadows(s, 0);
+  const FaceOcclusion& g = m.faces[0];
+  BOOST_REQUIRE_EQUAL(g.hidden.size(), 1u);
+  std::vector<Point2> sq{{q(-1, 2), q(-1, 2)}, {q(3, 2), q(-1, 2)}, {q(3, 2), q(3, 2)}, {q(-1, 2), q(3, 2)}};
+  BOOST_CHECK(same_cycle(g.hidden[0].outer_boundary(), sq));
+  BOOST_CHECK(g.hidden_area.planar == 4);
+  // The square faces down: the light above sees its back: attached shadow.
+  BOOST_CHECK(m.faces[1].state == FaceState::TurnedAway);
+  BOOST_CHECK_EQUAL(check_map(s, m, 40, 3).disagreements, 0);
+}
+
+BOOST_AUTO_TEST_CASE(point_light_beyond_occluder_casts_nothing) {
+  // The occluder lies above the light: it is outside the slab between ground and light.
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  add_mesh(s, ground(0, 0, 1, 1, 3, true));
+  s.lights.push_back(point_light({0.5, 0.5, 2}));
+  const OcclusionMap m = compute_shadows(s, 0);
+  BOOST_CHECK(m.faces[0].hidden.empty());
+  BOOST_CHECK(m.faces[0].exposed_area.planar == 400);
+  BOOST_CHECK(m.faces[1].state == FaceState::Facing);  // its underside faces the light
+}
+
+BOOST_AUTO_TEST_CASE(tilted_face_area_is_exact_irrational) {
+  Scene s;
+  // A roof plane z = x/2 over [0,2]x[0,1]: area = 2*sqrt(5)/2 = sqrt(5).
+  add_mesh(s, polygons({{{0, 0, 0}, {2, 0, 1}, {2, 1, 1}, {0, 1, 0}}}));
+  s.lights.push_back(sun_from_direction({0, 0, 1}));
+  const OcclusionMap m = compute_shadows(s, 0);
+  BOOST_CHECK(m.faces[0].area.planar == 2);
+  BOOST_CHECK(m.faces[0].area.scale_sq == q(5, 4));
+  BOOST_CHECK_EQUAL(m.faces[0].area.exact_string(), "2*sqrt(5/4)");
+  BOOST_CHECK_CLOSE(m.faces[0].area.value(), std::sqrt(5.0), 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(two_sided_face_receives_from_behind) {
+  Scene s;
+  Material two;
+  two.two_sided = true;
+  add_mesh(s, ground(-5, -5, 5, 5, 0, true), two);  // faces down, lit from above anyway
+  add_mesh(s, ground(0, 0, 1, 1, 1));
+  s.lights.push_back(sun_from_direction({0, 0, 1}));
+  const OcclusionMap m = compute_shadows(s, 0);
+  BOOST_CHECK(m.faces[0].state == FaceState::Facing);
+  BOOST_CHECK(m.faces[0].hidden_area.planar == 1);
+  BOOST_CHECK_EQUAL(check_map(s, m, 40, 5).disagreements, 0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(shadows_invariants)
+
+BOOST_AUTO_TEST_CASE(random_cities_partition_and_oracle) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Scene s = seed == 3 ? generate_city(12, seed, 60, true) : random_city(12, seed, 60);
+    s.lights.push_back(sun_from_direction({0.3125, -0.625, 1}));
+    s.lights.push_back(sun_from_direction({-1, 0.25, 0.5}));
+    s.lights.push_back(point_light({20.5, 30.25, 55}));
+    s.lights.push_back(point_light({31.5, 29.75, 12.5}));  // among the buildings
+    BOOST_TEST_CONTEXT("seed " << seed) { check_scene(s, 4, seed); }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(hulls_and_faces_give_the_same_map) {
+  Scene s = random_city(15, 7, 60);
+  s.lights.push_back(sun_from_direction({0.5, 0.75, 1}));
+  s.lights.push_back(point_light({25, 25, 30}));
+  for (int l = 0; l < 2; ++l) {
+    OcclusionOptions a, b;
+    b.convex_hulls = false;
+    b.parallel = false;
+    const OcclusionMap ma = compute_shadows(s, l, a), mb = compute_shadows(s, l, b);
+    for (std::size_t i = 0; i < s.faces.size(); ++i) {
+      BOOST_CHECK(ma.faces[i].hidden_area == mb.faces[i].hidden_area);
+      BOOST_CHECK(symmetric_difference_area(ma.faces[i].hidden, mb.faces[i].hidden) == 0);
+      BOOST_CHECK(ma.faces[i].occluders == mb.faces[i].occluders);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rigid_motions_and_reordering_change_no_area) {
+  // Base: a few boxes and a ground; lights moved with the scene.
+  std::vector<RawMesh> meshes{ground(-20, -20, 40, 40), box(0, 0, 0, 4, 3, 5), box(6, 1, 0, 9, 8, 2.5),
+                              box(2, 5, 0, 5, 7, 9), box(-4, -3, 0, -1, 1, 3.25)};
+  const Vec3d sun{0.375, -0.5, 1};
+  const Vec3d lamp{3.5, 2.25, 12};
+  auto build = [&](const Transform& xf, bool reverse_faces) {
+    Scene s;
+    for (RawMesh m : meshes) {
+      if (reverse_faces) std::reverse(m.faces.begin(), m.faces.end());
+      add_mesh(s, m, {}, xf);
+    }
+    auto apply = [&](const Vec3d& v, bool point) {
+      Vec3d r{};
+      for (int i = 0; i < 3; ++i)
+        r[i] = xf.A[3 * i] * v[0] + xf.A[3 * i + 1] * v[1] + xf.A[3 * i + 2] * v[2] + (point ? xf.t[i] : 0);
+      return r;
+    };
+    s.lights.push_back(sun_from_direction(apply(sun, false)));
+    s.lights.push_back(point_light(apply(lamp, true)));
+    return s;
+  };
+  auto shadow_areas_sq = [](const Scene& s, int l, bool reversed) {
+    const OcclusionMap m = compute_shadows(s, l);
+    std::vector<FT> out;
+    for (const auto& mesh : s.meshes) {
+      std::vector<FT> part;
+      for (int i = mesh.first_face; i < mesh.first_face + mesh.face_count; ++i)
+        part.push_back(area_sq(m.faces[i].hidden_area));
+      if (reversed) std::reverse(part.begin(), part.end());
+      out.insert(out.end(), part.begin(), part.end());
+    }
+    return out;
+  };
+  const Scene base = build({}, false);
+  Transform shift;  // rational (dyadic) translation
+  shift.t = {1e6 + 0.375, -2.5e6 + 0.125, 7.75};
+  Transform cyc;  // axis permutation x->y->z->x (a rotation)
+  cyc.A = {0, 0, 1, 1, 0, 0, 0, 1, 0};
+  Transform rot;  // Pythagorean rotation about z, times 5 (areas times 25)
+  rot.A = {3, -4, 0, 4, 3, 0, 0, 0, 5};
+  for (int l = 0; l < 2; ++l) {
+    const auto a0 = shadow_areas_sq(base, l, false);
+    BOOST_CHECK(a0 == shadow_areas_sq(build(shift, false), l, false));
+    BOOST_CHECK(a0 == shadow_areas_sq(build(cyc, false), l, false));
+    BOOST_CHECK(a0 == shadow_areas_sq(build({}, true), l, true));
+    auto a5 = shadow_areas_sq(build(rot, false), l, false);
+    BOOST_REQUIRE_EQUAL(a5.size(), a0.size());
+    for (std::size_t i = 0; i < a0.size(); ++i) BOOST_CHECK(a5[i] == 625 * a0[i]);
+    FT total = 0;
+    for (const auto& v : a0) total += v;
+    BOOST_CHECK(CGAL::is_positive(total));  // the test has shadows to compare
+  }
+}
+
+BOOST_AUTO_TEST_CASE(fast_booleans_equal_the_generic_polygon_set_path) {
+  for (unsigned seed : {4u, 5u}) {
+    Scene s = random_city(25, seed, 70);
+    s.lights.push_back(sun_from_direction({0.5, 0.25, 1}));
+    s.lights.push_back(point_light({35, 30, 25}));
+    OcclusionOptions generic;
+    generic.fast_booleans = false;
+    for (int l = 0; l < 2; ++l) {
+      const OcclusionMap a = compute_shadows(s, l), b = compute_shadows(s, l, generic);
+      for (std::size_t i = 0; i < s.faces.size(); ++i) {
+        BOOST_CHECK(a.faces[i].exposed_area == b.faces[i].exposed_area);
+        BOOST_CHECK(symmetric_difference_area(a.faces[i].exposed, b.faces[i].exposed) == 0);
+        BOOST_CHECK(symmetric_difference_area(a.faces[i].hidden, b.faces[i].hidden) == 0);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(convex_minus_convex_cases) {
+  // A receiver square and single casts that touch its boundary in every way.
+  Scene base;
+  add_mesh(base, ground(0, 0, 4, 4));
+  const std::vector<std::vector<Vec3d>> casters{
+      {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}},          // strictly inside: a hole
+      {{-1, -1, 1}, {2, -1, 1}, {-1, 2, 1}},                 // over a corner
+      {{-1, 1, 1}, {5, 1, 1}, {5, 2, 1}, {-1, 2, 1}},        // a band across: two pieces
+      {{0, 2, 1}, {2, 1, 1}, {4, 2, 1}, {2, 3, 1}},          // a diamond touching two sides
+      {{1, 0, 1}, {3, 0, 1}, {2, 1, 1}},                     // an edge on the boundary
+      {{2, 0, 1}, {3, 1, 1}, {1, 1, 1}},                     // touching at one vertex only
+      {{-1, -1, 1}, {5, -1, 1}, {5, 2, 1}, {-1, 2, 1}},      // covers the bottom half
+  };
+  for (std::size_t c = 0; c < casters.size(); ++c) {
+    Scene s = base;
+    add_mesh(s, polygons({casters[c]}));
+    s.lights.push_back(sun_from_direction({0, 0, 1}));
+    OcclusionOptions generic;
+    generic.fast_booleans = false;
+    const OcclusionMap a = compute_shadows(s, 0), b = compute_shadows(s, 0, generic);
+    BOOST_TEST_CONTEXT("caster " << c) {
+      BOOST_CHECK(a.faces[0].exposed_area == b.faces[0].exposed_area);
+      // (piece counts may differ: where pieces touch at a point CGAL returns one polygon)
+      BOOST_CHECK_GE(a.faces[0].exposed.size(), b.faces[0].exposed.size());
+      BOOST_CHECK(symmetric_difference_area(a.faces[0].exposed, b.faces[0].exposed) == 0);
+      BOOST_CHECK_EQUAL(check_map(s, a, 30, 7).disagreements, 0);
+    }
+  }
+}
+
+// With -DSCIAGRAPH_THREADS=ON this compares TBB with one thread; in the default build (no
+// thread-safe Epeck, `parallel` ignored) it checks that repeated runs and the early-stop option
+// (the view pass's) give the same exact map.
+BOOST_AUTO_TEST_CASE(serial_parallel_and_early_stop_agree) {
+  Scene s = random_city(40, 11);
+  s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));
+  s.lights.push_back(point_light({300, 250, 45}));
+  for (int l = 0; l < 2; ++l) {
+    OcclusionOptions ser, early;
+    ser.parallel = false;
+    early.early_cover = true;
+    const OcclusionMap a = compute_shadows(s, l), b = compute_shadows(s, l, ser), c = compute_shadows(s, l, early);
+    for (std::size_t i = 0; i < s.faces.size(); ++i) {
+      BOOST_CHECK(a.faces[i].hidden_area == b.faces[i].hidden_area);
+      BOOST_CHECK(a.faces[i].hidden_area == c.faces[i].hidden_area);
+      BOOST_CHECK(symmetric_difference_area(a.faces[i].exposed, c.faces[i].exposed) == 0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(shadows_oracle)
+
+BOOST_AUTO_TEST_CASE(point_light_inside_a_room) {
+  // A closed room with inward faces, a table inside, a lamp under the ceiling.
+  Scene s;
+  RawMesh room = box(0, 0, 0, 10, 8, 4, "room");
+  for (auto& f : room.faces) std::reverse(f.begin(), f.end());
+  add_mesh(s, room);
+  add_mesh(s, box(3, 2, 0, 6, 5, 1, "table"));
+  add_mesh(s, box(7, 6, 0, 8, 7, 3.5, "cabinet"));
+  s.lights.push_back(point_light({5, 4, 3.5}));
+  const auto maps = check_scene(s, 30, 9);
+  // The floor is shadowed by the table (its shadow under and around it) and the cabinet.
+  BOOST_CHECK(CGAL::is_positive(maps[0].faces[0].hidden_area.planar));
+  BOOST_CHECK_GT(maps[0].faces[0].occluders.size(), 1u);
+}
+
+BOOST_AUTO_TEST_CASE(point_light_among_open_faces_all_around) {
+  // Six open quads around the light (a cage) and one blocker: faces all around the light.
+  Scene s;
+  add_mesh(s, polygons({{{-5, -5, -5}, {5, -5, -5}, {5, 5, -5}, {-5, 5, -5}},
+                        {{-5, -5, 5}, {-5, 5, 5}, {5, 5, 5}, {5, -5, 5}},
+                        {{-5, -5, -5}, {-5, -5, 5}, {5, -5, 5}, {5, -5, -5}},
+                        {{-5, 5, -5}, {5, 5, -5}, {5, 5, 5}, {-5, 5, 5}},
+                        {{-5, -5, -5}, {-5, 5, -5}, {-5, 5, 5}, {-5, -5, 5}},
+                        {{5, -5, -5}, {5, -5, 5}, {5, 5, 5}, {5, 5, -5}}}, "cage"));
+  add_mesh(s, box(1, -1, -1, 2, 1, 1, "blocker"));
+  add_mesh(s, polygons({{{-3, -3, 2}, {-1, -3, 2.5}, {-1, -1, 3}, {-3, -1, 2.5}}}, "tilted"));
+  s.lights.push_back(point_light({0.125, 0.25, 0.0625}));
+  const auto maps = check_scene(s, 25, 13);
+  BOOST_CHECK(CGAL::is_positive(maps[0].faces[5].hidden_area.planar));  // +x wall behind the blocker
+}
+
+BOOST_AUTO_TEST_CASE(non_convex_faces_and_meshes) {
+  Scene s;
+  add_mesh(s, ground(-20, -20, 20, 20));
+  // An L-shaped prism (non-convex, closed) built from an L outline.
+  RawMesh L;
+  L.name = L.source = "L";
+  const std::vector<std::array<double, 2>> outline{{0, 0}, {6, 0}, {6, 2}, {2, 2}, {2, 5}, {0, 5}};
+  const int n = static_cast<int>(outline.size());
+  for (const auto& p : outline) L.vertices.push_back({p[0], p[1], 0});
+  for (const auto& p : outline) L.vertices.push_back({p[0], p[1], 4});
+  std::vector<int> bottom, top;
+  for (int i = n - 1; i >= 0; --i) bottom.push_back(i);
+  for (int i = 0; i < n; ++i) top.push_back(n + i);
+  L.faces = {bottom, top};
+  for (int i = 0; i < n; ++i) L.faces.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  L.closed = true;
+  add_mesh(s, L);
+  add_mesh(s, polygons({{{-4, 3, 3}, {-1, 3, 3}, {-1, 4, 6}, {-2.5, 3.5, 7}, {-4, 4, 6}}}, "pentagon"));
+  s.lights.push_back(sun_from_direction({1, 0.75, 1.25}));
+  s.lights.push_back(sun_from_direction({-0.5, -1, 0.5}));
+  s.lights.push_back(point_light({4, 4, 6}));
+  BOOST_CHECK(!s.meshes[1].convex);
+  check_scene(s, 25, 17);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(shadows_degenerate)
+
+BOOST_AUTO_TEST_CASE(boxes_sharing_a_face_and_touching_at_edge_and_vertex) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 20, 20));
+  add_mesh(s, box(0, 0, 0, 2, 2, 2));
+  add_mesh(s, box(2, 0, 0, 4, 2, 3));    // shares the x = 2 face region
+  add_mesh(s, box(4, 2, 0, 6, 4, 1));    // touches the previous box along an edge
+  add_mesh(s, box(6, 4, 0, 7, 5, 4));    // touches at a vertex
+  add_mesh(s, box(1, 2, 0, 3, 3, 1.5));  // T-junction: vertex on an edge
+  s.lights.push_back(sun_from_direction({1, 1, 1}));
+  s.lights.push_back(sun_from_direction({-1, 0, 2}));
+  s.lights.push_back(point_light({3, -4, 6}));
+  check_scene(s, 20, 21);
+}
+
+BOOST_AUTO_TEST_CASE(coplanar_overlapping_faces) {
+  Scene s;
+  add_mesh(s, ground(0, 0, 4, 4));
+  add_mesh(s, ground(1, 1, 3, 3));           // coplanar, overlapping, same orientation
+  add_mesh(s, ground(2, 2, 6, 6, 0, true));  // coplanar, opposite orientation
+  add_mesh(s, ground(0, 0, 2, 2, 1));        // casts onto all of them
+  s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));
+  const auto maps = check_scene(s, 30, 23);
+  // The z = 1 square moves by -(1/4, 1/2): [-1/4, 7/4] x [-1/2, 3/2], clipped to [0,4]^2.
+  BOOST_CHECK(maps[0].faces[0].hidden_area.planar == FT(21) / 8);
+  BOOST_CHECK(maps[0].faces[1].hidden_area.planar == FT(3) / 4 * FT(1) / 2);
+  BOOST_CHECK(maps[0].faces[2].state == FaceState::TurnedAway);
+}
+
+BOOST_AUTO_TEST_CASE(sun_in_a_face_plane_and_edge_on_faces) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  add_mesh(s, polygons({{{0, 0, 0}, {4, 0, 0}, {4, 0, 3}, {0, 0, 3}}}, "wall"));  // plane y = 0
+  add_mesh(s, box(-5, 2, 0, -3, 4, 2));
+  s.lights.push_back(sun_from_direction({1, 0, 1}));   // in the wall's plane: wall edge-on
+  s.lights.push_back(sun_from_direction({0, 1, 0}));   // horizontal: ground edge-on
+  const auto maps = check_scene(s, 30, 29);
+  BOOST_CHECK(maps[0].faces[1].state == FaceState::EdgeOn);
+  BOOST_CHECK(maps[1].faces[0].state == FaceState::EdgeOn);
+  // The edge-on wall casts no area on the ground.
+  BOOST_CHECK(std::find(maps[0].faces[0].occluders.begin(), maps[0].faces[0].occluders.end(), 1) ==
+              maps[0].faces[0].occluders.end());
+}
+
+BOOST_AUTO_TEST_CASE(point_light_in_a_face_plane) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  add_mesh(s, polygons({{{0, 0, 0}, {4, 0, 0}, {4, 0, 3}, {0, 0, 3}}}, "wall"));
+  add_mesh(s, box(-2, 1, 0, -1, 2, 1));
+  s.lights.push_back(point_light({2, 0, 5}));  // in the wall's plane, above it
+  s.lights.push_back(point_light({7, 3, 0}));  // in the ground's plane
+  const auto maps = check_scene(s, 30, 31);
+  BOOST_CHECK(maps[0].faces[1].state == FaceState::EdgeOn);
+  BOOST_CHECK(maps[1].faces[0].state == FaceState::EdgeOn);
+}
+
+BOOST_AUTO_TEST_CASE(sliver_faces_and_near_parallel_edges) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 10, 10));
+  // A sliver: 5 units long, 2^-40 wide, tilted; it still casts an exact sliver shadow.
+  const double e = std::ldexp(1.0, -40);
+  add_mesh(s, polygons({{{0, 0, 1}, {5, 0, 1}, {5, e, 1}, {0, e, 1}}}, "sliver"));
+  add_mesh(s, polygons({{{0, 1, 2}, {5, 1, 2}, {5, 1 + e, 2.0000001}}}, "needle"));
+  s.lights.push_back(sun_from_direction({0.125, 0.0625, 1}));
+  const auto maps = check_scene(s, 10, 37);
+  // Parallel projection onto a parallel plane keeps the sliver's area 5e; the needle's shadow is a
+  // triangle with base 5 and height |e - (z3 - 2)/16|; the two shadows are disjoint.
+  const FT h = CGAL::abs(FT(e) - (FT(2.0000001) - 2) / 16);
+  BOOST_CHECK(maps[0].faces[0].hidden_area.planar == 5 * FT(e) + 5 * h / 2);
+  BOOST_CHECK_EQUAL(maps[0].faces[0].occluders.size(), 2u);
+}
+
+BOOST_AUTO_TEST_CASE(scene_offset_by_1e7) {
+  Transform far;
+  far.t = {1e7, -1e7, 0};
+  Scene a, b;
+  for (Scene* s : {&a, &b}) {
+    add_mesh(*s, ground(-10, -10, 20, 20), {}, s == &b ? far : Transform{});
+    add_mesh(*s, box(0, 0, 0, 3, 2, 5), {}, s == &b ? far : Transform{});
+    add_mesh(*s, box(4, 1, 0, 7, 3, 2), {}, s == &b ? far : Transform{});
+    s->lights.push_back(sun_from_direction({0.3, -0.2, 1}));
+    s->lights.push_back(point_light(s == &b ? Vec3d{1e7 + 2, -1e7 - 3, 9} : Vec3d{2, -3, 9}));
+  }
+  const auto ma = check_scene(a, 10, 41);
+  const auto mb = check_scene(b, 10, 41);
+  for (int l = 0; l < 2; ++l)
+    for (std::size_t i = 0; i < a.faces.size(); ++i)
+      BOOST_CHECK(ma[l].faces[i].hidden_area == mb[l].faces[i].hidden_area);
+}
+
+BOOST_AUTO_TEST_CASE(zero_area_and_repeated_vertices_are_handled_and_reported) {
+  Scene s;
+  RawMesh m = polygons({{{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+                        {{0, 0, 2}, {1, 1, 2}, {2, 2, 2}},                       // collinear: zero area
+                        {{0, 0, 3}, {1, 0, 3}, {1, 0, 3}, {1, 1, 3}, {0, 0, 3}}});  // repeated
+  add_mesh(s, m);
+  BOOST_CHECK_EQUAL(s.dropped_faces, 1);
+  BOOST_CHECK_EQUAL(s.faces.size(), 2u);
+  BOOST_CHECK_EQUAL(s.faces[1].face_id, 2);  // ids keep the input order
+  BOOST_CHECK_EQUAL(s.faces[1].vertices.size(), 3u);
+  BOOST_CHECK_GE(s.diagnostics.size(), 2u);
+}
+
+BOOST_AUTO_TEST_CASE(non_planar_face_is_triangulated_and_reported) {
+  Scene s;
+  add_mesh(s, polygons({{{0, 0, 0}, {2, 0, 0}, {2, 2, 1}, {0, 2, 0}}}));
+  BOOST_CHECK_EQUAL(s.triangulated_faces, 1);
+  BOOST_REQUIRE_EQUAL(s.faces.size(), 2u);
+  BOOST_CHECK_EQUAL(s.faces[0].face_id, 0);
+  BOOST_CHECK_EQUAL(s.faces[1].face_id, 0);
+  BOOST_CHECK_EQUAL(s.faces[1].part, 1);
+}
+
+BOOST_AUTO_TEST_CASE(nan_and_self_intersecting_input_are_errors) {
+  Scene s;
+  RawMesh bad = polygons({{{0, 0, 0}, {1, 0, 0}, {1, std::nan(""), 0}}}, "nan.obj");
+  BOOST_CHECK_THROW(add_mesh(s, bad), InputError);
+  RawMesh bow = polygons({{{0, 0, 0}, {2, 2, 0}, {2, 0, 0}, {0, 1, 0}}}, "bowtie.obj");
+  try {
+    add_mesh(s, bow);
+    BOOST_ERROR("no error for a self-intersecting face");
+  } catch (const InputError& e) {
+    BOOST_CHECK(std::string(e.what()).find("bowtie.obj: face 0") != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
