@@ -1,0 +1,108 @@
+// io/exact_frame.cpp — see exact_frame.h.
+#include "io/exact_frame.h"
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sciagraph::io::frame {
+
+namespace {
+
+constexpr double kTwo53 = 9007199254740992.0;  // 2^53: integers below it are exact doubles
+
+mpq_class q(double x) { return mpq_class(x); }  // exact (mpq_set_d is exact for finite doubles)
+
+// A double nearest to r (on a tie either; the callers check exactness anyway).
+double nearest(const mpq_class& r) {
+  const double d = r.get_d();  // truncates toward zero
+  double best = d;
+  mpq_class err = abs(r - q(d));
+  for (double n : {std::nextafter(d, std::numeric_limits<double>::infinity()),
+                   std::nextafter(d, -std::numeric_limits<double>::infinity())}) {
+    if (!std::isfinite(n)) continue;
+    const mpq_class e = abs(r - q(n));
+    if (e < err) { err = e; best = n; }
+  }
+  return best;
+}
+
+bool small_integers(const std::vector<V3>& ring) {
+  if (ring.size() > (1u << 18)) return false;  // keeps the 128-bit sums below 2^127
+  for (const auto& p : ring)
+    for (double c : p)
+      if (!(std::fabs(c) < kTwo53) || c != std::floor(c)) return false;
+  return true;
+}
+
+}  // namespace
+
+AxisOrigin choose_origin(const std::vector<double>& values) {
+  if (values.empty()) return {};
+  const double o = std::floor(*std::min_element(values.begin(), values.end()));
+  if (o == 0) return {0, false};
+  const mpq_class qo = q(o);
+  for (double x : values)
+    if (q(x - o) != q(x) - qo) return {0, true};
+  return {o, false};
+}
+
+bool zero_vector_area(const std::vector<V3>& ring) {
+  const std::size_t n = ring.size();
+  if (small_integers(ring)) {
+    __int128 s[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const V3& a = ring[i];
+      const V3& b = ring[(i + 1) % n];
+      for (int k = 0; k < 3; ++k) {
+        const int u = (k + 1) % 3, w = (k + 2) % 3;
+        const __int128 d = static_cast<long long>(a[u]) - static_cast<long long>(b[u]);
+        const __int128 t = static_cast<long long>(a[w]) + static_cast<long long>(b[w]);
+        s[k] += d * t;
+      }
+    }
+    return s[0] == 0 && s[1] == 0 && s[2] == 0;
+  }
+  mpq_class s[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3& a = ring[i];
+    const V3& b = ring[(i + 1) % n];
+    for (int k = 0; k < 3; ++k) {
+      const int u = (k + 1) % 3, w = (k + 2) % 3;
+      s[k] += (q(a[u]) - q(b[u])) * (q(a[w]) + q(b[w]));
+    }
+  }
+  return s[0] == 0 && s[1] == 0 && s[2] == 0;
+}
+
+int area_sign(const std::vector<V2>& ring) {
+  mpq_class s = 0;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const V2& a = ring[i];
+    const V2& b = ring[(i + 1) % n];
+    s += q(a[0]) * q(b[1]) - q(b[0]) * q(a[1]);
+  }
+  return sgn(s);
+}
+
+bool exact_translation(const V3& scale, const V3& origin, const V3& translate, const V3& offset,
+                       V3& t_out) {
+  bool exact = true;
+  for (int k = 0; k < 3; ++k) {
+    const mpq_class t = q(origin[k]) * q(scale[k]) + q(translate[k]) - q(offset[k]);
+    t_out[k] = nearest(t);
+    exact = exact && q(t_out[k]) == t;
+  }
+  return exact;
+}
+
+V3 nearest_real(const V3& scale, const V3& origin, const V3& translate) {
+  V3 r{};
+  for (int k = 0; k < 3; ++k) r[k] = nearest(q(origin[k]) * q(scale[k]) + q(translate[k]));
+  return r;
+}
+
+}  // namespace sciagraph::io::frame
