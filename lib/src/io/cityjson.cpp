@@ -545,33 +545,6 @@ bool Reader::clean_ring(std::vector<int>& ring, bool exterior, std::size_t holes
   return true;
 }
 
-// ------------------------------------------------------------------------ is_cityjson scan
-
-// Streams the file and stops at the top-level "type" member.
-struct TypeScan : nlohmann::json_sax<json> {
-  int depth = 0;
-  bool want = false, found = false;
-  std::string type;
-  bool key(string_t& k) override { want = depth == 1 && k == "type"; return true; }
-  bool string(string_t& s) override {
-    if (want && depth == 1) { found = true; type = s; return false; }
-    return true;
-  }
-  bool start_object(std::size_t) override { ++depth; want = false; return true; }
-  bool end_object() override { --depth; return true; }
-  bool start_array(std::size_t) override { ++depth; want = false; return true; }
-  bool end_array() override { --depth; return true; }
-  bool null() override { want = false; return true; }
-  bool boolean(bool) override { want = false; return true; }
-  bool number_integer(number_integer_t) override { want = false; return true; }
-  bool number_unsigned(number_unsigned_t) override { want = false; return true; }
-  bool number_float(number_float_t, const string_t&) override { want = false; return true; }
-  bool binary(binary_t&) override { return true; }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;
-  }
-};
-
 }  // namespace
 
 CityModel parse_cityjson(const std::string& text, const std::string& origin, const CityReadOptions& opt) {
@@ -588,11 +561,7 @@ bool is_cityjson(const std::string& path) {
   std::string name = std::filesystem::path(path).filename().string();
   std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
   if (name.size() > 10 && name.compare(name.size() - 10, 10, ".city.json") == 0) return true;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  TypeScan scan;
-  json::sax_parse(in, &scan, nlohmann::detail::input_format_t::json, /*strict=*/false);
-  return scan.found && scan.type == "CityJSON";
+  return jsonr::top_level_type(path) == "CityJSON";
 }
 
 FrameMap local_to_real(const CityModel& model, const Vec3d& offset) {

@@ -89,7 +89,40 @@ std::string after(const std::string& msg, const std::string& mark, const std::st
   return at == std::string::npos ? msg : msg.substr(at + sep.size());
 }
 
+// Streams the file and stops at the top-level "type" member.
+struct TypeScan : nlohmann::json_sax<json> {
+  int depth = 0;
+  bool want = false, found = false;
+  std::string type;
+  bool key(string_t& k) override { want = depth == 1 && k == "type"; return true; }
+  bool string(string_t& s) override {
+    if (want && depth == 1) { found = true; type = s; return false; }
+    return true;
+  }
+  bool start_object(std::size_t) override { ++depth; want = false; return true; }
+  bool end_object() override { --depth; return true; }
+  bool start_array(std::size_t) override { ++depth; want = false; return true; }
+  bool end_array() override { --depth; return true; }
+  bool null() override { want = false; return true; }
+  bool boolean(bool) override { want = false; return true; }
+  bool number_integer(number_integer_t) override { want = false; return true; }
+  bool number_unsigned(number_unsigned_t) override { want = false; return true; }
+  bool number_float(number_float_t, const string_t&) override { want = false; return true; }
+  bool binary(binary_t&) override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+};
+
 }  // namespace
+
+std::string top_level_type(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  TypeScan scan;
+  json::sax_parse(in, &scan, nlohmann::detail::input_format_t::json, /*strict=*/false);
+  return scan.found ? scan.type : "";
+}
 
 std::string key_path(const std::string& parent, const std::string& key, bool quoted) {
   if (quoted || !identifier(key)) return parent + "[" + json(key).dump() + "]";

@@ -27,6 +27,10 @@ const char* type_name(const json& v);
 /// Shortest text that reads back as x ("0.1", not "0.10000000000000001").
 std::string fmt(double x);
 
+/// The string value of the top-level member "type" of a JSON file, found by a streaming scan that
+/// stops there; "" when the file is unreadable, not JSON up to that point, or has none.
+std::string top_level_type(const std::string& path);
+
 /// The whole file as bytes. \throws InputError (not found, a directory, unreadable).
 std::string read_text(const std::string& path);
 
