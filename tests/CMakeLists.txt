@@ -16,7 +16,7 @@ target_compile_definitions(sciagraph_tests PRIVATE
 set(SCIAGRAPH_SUITES kernel scene mesh_io scene_json writers raster shadows_analytic
     shadows_invariants shadows_oracle shadows_degenerate view_pass depth_order_dag view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled
-    fuzz_regressions)
+    fuzz_regressions cityjson geojson)
 foreach(suite ${SCIAGRAPH_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

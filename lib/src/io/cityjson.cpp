@@ -80,6 +80,10 @@ GeomKind geometry_kind(const Access& a, const std::string& t, const std::string&
                    "MultiPoint, MultiLineString or GeometryInstance)");
 }
 
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 // ---------------------------------------------------------------------------- the reader
 
 class Reader {
@@ -434,13 +438,18 @@ void Reader::walk(const Walk& w, const json& node, const json* values, int level
     read_surface(w, node, values, at, path, vpath);
     return;
   }
-  static const char* what[] = {"", "surfaces", "shells", "solids"};
-  a_.array(node, path);
+  static const char* one[] = {"", "surface", "shell", "solid"};
+  static const char* many[] = {"", "surfaces", "shells", "solids"};
+  if (!node.is_array()) {
+    const std::string inner = std::string("an array of ") + many[level];
+    const std::string what = level == w.kind.levels ? inner : std::string("a ") + one[level + 1] + " (" + inner + ")";
+    a_.fail(path, "expected " + what + ", got " + type_name(node));
+  }
   if (values) {
     a_.array(*values, vpath);
     if (values->size() != node.size())
-      a_.fail(vpath, "semantics values have " + std::to_string(values->size()) + " entries for " +
-                         std::to_string(node.size()) + " " + what[level]);
+      a_.fail(vpath, "semantics values: " + plural(values->size(), "entry", "entries") + " for " +
+                         plural(node.size(), one[level], many[level]));
   }
   for (std::size_t i = 0; i < node.size(); ++i) {
     at.push_back(static_cast<int>(i));
@@ -452,13 +461,16 @@ void Reader::walk(const Walk& w, const json& node, const json* values, int level
 
 void Reader::read_surface(const Walk& w, const json& surface, const json* value, const std::vector<int>& at,
                           const std::string& path, const std::string& vpath) {
-  a_.array(surface, path);
+  if (!surface.is_array())
+    a_.fail(path, std::string("expected a surface (an array of rings), got ") + type_name(surface));
   if (surface.empty()) a_.fail(path, "a surface needs at least one ring (its exterior)");
   const long long nv = static_cast<long long>(canon_.size());
   std::vector<std::vector<int>> rings(surface.size());
   for (std::size_t r = 0; r < surface.size(); ++r) {
     const std::string rp = index_path(path, r);
-    const json& ring = a_.array(surface[r], rp);
+    const json& ring = surface[r];
+    if (!ring.is_array())
+      a_.fail(rp, std::string("expected a ring (an array of vertex indices), got ") + type_name(ring));
     rings[r].reserve(ring.size());
     for (std::size_t k = 0; k < ring.size(); ++k) {
       const json& x = ring[k];
@@ -480,8 +492,8 @@ void Reader::read_surface(const Walk& w, const json& surface, const json* value,
       a_.fail(vpath, std::string("expected a semantic surface index (integer) or null, got ") + type_name(*value));
     const long long s = value->get<long long>();
     if (s < 0 || s >= static_cast<long long>(w.semantic_types->size()))
-      a_.fail(vpath, "semantic surface index " + std::to_string(s) + " out of range (" +
-                         std::to_string(w.semantic_types->size()) + " semantic surfaces)");
+      a_.fail(vpath, "semantic surface index " + std::to_string(s) + " out of range (semantics.surfaces has " +
+                         plural(w.semantic_types->size(), "entry", "entries") + ")");
     semantic = (*w.semantic_types)[static_cast<std::size_t>(s)];
   }
   if (!w.keep) return;
