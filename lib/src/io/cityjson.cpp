@@ -288,9 +288,9 @@ void Reader::merge_duplicates() {
     }
   }
   if (m_.merged_vertices > 0)
-    diag("vertices", std::to_string(m_.merged_vertices) +
-                         " vertices have the coordinates of an earlier vertex; rings use the earlier "
-                         "index (first: " + example + ")");
+    diag("vertices", plural(static_cast<std::size_t>(m_.merged_vertices), "vertex has", "vertices have") +
+                         " the coordinates of an earlier vertex; rings use the earlier index (first: " +
+                         example + ")");
 }
 
 // ---------------------------------------------------------------------------- objects
