@@ -98,7 +98,7 @@ Counts count(const io::CityModel& m) {
 
 const char* kDiagKinds[] = {"fewer than 3 distinct vertices", "zero area (exactly)",
                             "repeated consecutive vertices removed", "visits a vertex twice",
-                            "skipped", "no surface geometry with LoD", "materials and textures", "have the coordinates of"};
+                            "skipped", "no surface geometry with LoD", "materials and textures", "the coordinates of an earlier vertex"};
 
 void check_counts(const io::CityModel& m, const Expected& e) {
   const Counts c = count(m);
@@ -279,7 +279,7 @@ BOOST_AUTO_TEST_CASE(hole_multisurface_null_semantics_repeats) {
   const io::CityModel m = read("edge_hole_semantics.city.json");
   check_counts(m, {1, 1, 3, 1, 1, 16, {{"Building", 1}}, {{"RoofSurface", 2}, {"", 1}}, 6,
                    {{"fewer than 3 distinct vertices", 2}, {"zero area (exactly)", 1},
-                    {"repeated consecutive vertices removed", 2}, {"have the coordinates of", 1}},
+                    {"repeated consecutive vertices removed", 2}, {"the coordinates of an earlier vertex", 1}},
                    1, 10, 10, {1000, 2000, 5000}});
   check_frame_exact(m);
   BOOST_CHECK_EQUAL(m.merged_vertices, 1);
