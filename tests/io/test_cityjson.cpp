@@ -97,8 +97,9 @@ Counts count(const io::CityModel& m) {
 }
 
 const char* kDiagKinds[] = {"fewer than 3 distinct vertices", "zero area (exactly)",
-                            "repeated consecutive vertices removed", "visits a vertex twice",
-                            "skipped", "no surface geometry with LoD", "materials and textures", "the coordinates of an earlier vertex"};
+                            "repeated consecutive vertices removed", "visits a vertex twice", "skipped",
+                            "no surface geometry with LoD", "materials and textures",
+                            "the coordinates of an earlier vertex"};
 
 void check_counts(const io::CityModel& m, const Expected& e) {
   const Counts c = count(m);
@@ -401,6 +402,10 @@ BOOST_AUTO_TEST_CASE(error_paths) {
   input_error([] { io::parse_cityjson(R"({"type": "CityJSON", "version": "2.0", "CityObjects": {"a b": {"type": 3}},
                                           "vertices": []})", "t.json"); }, &el);
   BOOST_CHECK_EQUAL(el, "CityObjects[\"a b\"].type");
+  // Raw coordinates are taken exactly: an integer beyond 2^53 would round.
+  const std::string big = input_error([] { io::parse_cityjson(R"({"type": "CityJSON", "version": "1.0",
+      "CityObjects": {}, "vertices": [[9007199254740993, 0, 0]]})", "t.json"); });
+  BOOST_CHECK(big.find("t.json: vertices[0][0]: integer 9007199254740993 is not exact as a double") != std::string::npos);
   const std::string msg = input_error([] { io::read_cityjson(kDir + "no_such_file.city.json"); });
   BOOST_CHECK(msg.find("no_such_file.city.json: file not found") != std::string::npos);
 }
@@ -573,7 +578,7 @@ BOOST_AUTO_TEST_CASE(footprints_ground_attribute_plane_one_mesh) {
     BOOST_CHECK_EQUAL(g.diagnostics.size(), 10u);
     BOOST_CHECK(has_diag(g.diagnostics, "features[0].properties", "no \"base\" property: feature skipped"));
     BOOST_CHECK(has_diag(g.diagnostics, "edge_footprints.geojson",
-                         "1 features: ground + height is not a double; the top is rounded to the nearest"));
+                         "1 feature: ground + height is not a double; the top is rounded to the nearest"));
     BOOST_CHECK(g.origin == (Vec3d{85030, 446000, 0}));
     const io::GeoFeature& f17 = g.features[1];
     BOOST_CHECK_EQUAL(f17.ground, 2.1);

@@ -90,8 +90,8 @@ GeoModel GeoReader::run(const json& root) {
     a_.fail("type", "expected \"FeatureCollection\" or \"Feature\", got \"" + type + "\"");
   }
   if (rounded_tops_ > 0)
-    diag("", std::to_string(rounded_tops_) + " features: ground + height is not a double; the top is "
-                                             "rounded to the nearest");
+    diag("", std::to_string(rounded_tops_) + (rounded_tops_ == 1 ? " feature" : " features") +
+                 ": ground + height is not a double; the top is rounded to the nearest");
   choose_origin();
   build();
   return std::move(m_);

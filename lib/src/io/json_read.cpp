@@ -204,6 +204,12 @@ std::string Access::string(const json& v, const std::string& path) const {
 double Access::number(const json& v, const std::string& path) const {
   if (!v.is_number()) fail(path, std::string("expected a number, got ") + type_name(v));
   const double x = v.get<double>();
+  // A JSON integer beyond 2^53 would be rounded: refuse it (every number is taken exactly).
+  const bool inexact = v.is_number_unsigned()
+                           ? !(x < 1.8446744073709552e19) || static_cast<unsigned long long>(x) != v.get<unsigned long long>()
+                           : v.is_number_integer() && (!(std::fabs(x) < 9.2233720368547758e18) ||
+                                                       static_cast<long long>(x) != v.get<long long>());
+  if (inexact) fail(path, "integer " + v.dump() + " is not exact as a double (beyond 2^53)");
   if (!std::isfinite(x)) fail(path, "not a finite number (outside the double range)");
   return x;
 }
