@@ -23,7 +23,8 @@
 // member, a vertex index out of range, a number outside the double range, an unknown geometry
 // type, a parent or child that is not a CityObject, …) throws InputError(file, JSON path, reason),
 // the path written like `CityObjects["NL.IMBAG.Pand.0503100000031316"].geometry[0].boundaries[0][2][0][1]`.
-// No CGAL here: the exact conversion happens in add_mesh.
+// No CGAL code here (scene.h, included for RawMesh / Transform / Diagnostic, still brings in
+// kernel.h): the exact conversion happens in add_mesh.
 #pragma once
 
 #include "sciagraph/scene.h"

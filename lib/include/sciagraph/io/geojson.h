@@ -22,7 +22,7 @@
 // scene takes holes (a later step). Malformed files (not JSON, not a FeatureCollection, a
 // missing or mistyped member, a position with fewer than 2 numbers, a number outside the double
 // range, an unknown geometry type) throw InputError(file, JSON path, reason), e.g.
-// `features[2].geometry.coordinates[0][3]`. No CGAL here.
+// `features[2].geometry.coordinates[0][3]`. No CGAL code here (as in io/cityjson.h).
 #pragma once
 
 #include "sciagraph/io/cityjson.h"  // FrameMap
