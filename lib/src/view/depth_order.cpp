@@ -102,16 +102,17 @@ std::vector<Polygon2> split(const Face& f, const Polygon2& poly, const Plane3& p
   return out;
 }
 
-}  // namespace
+// The graph under construction: pieces (in DepthOrder), which are still nodes, and the edges.
+using EdgeSet = std::set<std::pair<int, int>>;
 
-DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& view_pass) {
-  DepthOrder d;
+// Nodes: faces with a visible part inside the window; edges j -> i where face j hides part of i.
+void initial_graph(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye, DepthOrder& d,
+                   EdgeSet& edges) {
   const int nf = static_cast<int>(scene.faces.size());
   const std::vector<Plane3> frustum = camera.frustum();
-  // Nodes: faces with a visible part inside the window.
   std::vector<int> node_of(nf, -1);
   for (int i = 0; i < nf; ++i) {
-    const FaceOcclusion& vs = view_pass.faces[i];
+    const FaceOcclusion& vs = from_eye.faces[i];
     if (vs.state != FaceState::Facing || vs.exposed.empty()) continue;
     bool whole = false;
     const auto k = detail::window_in_chart(scene.faces[i], frustum, whole);
@@ -122,101 +123,111 @@ DepthOrder depth_order(const Scene& scene, const Camera& camera, const Occlusion
     node_of[i] = static_cast<int>(d.pieces.size());
     d.pieces.push_back({i, scene.faces[i].polygon});
   }
-  std::set<std::pair<int, int>> edges;
   for (int i = 0; i < nf; ++i) {
     if (node_of[i] < 0) continue;
-    for (int j : view_pass.faces[i].occluders)
+    for (int j : from_eye.faces[i].occluders)
       if (node_of[j] >= 0) edges.insert({node_of[j], node_of[i]});
   }
-  std::vector<char> alive(d.pieces.size(), 1);
+}
 
-  for (int round = 0; round < 4; ++round) {
-    const int n = static_cast<int>(d.pieces.size());
-    std::vector<std::vector<int>> adj(n);
-    for (const auto& [j, i] : edges) adj[j].push_back(i);
-    std::vector<std::vector<int>> cyc;
-    for (auto& c : sccs(n, adj))
-      if (c.size() > 1) cyc.push_back(c);
-    if (cyc.empty()) break;
-    if (round == 0)
-      for (const auto& c : cyc) {
-        std::vector<int> faces;
-        for (int v : c) faces.push_back(d.pieces[v].face);
-        std::sort(faces.begin(), faces.end());
-        faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-        d.cycles.push_back(faces);
+// The components of the graph with a cycle (more than one node).
+std::vector<std::vector<int>> cyclic_components(int n, const EdgeSet& edges) {
+  std::vector<std::vector<int>> adj(n);
+  for (const auto& [j, i] : edges) adj[j].push_back(i);
+  std::vector<std::vector<int>> cyc;
+  for (auto& c : sccs(n, adj))
+    if (c.size() > 1) cyc.push_back(c);
+  return cyc;
+}
+
+// The faces of each cyclic component, sorted and unique (DepthOrder::cycles).
+void record_cycles(const DepthOrder& d, const std::vector<std::vector<int>>& cyc, std::vector<std::vector<int>>& out) {
+  for (const auto& c : cyc) {
+    std::vector<int> faces;
+    for (int v : c) faces.push_back(d.pieces[v].face);
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    out.push_back(faces);
+  }
+}
+
+// The pieces that replace a component's nodes: each split by the planes of the component's
+// other faces. New pieces are appended to d (alive), old ones marked dead; `new_of` maps an old
+// node to its pieces, and `polys` / `poly_node` hold each new piece in 3D and its node.
+void split_component(const Scene& scene, const std::vector<int>& comp, DepthOrder& d, std::vector<char>& alive,
+                     std::map<int, std::vector<int>>& new_of, std::vector<std::vector<Point3>>& polys,
+                     std::vector<int>& poly_node) {
+  std::set<int> comp_faces;
+  for (int v : comp) comp_faces.insert(d.pieces[v].face);
+  for (int v : comp) {
+    const int fi = d.pieces[v].face;
+    const Face& f = scene.faces[fi];
+    std::vector<Polygon2> parts{d.pieces[v].chart};
+    for (int fj : comp_faces) {
+      if (fj == fi) continue;
+      std::vector<Polygon2> next;
+      for (const auto& p : parts) {
+        bool did = false;
+        for (auto& q : split(f, p, scene.faces[fj].plane, did)) next.push_back(std::move(q));
+        d.splits += did;
       }
-    if (round == 3) {
-      d.resolved = false;
-      break;
+      parts = std::move(next);
     }
-    for (const auto& comp : cyc) {
-      // Split every piece of the component by the planes of the other faces in it.
-      std::set<int> comp_faces;
-      for (int v : comp) comp_faces.insert(d.pieces[v].face);
-      std::map<int, std::vector<int>> new_of;  // old node -> new nodes
-      std::vector<std::vector<Point3>> polys;
-      std::vector<int> poly_node;
-      for (int v : comp) {
-        const int fi = d.pieces[v].face;
-        const Face& f = scene.faces[fi];
-        std::vector<Polygon2> parts{d.pieces[v].chart};
-        for (int fj : comp_faces) {
-          if (fj == fi) continue;
-          std::vector<Polygon2> next;
-          for (const auto& p : parts) {
-            bool did = false;
-            for (auto& q : split(f, p, scene.faces[fj].plane, did)) next.push_back(std::move(q));
-            d.splits += did;
-          }
-          parts = std::move(next);
-        }
-        alive[v] = 0;
-        for (auto& p : parts) {
-          const int id = static_cast<int>(d.pieces.size());
-          d.pieces.push_back({fi, p});
-          alive.push_back(1);
-          new_of[v].push_back(id);
-          std::vector<Point3> loop;
-          for (const auto& q : p.container()) loop.push_back(f.lift(q));
-          polys.push_back(std::move(loop));
-          poly_node.push_back(id);
-        }
-      }
-      // Edges: outside the component, conservatively to/from every piece; inside, recomputed on
-      // the pieces with the same occlusion engine.
-      std::set<std::pair<int, int>> next_edges;
-      const std::set<int> cs(comp.begin(), comp.end());
-      for (const auto& [j, i] : edges) {
-        const bool jc = cs.count(j), ic = cs.count(i);
-        if (jc && ic) continue;
-        if (!jc && !ic) next_edges.insert({j, i});
-        else if (ic) for (int p : new_of[i]) next_edges.insert({j, p});
-        else for (int p : new_of[j]) next_edges.insert({p, i});
-      }
-      Scene sub;
-      for (std::size_t k = 0; k < polys.size(); ++k) {
-        Material m = scene.meshes[scene.faces[d.pieces[poly_node[k]].face].mesh_id].material;
-        add_exact_polygons(sub, {polys[k]}, "piece", m);
-      }
-      OcclusionOptions so;
-      so.back_faces_occlude = false;
-      so.parallel = false;
-      const OcclusionMap pm = compute_occlusion(sub, camera.source(), so);
-      for (std::size_t k = 0; k < sub.faces.size(); ++k) {
-        const int pi = poly_node[sub.faces[k].mesh_id];
-        for (int q : pm.faces[k].occluders) {
-          const int pj = poly_node[sub.faces[q].mesh_id];
-          if (d.pieces[pi].face != d.pieces[pj].face) next_edges.insert({pj, pi});
-        }
-      }
-      edges = std::move(next_edges);
+    alive[v] = 0;
+    for (auto& p : parts) {
+      const int id = static_cast<int>(d.pieces.size());
+      d.pieces.push_back({fi, p});
+      alive.push_back(1);
+      new_of[v].push_back(id);
+      std::vector<Point3> loop;
+      for (const auto& q : p.container()) loop.push_back(f.lift(q));
+      polys.push_back(std::move(loop));
+      poly_node.push_back(id);
     }
   }
+}
 
-  for (const auto& e : edges) d.edges.push_back(e);
-  // Painter's order: a piece may be drawn once every piece it hides is drawn; among the ready
-  // ones the farthest (largest depth of its centroid) first.
+// One component split and its edges rebuilt: outside the component, conservatively to/from
+// every piece; inside, recomputed on the pieces with the same occlusion engine.
+void resolve_component(const Scene& scene, const Camera& camera, const std::vector<int>& comp, DepthOrder& d,
+                       std::vector<char>& alive, EdgeSet& edges) {
+  std::map<int, std::vector<int>> new_of;  // old node -> new nodes
+  std::vector<std::vector<Point3>> polys;
+  std::vector<int> poly_node;
+  split_component(scene, comp, d, alive, new_of, polys, poly_node);
+  EdgeSet next_edges;
+  const std::set<int> cs(comp.begin(), comp.end());
+  for (const auto& [j, i] : edges) {
+    const bool jc = cs.count(j), ic = cs.count(i);
+    if (jc && ic) continue;
+    if (!jc && !ic) next_edges.insert({j, i});
+    else if (ic) for (int p : new_of[i]) next_edges.insert({j, p});
+    else for (int p : new_of[j]) next_edges.insert({p, i});
+  }
+  Scene sub;
+  for (std::size_t k = 0; k < polys.size(); ++k) {
+    Material m = scene.meshes[scene.faces[d.pieces[poly_node[k]].face].mesh_id].material;
+    add_exact_polygons(sub, {polys[k]}, "piece", m);
+  }
+  OcclusionOptions so;
+  so.back_faces_occlude = false;
+  so.parallel = false;
+  const OcclusionMap pm = compute_occlusion(sub, camera.source(), so);
+  for (std::size_t k = 0; k < sub.faces.size(); ++k) {
+    const int pi = poly_node[sub.faces[k].mesh_id];
+    for (int q : pm.faces[k].occluders) {
+      const int pj = poly_node[sub.faces[q].mesh_id];
+      if (d.pieces[pi].face != d.pieces[pj].face) next_edges.insert({pj, pi});
+    }
+  }
+  edges = std::move(next_edges);
+}
+
+// Painter's order: a piece may be drawn once every piece it hides is drawn; among the ready
+// ones the farthest (largest depth of its centroid) first. A leftover cycle is appended by
+// depth (d.resolved = false) so that every piece is drawn once.
+void painters_order(const Scene& scene, const Camera& camera, const std::vector<char>& alive, const EdgeSet& edges,
+                    DepthOrder& d) {
   const int n = static_cast<int>(d.pieces.size());
   std::vector<int> waiting(n, 0);
   std::vector<std::vector<int>> after(n);
@@ -246,14 +257,18 @@ DepthOrder depth_order(const Scene& scene, const Camera& camera, const Occlusion
       if (--waiting[w] == 0) ready.push(w);
   }
   if (static_cast<int>(d.order.size()) < static_cast<int>(std::count(alive.begin(), alive.end(), 1))) {
-    d.resolved = false;  // leftover cycle: append by depth so every piece is drawn once
+    d.resolved = false;
     std::vector<int> rest;
     for (int v = 0; v < n; ++v)
       if (alive[v] && !done[v]) rest.push_back(v);
     std::sort(rest.begin(), rest.end(), [&](int a, int b) { return depth[a] > depth[b]; });
     d.order.insert(d.order.end(), rest.begin(), rest.end());
   }
-  // Drop dead nodes: renumber so that pieces holds only the final nodes.
+}
+
+// Drop dead nodes: renumber so that pieces holds only the final nodes.
+void drop_dead_nodes(const std::vector<char>& alive, DepthOrder& d) {
+  const int n = static_cast<int>(d.pieces.size());
   std::vector<int> renum(n, -1);
   std::vector<DepthPiece> final_pieces;
   for (int v = 0; v < n; ++v)
@@ -264,6 +279,29 @@ DepthOrder depth_order(const Scene& scene, const Camera& camera, const Occlusion
   for (auto& e : d.edges) e = {renum[e.first], renum[e.second]};
   for (auto& v : d.order) v = renum[v];
   d.pieces = std::move(final_pieces);
+}
+
+}  // namespace
+
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye) {
+  DepthOrder d;
+  EdgeSet edges;
+  initial_graph(scene, camera, from_eye, d, edges);
+  std::vector<char> alive(d.pieces.size(), 1);
+  // Up to three rounds of splitting the cyclic components; a cycle left after them is reported.
+  for (int round = 0; round < 4; ++round) {
+    const auto cyc = cyclic_components(static_cast<int>(d.pieces.size()), edges);
+    if (cyc.empty()) break;
+    if (round == 0) record_cycles(d, cyc, d.cycles);
+    if (round == 3) {
+      d.resolved = false;
+      break;
+    }
+    for (const auto& comp : cyc) resolve_component(scene, camera, comp, d, alive, edges);
+  }
+  for (const auto& e : edges) d.edges.push_back(e);
+  painters_order(scene, camera, alive, edges, d);
+  drop_dead_nodes(alive, d);
   return d;
 }
 

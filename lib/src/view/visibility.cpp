@@ -1,4 +1,4 @@
-// The view pass (see visibility.h and docs/pipeline.md, "The observer's pass").
+// view/visibility.cpp — the view pass (see visibility.h and docs/pipeline.md, "The observer's pass").
 #include "sciagraph/view/visibility.h"
 
 #include "sciagraph/core/polygons.h"
@@ -35,38 +35,24 @@ PolygonWithHoles2 to_image(const Face& f, const Camera& cam, const PolygonWithHo
   return out;
 }
 
-}  // namespace
-
-VisibleMap compute_visibility(const Scene& scene, const Camera& camera, const ViewOptions& opt) {
-  const auto t0 = Clock::now();
-  VisibleMap vm;
-  const std::size_t nf = scene.faces.size();
-  vm.faces.resize(nf);
-
-  // 1. Occlusion from the eye: a face's "lit" part is its visible part. One-sided faces seen
-  //    from behind are culled and hide nothing (back_faces_occlude = false).
-  //    Faces wholly outside the frustum (every vertex on or outside one of its planes) can
-  //    neither be seen nor hide anything seen: the frustum is convex and so are lines of sight.
-  const std::vector<Plane3> frustum = camera.frustum();
-  std::vector<char> inside(nf, 1);
-  for (std::size_t i = 0; i < nf; ++i)
+// Faces wholly outside the frustum (every vertex on or outside one of its planes) can neither
+// be seen nor hide anything seen: the frustum is convex and so are lines of sight.
+std::vector<char> inside_frustum(const Scene& scene, const std::vector<Plane3>& frustum) {
+  std::vector<char> inside(scene.faces.size(), 1);
+  for (std::size_t i = 0; i < scene.faces.size(); ++i)
     for (const auto& pl : frustum) {
       bool out = true;
       for (const auto& p : scene.faces[i].vertices)
         if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) { out = false; break; }
       if (out) { inside[i] = 0; break; }
     }
-  OcclusionOptions vopt = opt.occlusion;
-  vopt.back_faces_occlude = false;
-  vopt.early_cover = true;
-  vopt.receivers = inside;
-  vopt.occluders = inside;
-  if (camera.type == CameraSpec::Type::Perspective) vopt.point_frame = {camera.forward, camera.right, camera.up};
-  vm.from_eye = compute_occlusion(scene, camera.source(), vopt);
+  return inside;
+}
 
-  // 2. Clip to the window.
-  std::vector<char> visible(nf, 0);
-  for (std::size_t i = 0; i < nf; ++i) {
+// Step 2: each face's part exposed to the eye, clipped to the window; returns the visible faces.
+std::vector<char> clip_to_window(const Scene& scene, const std::vector<Plane3>& frustum, VisibleMap& vm) {
+  std::vector<char> visible(scene.faces.size(), 0);
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
     FaceVisibility& fv = vm.faces[i];
     fv.visible_area = ExactArea{0, f.area_scale_sq()};
@@ -83,6 +69,72 @@ VisibleMap compute_visibility(const Scene& scene, const Camera& camera, const Vi
     visible[i] = !fv.visible.empty();
     vm.stats.visible_faces += visible[i];
   }
+  return visible;
+}
+
+using Parts = std::vector<std::pair<Region, std::vector<char>>>;  // region, lit flag per light so far
+
+// The visible part of face i split by every light's exposed / hidden parts.
+Parts split_by_lights(const Face& f, int i, const Region& vis, const std::vector<OcclusionMap>& shadows) {
+  const bool whole_face = vis.size() == 1 && !vis[0].has_holes() && vis[0].outer_boundary() == f.polygon;
+  Parts parts{{vis, {}}};
+  for (std::size_t l = 0; l < shadows.size(); ++l) {
+    const FaceOcclusion& fs = shadows[l].faces[i];
+    Parts next;
+    for (auto& part : parts) {
+      // Not a structured binding: C++17 lambdas cannot capture one (Clang rejects `with`).
+      auto& reg = part.first;
+      auto& flags = part.second;
+      if (whole_face && l == 0 && fs.state == FaceState::Facing && !fs.hidden.empty() && !fs.exposed.empty()) {
+        // The whole face is visible: its lit and shadow parts are the regions, no Boolean.
+        std::vector<char> lit1{1}, lit0{0};
+        next.emplace_back(fs.exposed, lit1);
+        next.emplace_back(fs.hidden, lit0);
+        continue;
+      }
+      auto with = [&](Region r, char lit) {
+        if (r.empty()) return;
+        std::vector<char> fl = flags;
+        fl.push_back(lit);
+        next.emplace_back(std::move(r), std::move(fl));
+      };
+      if (fs.state != FaceState::Facing || fs.hidden.empty()) {
+        with(reg, fs.state == FaceState::Facing ? 1 : 0);
+      } else if (fs.exposed.empty()) {
+        with(reg, 0);
+      } else {
+        with(intersection(reg, fs.hidden), 0);
+        with(difference(reg, fs.hidden), 1);
+      }
+    }
+    parts = std::move(next);
+  }
+  return parts;
+}
+
+}  // namespace
+
+VisibleMap compute_visibility(const Scene& scene, const Camera& camera, const ViewOptions& opt) {
+  const auto t0 = Clock::now();
+  VisibleMap vm;
+  const std::size_t nf = scene.faces.size();
+  vm.faces.resize(nf);
+
+  // 1. Occlusion from the eye: a face's exposed part is its visible part. One-sided faces seen
+  //    from behind are culled and hide nothing (back_faces_occlude = false); faces outside the
+  //    frustum are neither receivers nor occluders.
+  const std::vector<Plane3> frustum = camera.frustum();
+  const std::vector<char> inside = inside_frustum(scene, frustum);
+  OcclusionOptions vopt = opt.occlusion;
+  vopt.back_faces_occlude = false;
+  vopt.early_cover = true;
+  vopt.receivers = inside;
+  vopt.occluders = inside;
+  if (camera.type == CameraSpec::Type::Perspective) vopt.point_frame = {camera.forward, camera.right, camera.up};
+  vm.from_eye = compute_occlusion(scene, camera.source(), vopt);
+
+  // 2. Clip to the window.
+  const std::vector<char> visible = clip_to_window(scene, frustum, vm);
   vm.stats.seconds_view = since(t0);
 
   // 3. The light pass on visible faces only.
@@ -98,41 +150,7 @@ VisibleMap compute_visibility(const Scene& scene, const Camera& camera, const Vi
   for (std::size_t i = 0; i < nf; ++i) {
     if (!visible[i]) continue;
     const Face& f = scene.faces[i];
-    const Region& vis = vm.faces[i].visible;
-    const bool whole_face = vis.size() == 1 && !vis[0].has_holes() && vis[0].outer_boundary() == f.polygon;
-    std::vector<std::pair<Region, std::vector<char>>> parts{{vis, {}}};
-    for (std::size_t l = 0; l < vm.shadows.size(); ++l) {
-      const FaceOcclusion& fs = vm.shadows[l].faces[i];
-      std::vector<std::pair<Region, std::vector<char>>> next;
-      for (auto& part : parts) {
-        // Not a structured binding: C++17 lambdas cannot capture one (Clang rejects `with`).
-        auto& reg = part.first;
-        auto& flags = part.second;
-        if (whole_face && l == 0 && fs.state == FaceState::Facing && !fs.hidden.empty() && !fs.exposed.empty()) {
-          // The whole face is visible: its lit and shadow parts are the regions, no Boolean.
-          std::vector<char> lit1{1}, lit0{0};
-          next.emplace_back(fs.exposed, lit1);
-          next.emplace_back(fs.hidden, lit0);
-          continue;
-        }
-        auto with = [&](Region r, char lit) {
-          if (r.empty()) return;
-          std::vector<char> fl = flags;
-          fl.push_back(lit);
-          next.emplace_back(std::move(r), std::move(fl));
-        };
-        if (fs.state != FaceState::Facing || fs.hidden.empty()) {
-          with(reg, fs.state == FaceState::Facing ? 1 : 0);
-        } else if (fs.exposed.empty()) {
-          with(reg, 0);
-        } else {
-          with(intersection(reg, fs.hidden), 0);
-          with(difference(reg, fs.hidden), 1);
-        }
-      }
-      parts = std::move(next);
-    }
-    for (auto& [reg, flags] : parts)
+    for (auto& [reg, flags] : split_by_lights(f, static_cast<int>(i), vm.faces[i].visible, vm.shadows))
       for (auto& pwh : reg) {
         VisibleRegion r;
         r.face = static_cast<int>(i);

@@ -30,8 +30,8 @@ struct DepthOrder {
   bool resolved = true;                      ///< false if cycles remained after the split rounds
 };
 
-/// The DAG of `view_pass` (a OcclusionMap from the eye) over the faces visible in it, and its
+/// The DAG of `from_eye` (the OcclusionMap from the eye) over the faces visible in it, and its
 /// painter's order. Faces wholly invisible are left out.
-DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& view_pass);
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye);
 
 }  // namespace sciagraph
