@@ -6,6 +6,7 @@
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Polygon_set_2.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sciagraph::detail {
@@ -71,26 +72,66 @@ std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r) {
   return out;
 }
 
-// lit = R − S for convex counter-clockwise R and a convex counter-clockwise S ⊂ R, built
-// directly (exact predicates, no arrangement). Returns false for the configurations it does not
-// handle (S touching ∂R at a single point); the caller then uses Polygon_set_2.
-bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>& S,
-                                   std::vector<PolygonWithHoles2>& lit) {
+// For each vertex of S ⊂ R: the edge of R it lies on, or -1 (interior). A vertex at an R corner
+// is given the edge that starts there.
+std::vector<int> contact_edges(const Polygon2& R, const std::vector<Point2>& S) {
   const std::size_t m = R.size(), n = S.size();
-  // For each S vertex: the R edge it lies on (-1: interior). A vertex at an R corner is given the
-  // edge that starts there.
   std::vector<int> on(n, -1);
-  bool any = false;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t e = 0; e < m; ++e) {
       const Point2& a = R[e];
       const Point2& b = R[(e + 1) % m];
       if (S[i] == a) { on[i] = static_cast<int>(e); break; }
       if (S[i] != b && CGAL::orientation(a, b, S[i]) == CGAL::COLLINEAR) { on[i] = static_cast<int>(e); break; }
     }
-    any |= on[i] >= 0;
+  return on;
+}
+
+// The lit piece right of the interior chain S[i..j] (contact vertices A = S[i], B = S[j]): from
+// A along ∂R counter-clockwise to B, then back along the chain. False when it is degenerate.
+bool chain_piece(const Polygon2& R, const std::vector<Point2>& S, const std::vector<int>& on, std::size_t i,
+                 std::size_t j, std::vector<PolygonWithHoles2>& lit) {
+  const std::size_t m = R.size(), n = S.size();
+  const Point2& A = S[i];
+  const Point2& B = S[j];
+  if (A == B) return false;
+  std::vector<Point2> piece{A};
+  const int ea = on[i], eb = on[j];
+  bool direct = false;
+  if (ea == eb) {
+    const Point2& a = R[ea];
+    const Vector2 dir = R[(ea + 1) % m] - a;
+    direct = (B - a) * dir > (A - a) * dir;  // B ahead of A along the same edge
   }
-  if (!any) {  // strictly inside: R with a hole
+  if (!direct) {
+    int e = ea;
+    do {
+      e = (e + 1) % static_cast<int>(m);
+      piece.push_back(R[e]);
+    } while (e != eb);
+  }
+  piece.push_back(B);
+  for (std::size_t k = (j + n - 1) % n; k != i; k = (k + n - 1) % n) piece.push_back(S[k]);
+  // drop repeated points (A or B at an R corner)
+  std::vector<Point2> clean;
+  for (const auto& p : piece)
+    if (clean.empty() || clean.back() != p) clean.push_back(p);
+  while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
+  if (clean.size() < 3) return false;
+  Polygon2 poly(clean.begin(), clean.end());
+  if (poly.orientation() != CGAL::COUNTERCLOCKWISE || !poly.is_simple()) return false;
+  lit.emplace_back(std::move(poly));
+  return true;
+}
+
+// lit = R − S for convex counter-clockwise R and a convex counter-clockwise S ⊂ R, built
+// directly (exact predicates, no arrangement). Returns false for the configurations it does not
+// handle (S touching ∂R at a single point); the caller then uses Polygon_set_2.
+bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>& S,
+                                   std::vector<PolygonWithHoles2>& lit) {
+  const std::size_t n = S.size();
+  const std::vector<int> on = contact_edges(R, S);
+  if (std::all_of(on.begin(), on.end(), [](int e) { return e < 0; })) {  // strictly inside: R with a hole
     PolygonWithHoles2 p(R);
     std::vector<Point2> hole(S.rbegin(), S.rend());
     p.add_hole(Polygon2(hole.begin(), hole.end()));
@@ -113,43 +154,9 @@ bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>&
   std::size_t i = start;
   std::size_t guard = 0;
   do {
-    std::vector<Point2> chain{S[i]};
     std::size_t j = (i + 1) % n;
-    while (on[j] < 0) {
-      chain.push_back(S[j]);
-      j = (j + 1) % n;
-    }
-    chain.push_back(S[j]);
-    const Point2& A = S[i];
-    const Point2& B = S[j];
-    if (A == B) return false;
-    // The lit piece: from A along ∂R counter-clockwise to B, then back along the chain.
-    std::vector<Point2> piece{A};
-    const int ea = on[i], eb = on[j];
-    bool direct = false;
-    if (ea == eb) {
-      const Point2& a = R[ea];
-      const Vector2 dir = R[(ea + 1) % m] - a;
-      direct = (B - a) * dir > (A - a) * dir;  // B ahead of A along the same edge
-    }
-    if (!direct) {
-      int e = ea;
-      do {
-        e = (e + 1) % static_cast<int>(m);
-        piece.push_back(R[e]);
-      } while (e != eb);
-    }
-    piece.push_back(B);
-    for (std::size_t k = chain.size() - 2; k >= 1; --k) piece.push_back(chain[k]);
-    // drop repeated points (A or B at an R corner)
-    std::vector<Point2> clean;
-    for (const auto& p : piece)
-      if (clean.empty() || clean.back() != p) clean.push_back(p);
-    while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
-    if (clean.size() < 3) return false;
-    Polygon2 poly(clean.begin(), clean.end());
-    if (poly.orientation() != CGAL::COUNTERCLOCKWISE || !poly.is_simple()) return false;
-    lit.emplace_back(std::move(poly));
+    while (on[j] < 0) j = (j + 1) % n;
+    if (!chain_piece(R, S, on, i, j, lit)) return false;
     // continue past the on-boundary edges to the next chain start
     i = j;
     while (edge_on_boundary(i)) i = (i + 1) % n;

@@ -242,6 +242,56 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
   if (any) occ.push_back(j);
 }
 
+std::vector<Receiver::Crossing> Receiver::crossing_points(const Mesh& M, const std::vector<Face>& faces,
+                                                          const std::vector<CGAL::Oriented_side>& side,
+                                                          std::vector<Point2>& pts) const {
+  std::vector<Crossing> crossings;
+  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+    const auto& vi = faces[j].vidx;
+    for (std::size_t k = 0; k < vi.size(); ++k) {
+      int a = vi[k], b = vi[(k + 1) % vi.size()];
+      if (a > b) std::swap(a, b);
+      const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
+                         (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
+      if (!cross) continue;
+      bool seen = false;
+      for (const auto& c : crossings) seen |= c.first == std::make_pair(a, b);
+      if (seen) continue;
+      const Point3& pa = M.vertices[a];
+      const Point3& pb = M.vertices[b];
+      const FT ha = height(pa), hb = height(pb);
+      const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
+      crossings.push_back({{a, b}, R_.chart(x)});
+      pts.push_back(crossings.back().second);
+    }
+  }
+  return crossings;
+}
+
+void Receiver::convex_mesh_occluders(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
+                                     const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
+                                     const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
+                                     std::vector<int>& occ) const {
+  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+    if (sgn[j] != CGAL::POSITIVE) continue;
+    const auto& vi = faces[j].vidx;
+    std::vector<Point2> fp, fh;
+    bool pos = false;
+    for (std::size_t k = 0; k < vi.size(); ++k) {
+      const int v = vi[k];
+      pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
+      if (used[v]) fp.push_back(proj[v]);
+      int a = v, b = vi[(k + 1) % vi.size()];
+      if (a > b) std::swap(a, b);
+      for (const auto& c : crossings)
+        if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
+    }
+    if (!pos) continue;
+    CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
+    if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
+  }
+}
+
 bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
                                 const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
                                 std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const {
@@ -289,28 +339,8 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
 #endif
   }
   // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
-  std::vector<std::pair<std::pair<int, int>, Point2>> crossings;
-  if (any_neg) {
-    for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
-      const auto& vi = faces[j].vidx;
-      for (std::size_t k = 0; k < vi.size(); ++k) {
-        int a = vi[k], b = vi[(k + 1) % vi.size()];
-        if (a > b) std::swap(a, b);
-        const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
-                           (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
-        if (!cross) continue;
-        bool seen = false;
-        for (const auto& c : crossings) seen |= c.first == std::make_pair(a, b);
-        if (seen) continue;
-        const Point3& pa = M.vertices[a];
-        const Point3& pb = M.vertices[b];
-        const FT ha = height(pa), hb = height(pb);
-        const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
-        crossings.push_back({{a, b}, R_.chart(x)});
-        pts.push_back(crossings.back().second);
-      }
-    }
-  }
+  std::vector<Crossing> crossings;
+  if (any_neg) crossings = crossing_points(M, faces, side, pts);
   if (!use_silhouette) {
     std::vector<Point2> hull;
     CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
@@ -320,25 +350,7 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
   if (!overlaps(cast)) return true;
   casts.push_back(std::move(cast));
   if (!lists) return true;
-  // Occluders: the front faces whose own occluding part overlaps the receiver.
-  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
-    if (sgn[j] != CGAL::POSITIVE) continue;
-    const auto& vi = faces[j].vidx;
-    std::vector<Point2> fp, fh;
-    bool pos = false;
-    for (std::size_t k = 0; k < vi.size(); ++k) {
-      const int v = vi[k];
-      pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
-      if (used[v]) fp.push_back(proj[v]);
-      int a = v, b = vi[(k + 1) % vi.size()];
-      if (a > b) std::swap(a, b);
-      for (const auto& c : crossings)
-        if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
-    }
-    if (!pos) continue;
-    CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
-    if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
-  }
+  convex_mesh_occluders(M, faces, sgn, side, used, proj, crossings, occ);
   return true;
 }
 

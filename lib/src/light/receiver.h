@@ -47,6 +47,16 @@ class Receiver {
   void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
                   bool& any) const;
   const std::vector<Plane3>& pyramid() const;
+  /// A convex mesh's edges crossing plane(R) (each once, as (a, b) with a < b) and the crossing
+  /// points in R's chart, also appended to `pts`.
+  using Crossing = std::pair<std::pair<int, int>, Point2>;
+  std::vector<Crossing> crossing_points(const Mesh& M, const std::vector<Face>& faces,
+                                        const std::vector<CGAL::Oriented_side>& side, std::vector<Point2>& pts) const;
+  /// The front faces of a convex mesh whose own occluding part overlaps the receiver, into `occ`.
+  void convex_mesh_occluders(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
+                             const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
+                             const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
+                             std::vector<int>& occ) const;
 
   const Face& R_;
   const Light& L_;
