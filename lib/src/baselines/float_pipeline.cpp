@@ -44,6 +44,7 @@
 #define CGAL_DEBUG 1  // CGAL preconditions and assertions even under NDEBUG (see above)
 
 #include "baselines/float_pipeline.h"
+#include "sciagraph/core/clip.h"
 
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/assertions_behaviour.h>
@@ -166,6 +167,10 @@ class FloatPipeline final : public FloatPipelineBase {
   void cast_piece(const Receiver& r, std::vector<P3> piece, bool clip_p, bool clip_q,
                   std::vector<Poly>& casts) const;
   void receive(int i, bool back, const std::vector<int>& cand, const std::vector<char>& convex);
+  std::vector<int> facing(const FloatScene& fs, std::vector<CGAL::Sign>& sgn, std::vector<char>& convex);
+  std::vector<char> solid_meshes(const Scene& scene, const FloatScene& fs) const;
+  std::vector<std::vector<int>> candidates(const FloatScene& fs, const std::vector<int>& receivers,
+                                           const std::vector<int>& occluders) const;
   static void note(std::vector<std::string>& list, const char* kind, int face, const std::string& what) {
     if (list.size() < kMaxMessages) list.push_back(std::string(kind) + ": face " + std::to_string(face) + ": " + what);
   }
@@ -182,23 +187,7 @@ class FloatPipeline final : public FloatPipelineBase {
 
 template <class K>
 std::vector<typename K::Point_3> FloatPipeline<K>::clip(const std::vector<P3>& in, const Plane& pl) {
-  std::vector<P3> out;
-  const std::size_t n = in.size();
-  std::vector<CGAL::Oriented_side> s(n);
-  for (std::size_t i = 0; i < n; ++i) s[i] = pl.oriented_side(in[i]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = (i + 1) % n;
-    if (s[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(in[i]);
-    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
-        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
-      const P3& a = in[i];
-      const P3& b = in[k];
-      const FT ha = pl.a() * a.x() + pl.b() * a.y() + pl.c() * a.z() + pl.d();
-      const FT hb = pl.a() * b.x() + pl.b() * b.y() + pl.c() * b.z() + pl.d();
-      out.push_back(a + (ha / (ha - hb)) * (b - a));
-    }
-  }
-  return out;
+  return clip_convex<K>(in, pl);  // the exact light pass's clip (core/clip.h), on K
 }
 
 template <class K>
@@ -385,25 +374,11 @@ void FloatPipeline<K>::receive(int i, bool back, const std::vector<int>& cand, c
   shadow_[i] = std::move(out);
 }
 
+// Step 1: facing in doubles; wholly shadowed faces marked, receivers returned; `convex`: convex
+// in its own chart (else cast triangle by triangle).
 template <class K>
-void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light& light) {
-  fs_ = &fs;
-  light_ = to_float(light);
+std::vector<int> FloatPipeline<K>::facing(const FloatScene& fs, std::vector<CGAL::Sign>& sgn, std::vector<char>& convex) {
   const int nf = static_cast<int>(fs.faces.size());
-  chart_axes_.clear();
-  for (const FloatFace& f : fs.faces) chart_axes_.push_back({f.ua, f.ub});
-  counts = FloatPipelineCounts{};
-  warning_messages.clear();
-  const WarningScope warnings(this);
-  exception_messages_.clear();
-  garbage_messages_.clear();
-  areas_.assign(nf, 0.0);
-  whole_.assign(nf, 0);
-  shadow_.assign(nf, {});
-
-  // 1. Facing, in doubles.
-  std::vector<CGAL::Sign> sgn(nf);
-  std::vector<char> convex(nf, 1);
   std::vector<int> receivers;
   const P3 L(light_.pos[0], light_.pos[1], light_.pos[2]);
   for (int i = 0; i < nf; ++i) {
@@ -420,17 +395,19 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
     } else {
       receivers.push_back(i);
     }
-    // Convex in its own chart (else it is cast triangle by triangle).
     const std::size_t n = f.v.size();
     for (std::size_t k = 0; k < n && convex[i]; ++k) {
       const Vec3d &a = f.v[k], &b = f.v[(k + 1) % n], &c = f.v[(k + 2) % n];
       convex[i] = CGAL::orientation(P2(a[f.ua], a[f.ub]), P2(b[f.ua], b[f.ub]), P2(c[f.ua], c[f.ub])) != CGAL::RIGHT_TURN;
     }
   }
-  counts.receivers = static_cast<long long>(receivers.size());
+  return receivers;
+}
 
-  // 2. Occluders: not edge-on; back faces of closed or capped solids hide behind front faces
-  //    (light outside the mesh's box).
+// Step 2: meshes whose back faces hide behind their front faces: closed or capped solids, the
+// light outside the mesh's box.
+template <class K>
+std::vector<char> FloatPipeline<K>::solid_meshes(const Scene& scene, const FloatScene& fs) const {
   std::vector<char> solid(scene.meshes.size(), 0);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const Mesh& M = scene.meshes[m];
@@ -461,15 +438,15 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
       if (inside) solid[m] = 0;
     }
   }
-  std::vector<int> occluders;
-  for (int j = 0; j < nf; ++j) {
-    const FloatFace& f = fs.faces[j];
-    if (sgn[j] == CGAL::ZERO) continue;
-    if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id] && !f.two_sided) continue;
-    occluders.push_back(j);
-  }
+  return solid;
+}
 
-  // 3. Broad phase on double boxes.
+// Step 3: candidate occluders per receiver, on double boxes (the sun's projection, or 3D boxes
+// with the receiver's grown to hold the light).
+template <class K>
+std::vector<std::vector<int>> FloatPipeline<K>::candidates(const FloatScene& fs, const std::vector<int>& receivers,
+                                                           const std::vector<int>& occluders) const {
+  const int nf = static_cast<int>(fs.faces.size());
   std::vector<std::vector<int>> cand(nf);
   if (light_.sun) {
     const Vec3d& d = light_.dir;
@@ -512,7 +489,40 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
                              [&](const Box3& r, const Box3& o) { cand[r.info()].push_back(o.info()); });
   }
 
-  // 4. Per receiver: casts, one join, one intersection; failures counted, never passed on.
+  return cand;
+}
+
+template <class K>
+void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light& light) {
+  fs_ = &fs;
+  light_ = to_float(light);
+  const int nf = static_cast<int>(fs.faces.size());
+  chart_axes_.clear();
+  for (const FloatFace& f : fs.faces) chart_axes_.push_back({f.ua, f.ub});
+  counts = FloatPipelineCounts{};
+  warning_messages.clear();
+  const WarningScope warnings(this);
+  exception_messages_.clear();
+  garbage_messages_.clear();
+  areas_.assign(nf, 0.0);
+  whole_.assign(nf, 0);
+  shadow_.assign(nf, {});
+
+  std::vector<CGAL::Sign> sgn(nf);
+  std::vector<char> convex(nf, 1);
+  const std::vector<int> receivers = facing(fs, sgn, convex);
+  counts.receivers = static_cast<long long>(receivers.size());
+  // Occluders: not edge-on, and not the back face of a solid.
+  const std::vector<char> solid = solid_meshes(scene, fs);
+  std::vector<int> occluders;
+  for (int j = 0; j < nf; ++j) {
+    const FloatFace& f = fs.faces[j];
+    if (sgn[j] == CGAL::ZERO) continue;
+    if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id] && !f.two_sided) continue;
+    occluders.push_back(j);
+  }
+  std::vector<std::vector<int>> cand = candidates(fs, receivers, occluders);
+  // Per receiver: casts, one join, one intersection; failures counted, never passed on.
   for (int i : receivers) {
     std::sort(cand[i].begin(), cand[i].end());
     counts.candidate_pairs += static_cast<long long>(cand[i].size());

@@ -2,6 +2,8 @@
 // projected onto the receiver's plane, hulls and silhouettes of convex solids, overlap tests.
 #include "light/receiver.h"
 
+#include "sciagraph/core/clip.h"
+
 #include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
@@ -18,28 +20,8 @@ bool boxes_strictly_apart(const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
   return a.xmax() < b.xmin() || b.xmax() < a.xmin() || a.ymax() < b.ymin() || b.ymax() < a.ymin();
 }
 
-// Sutherland–Hodgman: the part of convex polygon `in` on the non-negative side of `pl`.
-std::vector<Point3> clip(const std::vector<Point3>& in, const Plane3& pl) {
-  std::vector<Point3> out;
-  const std::size_t n = in.size();
-  if (n == 0) return out;
-  std::vector<CGAL::Oriented_side> s(n);
-  for (std::size_t i = 0; i < n; ++i) s[i] = pl.oriented_side(in[i]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = (i + 1) % n;
-    if (s[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(in[i]);
-    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
-        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
-      const Point3& a = in[i];
-      const Point3& b = in[k];
-      const FT ha = pl.a() * a.x() + pl.b() * a.y() + pl.c() * a.z() + pl.d();
-      const FT hb = pl.a() * b.x() + pl.b() * b.y() + pl.c() * b.z() + pl.d();
-      const FT t = ha / (ha - hb);
-      out.push_back(a + t * (b - a));
-    }
-  }
-  return out;
-}
+// The part of convex polygon `in` on the non-negative side of `pl` (core/clip.h).
+std::vector<Point3> clip(const std::vector<Point3>& in, const Plane3& pl) { return clip_convex<Kernel>(in, pl); }
 
 }  // namespace
 
