@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -324,13 +325,87 @@ std::string series_key(const AccuracyRow& r) {
 
 }  // namespace
 
+using Colour = std::function<const char*(const std::string&)>;
+using Value = std::function<double(const AccuracyRow&)>;
+
+// A panel's frame: box, decade grid lines, the band for exact answers (error 0), axis titles.
+void plot_axes(std::ostream& os, const Panel& P, int panel, double zero_y) {
+  const double lx0 = P.lx0, lx1 = P.lx1, ly0 = P.ly0, ly1 = P.ly1;
+    os << "<g>\n<rect x=\"" << P.x0 << "\" y=\"" << P.y0 << "\" width=\"" << P.w << "\" height=\"" << P.h
+       << "\" fill=\"none\" stroke=\"#444\"/>\n";
+    for (double e = lx0; e <= lx1 + 1e-9; e += 1) {
+      const double x = P.x0 + (e - lx0) / (lx1 - lx0) * P.w;
+      os << "<line x1=\"" << x << "\" y1=\"" << P.y0 << "\" x2=\"" << x << "\" y2=\"" << P.y0 + P.h
+         << "\" stroke=\"#ddd\"/><text x=\"" << x << "\" y=\"" << P.y0 + P.h + 16
+         << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+    }
+    for (double e = ly0; e <= ly1 + 1e-9; e += 1) {
+      const double y = P.y0 + P.h - (e - ly0) / (ly1 - ly0) * P.h;
+      os << "<line x1=\"" << P.x0 << "\" y1=\"" << y << "\" x2=\"" << P.x0 + P.w << "\" y2=\"" << y
+         << "\" stroke=\"#ddd\"/><text x=\"" << P.x0 - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">1e" << e
+         << "</text>\n";
+    }
+    os << "<text x=\"" << P.x0 - 6 << "\" y=\"" << zero_y + 4 << "\" text-anchor=\"end\">0</text>\n";
+    os << "<line x1=\"" << P.x0 << "\" y1=\"" << zero_y << "\" x2=\"" << P.x0 + P.w << "\" y2=\"" << zero_y
+       << "\" stroke=\"#bbb\" stroke-dasharray=\"3,3\"/>\n";
+    os << "<text x=\"" << P.x0 + P.w / 2 << "\" y=\"" << P.y0 + P.h + 60
+       << "\" text-anchor=\"middle\">run time (s), log scale</text>\n";
+    os << "<text transform=\"translate(" << P.x0 - 50 << "," << P.y0 + P.h / 2
+       << ") rotate(-90)\" text-anchor=\"middle\">"
+       << (panel == 0 ? "total shadow-area error |ΣŜ−ΣS|/ΣS"
+                      : panel == 1 ? "mean per-face error |Ŝ−S|/A" : "misclassified sample fraction")
+       << "</text>\n";
+}
+
+// One method's points in a panel (partial answers hollow), joined by a line, labelled at the ends.
+void plot_series(std::ostream& os, const Panel& P, const std::vector<AccuracyRow>& rows, const std::string& k,
+                 const Colour& colour, const Value& value, double zero_y) {
+  std::vector<const AccuracyRow*> pts;
+  for (const auto& r : rows)
+    if (series_key(r) == k && std::isfinite(r.seconds) && r.seconds > 0 && std::isfinite(value(r)))
+      pts.push_back(&r);
+  std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a->parameter_value < b->parameter_value; });
+  std::ostringstream path;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double v = value(*pts[i]);
+    const double x = P.px(pts[i]->seconds), y = v > 0 ? P.py(v) : zero_y;
+    path << (i ? " L" : "M") << x << " " << y;
+    // A partial answer (faces without an answer, or exceptions) is drawn hollow.
+    const bool partial = pts[i]->status != "ok" || pts[i]->exceptions > 0;
+    os << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"3.5\" fill=\"" << (partial ? "white" : colour(k))
+       << "\" stroke=\"" << colour(k) << "\" stroke-width=\"1.5\"><title>"
+       << esc(k + " " + pts[i]->parameter + (partial ? " (" + pts[i]->status + ", " +
+                                                         std::to_string(pts[i]->exceptions) + " exceptions)"
+                                                   : std::string()))
+       << "</title></circle>\n";
+    if (!pts[i]->parameter.empty() && (i == 0 || i + 1 == pts.size()))
+      os << "<text x=\"" << x + 5 << "\" y=\"" << y - 5 << "\" font-size=\"10\" fill=\"" << colour(k) << "\">"
+         << esc(pts[i]->parameter) << "</text>\n";
+  }
+  if (pts.size() > 1)
+    os << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << colour(k) << "\" stroke-width=\"1.5\"/>\n";
+}
+
+// The key of every series, and a note on hollow points, on the right.
+void plot_legend(std::ostream& os, double W, const std::vector<std::string>& keys, const Colour& colour) {
+  double ly = 60;
+  for (const auto& k : keys) {
+    os << "<rect x=\"" << W - 180 << "\" y=\"" << ly - 9 << "\" width=\"10\" height=\"10\" fill=\"" << colour(k)
+       << "\"/><text x=\"" << W - 165 << "\" y=\"" << ly << "\" font-size=\"11\">" << esc(k) << "</text>\n";
+    ly += 18;
+  }
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 10 << "\" font-size=\"10\">hollow: partial answer</text>\n";
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 24 << "\" font-size=\"10\">(exceptions, faces without</text>\n";
+  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 36 << "\" font-size=\"10\">an answer)</text>\n";
+}
+
 void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, const std::string& title) {
   const double W = 1340, H = 520;
-  const char* colours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
+  static const char* colours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
   std::vector<std::string> keys;
   for (const auto& r : rows)
     if (std::find(keys.begin(), keys.end(), series_key(r)) == keys.end()) keys.push_back(series_key(r));
-  auto colour = [&](const std::string& k) {
+  const Colour colour = [&](const std::string& k) {
     const auto i = std::find(keys.begin(), keys.end(), k) - keys.begin();
     return colours[static_cast<std::size_t>(i) % 8];
   };
@@ -347,7 +422,7 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
   os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   os << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << esc(title) << "</text>\n";
   for (int panel = 0; panel < 3; ++panel) {
-    auto value = [&](const AccuracyRow& r) {
+    const Value value = [panel](const AccuracyRow& r) {
       return panel == 0 ? r.total_error : panel == 1 ? r.mean_face_error : r.misclassified_fraction();
     };
     double emin = 1e300, emax = 0;
@@ -358,68 +433,12 @@ void write_plot_svg(std::ostream& os, const std::vector<AccuracyRow>& rows, cons
     if (emax <= 0) emin = 1e-6, emax = 1;
     const double ly0 = std::floor(std::log10(emin)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(emax)));
     const Panel P{70.0 + panel * 390.0, 50, 310, 360, lx0, lx1, ly0, ly1};
-    os << "<g>\n<rect x=\"" << P.x0 << "\" y=\"" << P.y0 << "\" width=\"" << P.w << "\" height=\"" << P.h
-       << "\" fill=\"none\" stroke=\"#444\"/>\n";
-    for (double e = lx0; e <= lx1 + 1e-9; e += 1) {
-      const double x = P.x0 + (e - lx0) / (lx1 - lx0) * P.w;
-      os << "<line x1=\"" << x << "\" y1=\"" << P.y0 << "\" x2=\"" << x << "\" y2=\"" << P.y0 + P.h
-         << "\" stroke=\"#ddd\"/><text x=\"" << x << "\" y=\"" << P.y0 + P.h + 16
-         << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
-    }
-    for (double e = ly0; e <= ly1 + 1e-9; e += 1) {
-      const double y = P.y0 + P.h - (e - ly0) / (ly1 - ly0) * P.h;
-      os << "<line x1=\"" << P.x0 << "\" y1=\"" << y << "\" x2=\"" << P.x0 + P.w << "\" y2=\"" << y
-         << "\" stroke=\"#ddd\"/><text x=\"" << P.x0 - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">1e" << e
-         << "</text>\n";
-    }
     const double zero_y = P.y0 + P.h + 34;  // exact answers (error 0) drawn on a band below the axis
-    os << "<text x=\"" << P.x0 - 6 << "\" y=\"" << zero_y + 4 << "\" text-anchor=\"end\">0</text>\n";
-    os << "<line x1=\"" << P.x0 << "\" y1=\"" << zero_y << "\" x2=\"" << P.x0 + P.w << "\" y2=\"" << zero_y
-       << "\" stroke=\"#bbb\" stroke-dasharray=\"3,3\"/>\n";
-    os << "<text x=\"" << P.x0 + P.w / 2 << "\" y=\"" << P.y0 + P.h + 60
-       << "\" text-anchor=\"middle\">run time (s), log scale</text>\n";
-    os << "<text transform=\"translate(" << P.x0 - 50 << "," << P.y0 + P.h / 2
-       << ") rotate(-90)\" text-anchor=\"middle\">"
-       << (panel == 0 ? "total shadow-area error |ΣŜ−ΣS|/ΣS"
-                      : panel == 1 ? "mean per-face error |Ŝ−S|/A" : "misclassified sample fraction")
-       << "</text>\n";
-    for (const auto& k : keys) {
-      std::vector<const AccuracyRow*> pts;
-      for (const auto& r : rows)
-        if (series_key(r) == k && std::isfinite(r.seconds) && r.seconds > 0 && std::isfinite(value(r)))
-          pts.push_back(&r);
-      std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a->parameter_value < b->parameter_value; });
-      std::ostringstream path;
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const double v = value(*pts[i]);
-        const double x = P.px(pts[i]->seconds), y = v > 0 ? P.py(v) : zero_y;
-        path << (i ? " L" : "M") << x << " " << y;
-        // A partial answer (faces without an answer, or exceptions) is drawn hollow.
-        const bool partial = pts[i]->status != "ok" || pts[i]->exceptions > 0;
-        os << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"3.5\" fill=\"" << (partial ? "white" : colour(k))
-           << "\" stroke=\"" << colour(k) << "\" stroke-width=\"1.5\"><title>"
-           << esc(k + " " + pts[i]->parameter + (partial ? " (" + pts[i]->status + ", " +
-                                                             std::to_string(pts[i]->exceptions) + " exceptions)"
-                                                       : std::string()))
-           << "</title></circle>\n";
-        if (!pts[i]->parameter.empty() && (i == 0 || i + 1 == pts.size()))
-          os << "<text x=\"" << x + 5 << "\" y=\"" << y - 5 << "\" font-size=\"10\" fill=\"" << colour(k) << "\">"
-             << esc(pts[i]->parameter) << "</text>\n";
-      }
-      if (pts.size() > 1)
-        os << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << colour(k) << "\" stroke-width=\"1.5\"/>\n";
-    }
+    plot_axes(os, P, panel, zero_y);
+    for (const auto& k : keys) plot_series(os, P, rows, k, colour, value, zero_y);
     os << "</g>\n";
   }
-  double ly = 60;
-  for (const auto& k : keys) {
-    os << "<rect x=\"" << W - 180 << "\" y=\"" << ly - 9 << "\" width=\"10\" height=\"10\" fill=\"" << colour(k)
-       << "\"/><text x=\"" << W - 165 << "\" y=\"" << ly << "\" font-size=\"11\">" << esc(k) << "</text>\n";
-    ly += 18;
-  }
-  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 10 << "\" font-size=\"10\">hollow: partial answer</text>\n";
-  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 24 << "\" font-size=\"10\">(exceptions, faces without</text>\n";
-  os << "<text x=\"" << W - 180 << "\" y=\"" << ly + 36 << "\" font-size=\"10\">an answer)</text>\n";
+  plot_legend(os, W, keys, colour);
   os << "</svg>\n";
 }
 

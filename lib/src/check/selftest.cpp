@@ -412,94 +412,117 @@ void copy_sink(const Sink& k, SelftestVariantResult& r) {
     if (r.failures.size() < 8) r.failures.push_back(m);
 }
 
+// A case file read: the scene JSON, its expected answers (if any) and the error it expects.
+struct CaseInput {
+  json root, expected;
+  bool have_expected = false;
+  std::string expect_error;
+};
+
+// Reads the case; false (with the exception in a result row) when the case is unreadable.
+bool read_case(const fs::path& file, SelftestCaseResult& cr, CaseInput& in) {
+  SelftestVariantResult setup;
+  setup.variant = "as given";
+  try {
+    in.root = json::parse(read_text(file), nullptr, true, /*ignore_comments=*/true);
+    if (in.root.contains("comment") && in.root["comment"].is_string()) cr.comment = in.root["comment"];
+    const fs::path ex = file.parent_path() / (cr.name + ".expected.json");
+    if (fs::exists(ex)) {
+      in.expected = json::parse(read_text(ex));
+      in.have_expected = true;
+      if (in.expected.contains("error")) in.expect_error = in.expected["error"].get<std::string>();
+    }
+    if (!in.root.contains("meshes") || !in.root["meshes"].is_array()) throw InputError(cr.file, "meshes", "no mesh array");
+  } catch (const std::exception& e) {
+    setup.exception = e.what();
+    cr.variants.push_back(setup);
+    return false;
+  }
+  return true;
+}
+
+// A case that expects an InputError: the variant's scene must raise one with that text.
+void check_expected_error(const Built& built, const std::string& origin, const std::string& base_dir,
+                          const std::string& expect_error, const Variant& v, SelftestVariantResult& r, Sink& sink) {
+  try {
+    io::parse_scene(built.text, origin, base_dir);
+    sink.fail(v.name + ": no InputError, expected one containing '" + expect_error + "'");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    r.expected_error = msg;
+    if (msg.find(expect_error) == std::string::npos)
+      sink.fail(v.name + ": InputError '" + msg + "' does not contain '" + expect_error + "'");
+  }
+}
+
+// The base variant's answer, kept for comparing the transformed variants with it.
+void keep_base_answer(const std::vector<OcclusionMap>& maps, BaseAnswer& ba) {
+  ba.state.resize(maps.size());
+  ba.lit.resize(maps.size());
+  ba.shadow.resize(maps.size());
+  for (std::size_t l = 0; l < maps.size(); ++l)
+    for (const auto& fs : maps[l].faces) {
+      ba.state[l].push_back(fs.state);
+      ba.lit[l].push_back(fs.exposed_area.planar);
+      ba.shadow[l].push_back(fs.hidden_area.planar);
+    }
+}
+
+// One variant of a case with a scene: every light's map checked (invariants, oracle, other code
+// paths), then the expected answers (base variant) or the comparison with the base.
+void run_variant(const Built& built, const std::string& origin, const std::string& base_dir, const Variant& v,
+                 const CaseInput& in, const SelftestOptions& opt, SelftestCaseResult& cr,
+                 std::unique_ptr<Scene>& base, BaseAnswer& ba, SelftestVariantResult& r, Sink& sink) {
+  io::SceneFile sf = io::parse_scene(built.text, origin, base_dir);
+  Scene& s = sf.scene;
+  move_lights(s, v);
+  r.faces = static_cast<int>(s.faces.size());
+  r.lights = static_cast<int>(s.lights.size());
+  if (s.lights.empty()) sink.fail(v.name + ": the case has no light");
+  std::mt19937 rng(opt.seed);
+  std::vector<OcclusionMap> maps;
+  for (std::size_t l = 0; l < s.lights.size(); ++l) {
+    maps.push_back(compute_shadows(s, static_cast<int>(l)));
+    check_map(s, maps.back(), s.lights[l], opt.points_per_face, rng, v.name + ": light " + std::to_string(l), sink);
+    if (opt.paths) check_paths(s, maps.back(), static_cast<int>(l), v.name + ": light " + std::to_string(l), sink);
+  }
+  if (v.kind == Variant::Kind::AsGiven) {
+    cr.faces = r.faces;
+    cr.lights = r.lights;
+    if (in.have_expected) check_expected(in.expected, s, maps, sink);
+    keep_base_answer(maps, ba);
+    base = std::make_unique<Scene>(std::move(s));
+  } else {
+    if (s.dropped_faces != base->dropped_faces)
+      sink.fail(v.name + ": " + std::to_string(s.dropped_faces) + " dropped faces, base " +
+                std::to_string(base->dropped_faces));
+    compare_with_base(*base, ba, s, maps, built, v, sink);
+  }
+}
+
 SelftestCaseResult run_case(const fs::path& file, const SelftestOptions& opt) {
   SelftestCaseResult cr;
   cr.name = file.stem().string();
   cr.file = file.string();
-  json root, expected;
-  bool have_expected = false;
-  std::string expect_error;
-  {
-    SelftestVariantResult setup;
-    setup.variant = "as given";
-    try {
-      root = json::parse(read_text(file), nullptr, true, /*ignore_comments=*/true);
-      if (root.contains("comment") && root["comment"].is_string()) cr.comment = root["comment"];
-      const fs::path ex = file.parent_path() / (cr.name + ".expected.json");
-      if (fs::exists(ex)) {
-        expected = json::parse(read_text(ex));
-        have_expected = true;
-        if (expected.contains("error")) expect_error = expected["error"].get<std::string>();
-      }
-      if (!root.contains("meshes") || !root["meshes"].is_array()) throw InputError(cr.file, "meshes", "no mesh array");
-    } catch (const std::exception& e) {
-      setup.exception = e.what();
-      cr.variants.push_back(setup);
-      return cr;
-    }
-  }
+  CaseInput in;
+  if (!read_case(file, cr, in)) return cr;
   const std::string base_dir = file.parent_path().string();
-  const auto variants = all_variants();
   std::unique_ptr<Scene> base;
   BaseAnswer ba;
-  for (const Variant& v : variants) {
+  for (const Variant& v : all_variants()) {
     if (v.kind != Variant::Kind::AsGiven && !opt.variants.empty() &&
         std::find(opt.variants.begin(), opt.variants.end(), v.name) == opt.variants.end())
       continue;
-    if (v.kind != Variant::Kind::AsGiven && !base && expect_error.empty()) break;  // nothing to compare with
+    if (v.kind != Variant::Kind::AsGiven && !base && in.expect_error.empty()) break;  // nothing to compare with
     SelftestVariantResult r;
     r.variant = v.name;
     const auto t0 = Clock::now();
     Sink sink;
     try {
-      const Built built = build_variant(root, v, base.get());
+      const Built built = build_variant(in.root, v, base.get());
       const std::string origin = cr.name + ".json[" + v.name + "]";
-      if (!expect_error.empty()) {
-        try {
-          io::parse_scene(built.text, origin, base_dir);
-          sink.fail(v.name + ": no InputError, expected one containing '" + expect_error + "'");
-        } catch (const InputError& e) {
-          const std::string msg = e.what();
-          r.expected_error = msg;
-          if (msg.find(expect_error) == std::string::npos)
-            sink.fail(v.name + ": InputError '" + msg + "' does not contain '" + expect_error + "'");
-        }
-      } else {
-        io::SceneFile sf = io::parse_scene(built.text, origin, base_dir);
-        Scene& s = sf.scene;
-        move_lights(s, v);
-        r.faces = static_cast<int>(s.faces.size());
-        r.lights = static_cast<int>(s.lights.size());
-        if (s.lights.empty()) sink.fail(v.name + ": the case has no light");
-        std::mt19937 rng(opt.seed);
-        std::vector<OcclusionMap> maps;
-        for (std::size_t l = 0; l < s.lights.size(); ++l) {
-          maps.push_back(compute_shadows(s, static_cast<int>(l)));
-          check_map(s, maps.back(), s.lights[l], opt.points_per_face, rng,
-                    v.name + ": light " + std::to_string(l), sink);
-          if (opt.paths) check_paths(s, maps.back(), static_cast<int>(l), v.name + ": light " + std::to_string(l), sink);
-        }
-        if (v.kind == Variant::Kind::AsGiven) {
-          cr.faces = r.faces;
-          cr.lights = r.lights;
-          if (have_expected) check_expected(expected, s, maps, sink);
-          ba.state.resize(maps.size());
-          ba.lit.resize(maps.size());
-          ba.shadow.resize(maps.size());
-          for (std::size_t l = 0; l < maps.size(); ++l)
-            for (const auto& fs : maps[l].faces) {
-              ba.state[l].push_back(fs.state);
-              ba.lit[l].push_back(fs.exposed_area.planar);
-              ba.shadow[l].push_back(fs.hidden_area.planar);
-            }
-          base = std::make_unique<Scene>(std::move(s));
-        } else {
-          if (s.dropped_faces != base->dropped_faces)
-            sink.fail(v.name + ": " + std::to_string(s.dropped_faces) + " dropped faces, base " +
-                      std::to_string(base->dropped_faces));
-          compare_with_base(*base, ba, s, maps, built, v, sink);
-        }
-      }
+      if (!in.expect_error.empty()) check_expected_error(built, origin, base_dir, in.expect_error, v, r, sink);
+      else run_variant(built, origin, base_dir, v, in, opt, cr, base, ba, r, sink);
     } catch (const std::exception& e) {
       r.exception = e.what();
     }
@@ -662,8 +685,8 @@ struct Family {
   std::function<void(double eps, const FT& e, Scene& s, std::vector<Expect>& ex)> build;
 };
 
-std::vector<Family> families() {
-  std::vector<Family> f;
+// Families where a projected vertex or shadow edge approaches an edge (sun casts).
+void edge_families(std::vector<Family>& f) {
   // A vertex approaching an edge in projection. Sun (1,0,4): height h moves by (-h/4, 0). A square
   // [0,4]² at z = 1 and a triangle at z = 2 with apex (2, ∓ε): on the ground the apex approaches
   // the square's edge y = 0 from outside (gap) or crosses it (the tip overlaps).
@@ -702,6 +725,10 @@ std::vector<Family> families() {
                    }
                  }});
   }
+}
+
+// Families where the light approaches a face's plane (sun and point light).
+void light_plane_families(std::vector<Family>& f) {
   // The sun approaching a wall's plane. Wall y = 0, x ∈ [0,4], z ∈ [0,2], facing -y; an overhang
   // [1,3]×[-1,0] at z = 3; sun (0, ∓ε, 1). In front (-ε): the wall is lit, the overhang shadows
   // [1,3]×[0,2] of it (3ε <= 1); on the ground the wall casts [0,4]×[0,2ε], the overhang
@@ -744,6 +771,12 @@ std::vector<Family> families() {
                  ex.push_back({0, "wall shadow", 3, true});
                  ex.push_back({1, "shelf shadow", 0});
                }});
+}
+
+std::vector<Family> families() {
+  std::vector<Family> f;
+  edge_families(f);
+  light_plane_families(f);
   return f;
 }
 
