@@ -41,6 +41,55 @@ struct Builder {
   std::vector<int> idx;
 };
 
+// The best binned-SAH split of b.idx[begin, end) over the centroids' box `cb`, on each axis
+// (axis -1: none, when every centroid is the same or the node is too deep).
+struct SahSplit {
+  int axis = -1, bin = 0;
+};
+
+int bin_of(const Builder& b, const Box& cb, int t, int axis, double ext) {
+  return std::min(kBins - 1, static_cast<int>(kBins * (b.centre[t][axis] - cb.lo[axis]) / ext));
+}
+
+SahSplit best_sah_split(const Builder& b, const Box& cb, int begin, int end, int depth) {
+  SahSplit best;
+  double best_cost = INFINITY;
+  for (int axis = 0; axis < 3 && depth < kMaxSahDepth; ++axis) {
+    const double ext = cb.hi[axis] - cb.lo[axis];
+    if (!(ext > 0)) continue;
+    Box bin_box[kBins];
+    int bin_count[kBins] = {};
+    for (int i = begin; i < end; ++i) {
+      const int t = b.idx[i], k = bin_of(b, cb, t, axis, ext);
+      ++bin_count[k], bin_box[k].grow(b.box[t]);
+    }
+    double right_area[kBins];
+    int right_count[kBins];
+    Box acc;
+    int cnt = 0;
+    for (int k = kBins - 1; k > 0; --k) {
+      acc.grow(bin_box[k]), cnt += bin_count[k];
+      right_area[k] = acc.half_area(), right_count[k] = cnt;
+    }
+    acc = Box{}, cnt = 0;
+    for (int k = 0; k + 1 < kBins; ++k) {
+      acc.grow(bin_box[k]), cnt += bin_count[k];
+      if (cnt == 0 || right_count[k + 1] == 0) continue;
+      const double cost = acc.half_area() * cnt + right_area[k + 1] * right_count[k + 1];
+      if (cost < best_cost) best_cost = cost, best.axis = axis, best.bin = k + 1;
+    }
+  }
+  return best;
+}
+
+// Partition b.idx[begin, end) at the split's bin; returns the middle.
+int partition_at(Builder& b, const Box& cb, int begin, int end, const SahSplit& split) {
+  const double ext = cb.hi[split.axis] - cb.lo[split.axis];
+  auto* it = std::partition(b.idx.data() + begin, b.idx.data() + end,
+                            [&](int t) { return bin_of(b, cb, t, split.axis, ext) < split.bin; });
+  return static_cast<int>(it - b.idx.data());
+}
+
 }  // namespace
 
 void Bvh::build(const FloatScene& fs) {
@@ -76,48 +125,9 @@ void Bvh::build(const FloatScene& fs) {
     const int count = j.end - j.begin;
     auto make_leaf = [&] { node.first = j.begin, node.count = count; };
     if (count <= kLeaf) { make_leaf(); continue; }
-    // Binned SAH over the centroids' extent, on each axis.
-    int best_axis = -1, best_split = 0;
-    double best_cost = INFINITY;
-    for (int axis = 0; axis < 3 && j.depth < kMaxSahDepth; ++axis) {
-      const double ext = cb.hi[axis] - cb.lo[axis];
-      if (!(ext > 0)) continue;
-      Box bin_box[kBins];
-      int bin_count[kBins] = {};
-      auto bin_of = [&](int t) {
-        return std::min(kBins - 1, static_cast<int>(kBins * (b.centre[t][axis] - cb.lo[axis]) / ext));
-      };
-      for (int i = j.begin; i < j.end; ++i) {
-        const int t = b.idx[i], k = bin_of(t);
-        ++bin_count[k], bin_box[k].grow(b.box[t]);
-      }
-      double right_area[kBins];
-      int right_count[kBins];
-      Box acc;
-      int cnt = 0;
-      for (int k = kBins - 1; k > 0; --k) {
-        acc.grow(bin_box[k]), cnt += bin_count[k];
-        right_area[k] = acc.half_area(), right_count[k] = cnt;
-      }
-      acc = Box{}, cnt = 0;
-      for (int k = 0; k + 1 < kBins; ++k) {
-        acc.grow(bin_box[k]), cnt += bin_count[k];
-        if (cnt == 0 || right_count[k + 1] == 0) continue;
-        const double cost = acc.half_area() * cnt + right_area[k + 1] * right_count[k + 1];
-        if (cost < best_cost) best_cost = cost, best_axis = axis, best_split = k + 1;
-      }
-    }
-    int mid;
-    if (best_axis < 0) {  // one centroid for all, or too deep: split the list in halves
-      mid = j.begin + count / 2;
-    } else {
-      const double ext = cb.hi[best_axis] - cb.lo[best_axis];
-      auto* it = std::partition(b.idx.data() + j.begin, b.idx.data() + j.end, [&](int t) {
-        return std::min(kBins - 1, static_cast<int>(kBins * (b.centre[t][best_axis] - cb.lo[best_axis]) / ext)) <
-               best_split;
-      });
-      mid = static_cast<int>(it - b.idx.data());
-    }
+    int mid = j.begin + count / 2;  // one centroid for all, or too deep: split the list in halves
+    const SahSplit split = best_sah_split(b, cb, j.begin, j.end, j.depth);
+    if (split.axis >= 0) mid = partition_at(b, cb, j.begin, j.end, split);
     const int left = static_cast<int>(nodes_.size());
     node.first = left, node.count = 0;  // `node` is not used after the push_back below
     nodes_.push_back({});
