@@ -76,11 +76,13 @@ endif()
 # The polygon pipeline on floating-point kernels compiles CGAL with CGAL_DEBUG (checks on, so
 # that violations throw and are counted). Inline CGAL templates instantiated that way must not
 # be merged with the exact core's copies (ODR): a shared object of its own, every symbol hidden
-# but make_float_pipeline / float_pipeline_counts, bound to itself (-Bsymbolic).
+# but make_float_pipeline / float_pipeline_counts, bound to itself (-Bsymbolic), and none of the
+# static stages' symbols it links exported (--exclude-libs): otherwise an executable linking it
+# resolves add_mesh & co. from the shared object's copies (seen in gdb) instead of its own.
 add_library(sciagraph_float_pipeline SHARED ${SRC}/baselines/float_pipeline.cpp)
 target_include_directories(sciagraph_float_pipeline PRIVATE ${SRC})
 target_link_libraries(sciagraph_float_pipeline PUBLIC sciagraph_baselines)
-target_link_options(sciagraph_float_pipeline PRIVATE -Wl,-Bsymbolic)
+target_link_options(sciagraph_float_pipeline PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
 set_target_properties(sciagraph_float_pipeline PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(sciagraph_float_pipeline PRIVATE -Wall -Wextra -Wno-unused-parameter)

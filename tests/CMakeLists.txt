@@ -44,6 +44,11 @@ endforeach()
 add_test(NAME layering:exact-link
          COMMAND sh -c "! ldd $<TARGET_FILE:sciagraph_exact_tests> | grep -Ei 'vtk|openmesh|png|embree'")
 
+# The float pipeline's shared object exports its two entry points and nothing of the exact stages
+# it links (an executable would otherwise call the shared object's copies; lib/CMakeLists.txt).
+add_test(NAME layering:float-pipeline-exports
+         COMMAND sh -c "test \"$(nm -D --defined-only $<TARGET_FILE:sciagraph_float_pipeline> | c++filt | grep -c 'sciagraph::')\" = 2")
+
 # Every data scene with an expected answer is its own test.
 file(GLOB SCIAGRAPH_EXPECTED CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.expected.json)
 foreach(expected ${SCIAGRAPH_EXPECTED})
