@@ -1,6 +1,8 @@
 #include "common.h"
 
 #include "sciagraph/core/error.h"
+#include "sciagraph/io/cityjson.h"
+#include "sciagraph/io/geojson.h"
 #include "sciagraph/io/mesh.h"
 
 #include <algorithm>
@@ -42,6 +44,29 @@ void make_output_dir(const std::string& dir) {
   if (ec) throw InputError(dir, "", "cannot create the output directory (" + ec.message() + ")");
 }
 
+namespace {
+
+// A CityJSON model as a scene: one mesh per CityObject with surfaces, in metres relative to the
+// model's real origin (real = scene + origin, exactly: io/cityjson.h, local_to_real).
+void add_city_model(const std::string& path, Scene& scene) {
+  const io::CityModel model = io::read_cityjson(path);
+  const io::FrameMap frame = io::local_to_real(model, io::real_origin(model));
+  const io::CityMeshes cm = io::to_meshes(model);
+  for (const RawMesh& raw : cm.meshes) add_mesh(scene, raw, Material{}, frame.transform);
+  scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
+}
+
+// GeoJSON footprints extruded to prisms on a ground plane, relative to the model's origin.
+void add_footprints(const std::string& path, Scene& scene) {
+  io::GeoReadOptions opt;
+  opt.ground_plane = true;
+  const io::GeoModel model = io::read_geojson(path, opt);
+  for (const RawMesh& raw : model.meshes) add_mesh(scene, raw);
+  scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
+}
+
+}  // namespace
+
 io::SceneFile load_input(const std::string& path) {
   io::SceneFile sf;
   std::string ext = std::filesystem::path(path).extension().string();
@@ -49,11 +74,15 @@ io::SceneFile load_input(const std::string& path) {
   if (is_mesh_file(path)) {
     RawMesh raw = io::read_mesh(path);
     add_mesh(sf.scene, raw);
+  } else if (io::is_cityjson(path)) {
+    add_city_model(path, sf.scene);
+  } else if (io::is_geojson(path)) {
+    add_footprints(path, sf.scene);
   } else if (ext == ".json") {
     sf = io::read_scene(path);
   } else {
     throw InputError(path, "", "unknown input extension '" + ext +
-                                   "' (a scene .json, or a mesh .obj .off .ply .stl)");
+                                   "' (a scene .json, CityJSON .city.json, GeoJSON .geojson, or a mesh .obj .off .ply .stl)");
   }
   return sf;
 }
