@@ -468,3 +468,55 @@ BOOST_AUTO_TEST_CASE(nan_and_self_intersecting_input_are_errors) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// What real LoD2 data has and boxes lack (issue: real city models, exactly right): row houses
+// sharing walls, overlapping building parts, courtyards touching along wall segments, gabled and
+// hipped roofs, lean-tos; as polygons and triangulated, one mesh per part or one for the city.
+// The map must agree with the exact oracle everywhere, for a sun and a point light above the roofs.
+BOOST_AUTO_TEST_SUITE(shadows_realistic)
+
+void check_realistic(bool triangulate, bool one_mesh, int buildings, int per_face) {
+  RealisticCityOptions o;
+  o.buildings = buildings;
+  o.seed = 7;
+  o.triangulate = triangulate;
+  o.one_mesh = one_mesh;
+  Scene s = generate_realistic_city(o);
+  s.lights.push_back(sun_from_direction({4, -7, 6}));
+  s.lights.push_back(sun_from_direction({-3, 2, 2}));
+  s.lights.push_back(point_light({37.5, 41.25, 45}));
+  BOOST_TEST_CONTEXT("triangulated " << triangulate << ", one mesh " << one_mesh) {
+    const auto maps = check_scene(s, per_face, 11);
+    long long shadowed = 0;
+    for (const auto& m : maps)
+      for (const auto& f : m.faces) shadowed += f.state == FaceState::Facing && !f.hidden.empty();
+    BOOST_CHECK_GT(shadowed, 0);  // the scene casts shadows on lit faces
+  }
+}
+
+BOOST_AUTO_TEST_CASE(polygons_one_mesh_per_part) { check_realistic(false, false, 16, 5); }
+BOOST_AUTO_TEST_CASE(triangulated_one_mesh_per_part) { check_realistic(true, false, 12, 3); }
+BOOST_AUTO_TEST_CASE(triangulated_one_mesh) { check_realistic(true, true, 12, 3); }
+
+BOOST_AUTO_TEST_CASE(the_generator_makes_what_it_says) {
+  RealisticCityOptions o;
+  o.buildings = 40;
+  const Scene s = generate_realistic_city(o);
+  int parts = 0, capped = 0, pentagons = 0, triangles = 0;
+  for (const Mesh& m : s.meshes) {
+    if (m.name == "ground") continue;
+    ++parts;
+    capped += m.capped;
+  }
+  for (const Face& f : s.faces) {
+    pentagons += f.vertices.size() == 5;
+    triangles += f.vertices.size() == 3;
+  }
+  BOOST_CHECK_GT(parts, 40);          // several parts per site for rows, L's and courtyards
+  BOOST_CHECK_EQUAL(capped, parts);   // every part is closed by its footprint
+  BOOST_CHECK_GT(pentagons, 0);       // gable walls
+  BOOST_CHECK_GT(triangles, 0);       // hip ends
+  BOOST_CHECK(s.diagnostics.empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -29,6 +29,23 @@ RawMesh make_polygons(const std::vector<std::vector<Vec3d>>& faces, const std::s
 /// (face 0), spread over extent × extent (0: 30·sqrt(n)). 5n + 1 faces. No lights.
 Scene generate_city(int n, unsigned seed = 1, double extent = 0, bool bottoms = false);
 
+/// A "realistic" city for stress and bench: what real LoD2 data has and boxes lack.
+struct RealisticCityOptions {
+  int buildings = 100;     ///< building sites (each one of the kinds below)
+  unsigned seed = 1;
+  bool triangulate = false;  ///< every polygon fan-triangulated (as converted LoD2 data is)
+  bool one_mesh = false;     ///< all buildings in one mesh (else one mesh per building part)
+};
+
+/// Building sites on a grid of 40 × 40 plots on a ground quad (face 0), each one of: a row of
+/// 2–5 gabled houses sharing walls (coplanar touching walls of different parts, stepped eaves);
+/// an L-shaped building of two overlapping boxes (faces inside the other part); a courtyard
+/// block of four boxes touching along wall segments; a hipped-roof house; a gabled house with a
+/// lean-to against its south wall. Sizes and heights random, on the grid of multiples of 1/64
+/// (exact in binary, the same scene on every machine). Parts are closed solids without a bottom
+/// (capped by the ground), faces counter-clockwise seen from outside. No lights.
+Scene generate_realistic_city(const RealisticCityOptions& opt);
+
 /// Random rational points strictly inside face f's chart polygon: random integer barycentric
 /// weights over its triangulation (a fan when convex), so the points are exact and almost never
 /// on lattice lines. Deterministic for a given generator state.
