@@ -1,7 +1,8 @@
-// io/view_svg_common.h (private) — what the two view SVG writers share (io/view.h): number and
-// colour formatting, the exact clip of a chart ring to the camera's frustum and its projection
-// to pixels, the style sheet, the legend, and writing the file. The colours come from
-// shading_flat.h (the raster's formula), so the map, the painter's picture and view.png agree.
+// io/svg_common.h (private) — what the SVG writers share (io/svg.h): number, colour and XML
+// formatting, the legend's swatches and light captions and writing the file (all three writers);
+// the exact clip of a chart ring to the camera's frustum and its projection to pixels, the style
+// sheet and the legend box (the two observer's-pass writers). The colours come from
+// render/shading.h (the raster's formula), so every SVG agrees with its PNG.
 #pragma once
 
 #include "sciagraph/view/camera.h"
@@ -222,13 +223,25 @@ inline const char* hidden_edge_style() {
 }
 
 /// Attributes of a filled region: its colour, and a hairline stroke of the same colour that closes
-/// antialiasing seams between neighbours (as io/svg.cpp does).
+/// antialiasing seams between neighbours (as every SVG writer does).
 inline std::string fill_attrs(const std::string& colour) {
   return "fill=\"" + colour + "\" stroke=\"" + colour + "\" stroke-width=\"0.4\" stroke-linejoin=\"round\"";
 }
 
-/// The legend box in the top-left corner: title, info lines, a swatch row (the default material
-/// facing a light at unit intensity, and in shadow), one line per light.
+/// The legend's swatches: the default material facing a light at unit intensity (cosine 1,
+/// attenuation 1), and in shadow (ambient only), for ambient intensity `ambient`.
+struct Swatches {
+  shading::Rgb lit, shadow;
+};
+inline Swatches neutral_swatches(double ambient) {
+  const Material neutral;
+  const shading::Rgb c = neutral.color;
+  const double amb = neutral.kt * ambient, lit = amb + neutral.kr;
+  return {{c[0] * lit, c[1] * lit, c[2] * lit}, {c[0] * amb, c[1] * amb, c[2] * amb}};
+}
+
+/// The legend box in the top-left corner: title, info lines, a swatch row (neutral_swatches), one
+/// line per light.
 inline void legend(std::ostringstream& o, const Scene& scene, const std::vector<int>& lights,
                    const std::string& title, const std::vector<std::string>& info, double ambient) {
   std::vector<std::string> light_lines;
@@ -253,17 +266,15 @@ inline void legend(std::ostringstream& o, const Scene& scene, const std::vector<
       << "</text>\n";
     y += row;
   }
-  const Material neutral;
-  const shading::Rgb c = neutral.color;
-  const double amb = neutral.kt * ambient, lit = amb + neutral.kr;
   auto swatch = [&](double sx, const shading::Rgb& col, const std::string& label) {
     o << "<rect x=\"" << num(sx) << "\" y=\"" << num(y + 2) << "\" width=\"14\" height=\"11\" fill=\""
       << hex(col) << "\" stroke=\"#333\" stroke-width=\"0.5\"/>\n";
     o << "<text x=\"" << num(sx + 18) << "\" y=\"" << num(y + 12) << "\">" << label << "</text>\n";
   };
   o << "<g class=\"legend-swatches\">\n";
-  swatch(x, {c[0] * lit, c[1] * lit, c[2] * lit}, "lit (facing the light)");
-  swatch(x + 170, {c[0] * amb, c[1] * amb, c[2] * amb}, "shadow (ambient only)");
+  const Swatches sw = neutral_swatches(ambient);
+  swatch(x, sw.lit, "lit (facing the light)");
+  swatch(x + 170, sw.shadow, "shadow (ambient only)");
   o << "</g>\n";
   y += row;
   for (std::size_t l = 0; l < light_lines.size(); ++l) {

@@ -1,4 +1,4 @@
-// io/view_painter.cpp — the painter's picture (see io/view.h): every piece of the depth order
+// io/svg_painter.cpp — the painter's picture (see io/svg.h): every piece of the depth order
 // drawn whole, farthest first, with its shadow cells on top.
 //
 // Per piece: the chart polygon is clipped exactly to the frustum planes in the face's chart
@@ -18,6 +18,7 @@
 #include "sciagraph/core/polygons.h"
 
 #include "io/svg_common.h"
+#include "render/map_checks.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -43,29 +44,136 @@ bool on_face_boundary(const Face& f, const Point2& a, const Point2& b) {
   return false;
 }
 
+// The lights that reach some of face i (state Facing with a lit part): the flags of its fill.
+std::vector<char> base_flags(const std::vector<OcclusionMap>& shadows, int i) {
+  std::vector<char> base(shadows.size(), 0);
+  for (std::size_t l = 0; l < shadows.size(); ++l) {
+    const FaceOcclusion& fs = shadows[l].faces[i];
+    base[l] = fs.state == FaceState::Facing && !fs.exposed.empty();
+  }
+  return base;
+}
+
+// The cells of a piece by the lights that reach its face (`base`): lit / shadow of each, cut
+// exactly from the maps; `whole`: the piece is the whole face, so the first light's pieces are its
+// cells without a Boolean.
+std::vector<Cell> piece_cells(const DepthPiece& piece, const std::vector<OcclusionMap>& shadows,
+                              const std::vector<char>& base, bool whole) {
+  Polygon2 ccw = piece.chart;
+  if (ccw.orientation() == CGAL::CLOCKWISE) ccw.reverse_orientation();
+  std::vector<Cell> cells{{Region{PolygonWithHoles2(ccw)}, base}};
+  bool first = true;
+  for (std::size_t l = 0; l < shadows.size(); ++l) {
+    const FaceOcclusion& fs = shadows[l].faces[piece.face];
+    if (!base[l] || fs.hidden.empty()) continue;
+    std::vector<Cell> next;
+    for (Cell& c : cells) {
+      Region in, out;
+      if (whole && first) {
+        in = fs.hidden;
+        out = fs.exposed;
+      } else {
+        in = intersection(c.region, fs.hidden);
+        out = difference(c.region, fs.hidden);
+      }
+      if (!in.empty()) {
+        std::vector<char> fl = c.flags;
+        fl[l] = 0;
+        next.push_back({std::move(in), std::move(fl)});
+      }
+      if (!out.empty()) next.push_back({std::move(out), c.flags});
+    }
+    cells = std::move(next);
+    first = false;
+  }
+  return cells;
+}
+
+// What every path of one drawn piece needs: the camera, its face and the face's window.
+struct PieceFrame {
+  const Camera& camera;
+  const Face& f;
+  ChartWindow w;
+  std::string fid, mid;
+};
+
+// The cells that differ from the fill (`base`), on top of it: piece-V-cell-K, each ring clipped.
+void cell_paths(std::ostringstream& o, const PieceFrame& pf, int v, const std::vector<Cell>& cells,
+                const std::vector<char>& base, const shading::FaceShade& shade) {
+  int k = 0;
+  for (const Cell& c : cells) {
+    if (c.flags == base) continue;
+    std::ostringstream d;
+    auto ring = [&](const Polygon2& r) {
+      const std::vector<Point2> q = clip_ring(ring_points(r), pf.w);
+      std::vector<std::array<double, 2>> qp;
+      if (q.size() >= 3 && to_pixels(pf.camera, pf.f, q, qp)) ring_d(d, qp);
+    };
+    for (const auto& pwh : c.region) {
+      ring(pwh.outer_boundary());
+      for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) ring(*h);
+    }
+    if (d.tellp() == 0) continue;
+    o << "<path id=\"piece-" << v << "-cell-" << k++ << "\" class=\"" << flag_classes("cell", c.flags)
+      << "\" data-face-id=\"" << pf.fid << "\" data-mesh-id=\"" << pf.mid << "\" data-lit=\"" << flags_string(c.flags)
+      << "\" fill-rule=\"evenodd\" d=\"" << d.str() << "\" " << fill_attrs(hex(shade.rgb(c.flags))) << "/>\n";
+  }
+}
+
+// The group of piece v (rank in the order): its fill, its cells, its outline along the face's
+// boundary. False when nothing of it is in the window (nothing written).
+bool piece_group(std::ostringstream& o, const Scene& scene, const Camera& camera, const DepthOrder& dord,
+                 const std::vector<OcclusionMap>& shadows, const std::vector<int>& lights,
+                 const std::vector<Plane3>& frustum, const std::vector<int>& pieces_of, std::size_t rank,
+                 const ViewSvgOptions& opt) {
+  const int v = dord.order[rank];
+  const DepthPiece& piece = dord.pieces[v];
+  const int i = piece.face;
+  const Face& f = scene.faces[i];
+  const PieceFrame pf{camera, f, chart_window(f, frustum), std::to_string(f.face_id), std::to_string(f.mesh_id)};
+  const std::vector<Point2> chart = ring_points(piece.chart);
+  const std::vector<Point2> outline = clip_ring(chart, pf.w);
+  std::vector<std::array<double, 2>> px;
+  if (outline.size() < 3 || !to_pixels(camera, f, outline, px)) return false;
+  const bool whole = pieces_of[i] == 1 && piece.chart.container() == f.polygon.container();
+  const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
+  const std::vector<char> base = base_flags(shadows, i);
+  std::ostringstream fill_d;
+  ring_d(fill_d, px);
+  o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
+    << "\" data-face-index=\"" << i << "\" data-face-id=\"" << pf.fid << "\" data-part=\"" << f.part
+    << "\" data-mesh-id=\"" << pf.mid << "\" data-split=\"" << (whole ? 0 : 1) << "\">\n";
+  o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
+    << pf.fid << "\" data-mesh-id=\"" << pf.mid << "\" data-lit=\"" << flags_string(base)
+    << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";
+  cell_paths(o, pf, v, piece_cells(piece, shadows, base, whole), base, shade);
+  if (opt.edges) {  // the outline where it runs along the face's boundary
+    std::ostringstream d;
+    const std::size_t n = outline.size();
+    const bool clipped = outline.size() != chart.size() || outline != chart;
+    edges_d(d, px, [&](std::size_t e) {
+      if (whole && !clipped) return true;
+      return on_face_boundary(f, outline[e], outline[(e + 1) % n]);
+    });
+    if (d.tellp() > 0)
+      o << "<path id=\"piece-" << v << "-edge\" class=\"edge\" " << edge_style(opt.edge_width) << " d=\"" << d.str()
+        << "\"/>\n";
+  }
+  o << "</g>\n";
+  return true;
+}
+
 }  // namespace
 
 void write_painter_svg(const std::string& path, const Scene& scene, const Camera& camera, const DepthOrder& dord,
                        const std::vector<OcclusionMap>& shadows, const ViewSvgOptions& opt) {
+  detail::check_map_faces("write_painter_svg", scene, shadows);
+  detail::check_depth_pieces("write_painter_svg", scene, dord);
+  detail::check_depth_order("write_painter_svg", dord);
   const int nf = static_cast<int>(scene.faces.size());
   const int np = static_cast<int>(dord.pieces.size());
-  for (std::size_t l = 0; l < shadows.size(); ++l)
-    if (static_cast<int>(shadows[l].faces.size()) != nf)
-      throw std::invalid_argument("write_painter_svg: shadow map " + std::to_string(l) + " has " +
-                                  std::to_string(shadows[l].faces.size()) + " faces, the scene " +
-                                  std::to_string(nf));
-  for (int v = 0; v < np; ++v)
-    if (dord.pieces[v].face < 0 || dord.pieces[v].face >= nf)
-      throw std::invalid_argument("write_painter_svg: piece " + std::to_string(v) + " names face " +
-                                  std::to_string(dord.pieces[v].face) + ", the scene has " + std::to_string(nf));
-  for (const int v : dord.order)
-    if (v < 0 || v >= np)
-      throw std::invalid_argument("write_painter_svg: the order names piece " + std::to_string(v) + " of " +
-                                  std::to_string(np));
-
   const std::vector<int> lights = light_indices(shadows);
   const std::vector<Plane3> frustum = camera.frustum();
-  const int nl = static_cast<int>(shadows.size());
   const std::string title = opt.title.empty() ? "sciagraph painter's view" : opt.title;
   const std::string cam_name = camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel";
 
@@ -74,110 +182,16 @@ void write_painter_svg(const std::string& path, const Scene& scene, const Camera
            "sciagraph painter's picture (" + cam_name +
                " camera): every piece of the depth order drawn whole, farthest first, its shadows on top.",
            "painter");
-
-  std::vector<std::array<double, 2>> px;
   std::vector<int> pieces_of(nf, 0);
   for (const auto& p : dord.pieces) pieces_of[p.face]++;
   o << "<g id=\"pieces\">\n";
   int drawn = 0;
-  for (std::size_t rank = 0; rank < dord.order.size(); ++rank) {
-    const int v = dord.order[rank];
-    const DepthPiece& piece = dord.pieces[v];
-    const int i = piece.face;
-    const Face& f = scene.faces[i];
-    const ChartWindow w = chart_window(f, frustum);
-    const std::vector<Point2> chart = ring_points(piece.chart);
-    const std::vector<Point2> outline = clip_ring(chart, w);
-    if (outline.size() < 3 || !to_pixels(camera, f, outline, px)) continue;
-    ++drawn;
-    const bool whole = pieces_of[i] == 1 && piece.chart.container() == f.polygon.container();
-    const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
-    const std::string fid = std::to_string(f.face_id), mid = std::to_string(f.mesh_id);
-
-    // Base flags: the lights that reach some of the face.
-    std::vector<char> base(nl, 0);
-    for (int l = 0; l < nl; ++l) {
-      const FaceOcclusion& fs = shadows[l].faces[i];
-      base[l] = fs.state == FaceState::Facing && !fs.exposed.empty();
-    }
-    std::ostringstream fill_d;
-    ring_d(fill_d, px);
-    o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
-      << "\" data-face-index=\"" << i << "\" data-face-id=\"" << fid << "\" data-part=\"" << f.part
-      << "\" data-mesh-id=\"" << mid << "\" data-split=\"" << (whole ? 0 : 1) << "\">\n";
-    o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
-      << fid << "\" data-mesh-id=\"" << mid << "\" data-lit=\"" << flags_string(base)
-      << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";
-
-    // Cells of the piece by lights that reach the face: lit / shadow of each.
-    Polygon2 ccw = piece.chart;
-    if (ccw.orientation() == CGAL::CLOCKWISE) ccw.reverse_orientation();
-    std::vector<Cell> cells{{Region{PolygonWithHoles2(ccw)}, base}};
-    bool first = true;
-    for (int l = 0; l < nl; ++l) {
-      const FaceOcclusion& fs = shadows[l].faces[i];
-      if (!base[l] || fs.hidden.empty()) continue;
-      std::vector<Cell> next;
-      for (Cell& c : cells) {
-        Region in, out;
-        if (whole && first) {
-          in = fs.hidden;
-          out = fs.exposed;
-        } else {
-          in = intersection(c.region, fs.hidden);
-          out = difference(c.region, fs.hidden);
-        }
-        if (!in.empty()) {
-          std::vector<char> fl = c.flags;
-          fl[l] = 0;
-          next.push_back({std::move(in), std::move(fl)});
-        }
-        if (!out.empty()) next.push_back({std::move(out), c.flags});
-      }
-      cells = std::move(next);
-      first = false;
-    }
-    int k = 0;
-    for (const Cell& c : cells) {
-      if (c.flags == base) continue;
-      std::ostringstream d;
-      auto ring = [&](const Polygon2& r) {
-        const std::vector<Point2> q = clip_ring(ring_points(r), w);
-        std::vector<std::array<double, 2>> qp;
-        if (q.size() >= 3 && to_pixels(camera, f, q, qp)) ring_d(d, qp);
-      };
-      for (const auto& pwh : c.region) {
-        ring(pwh.outer_boundary());
-        for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) ring(*h);
-      }
-      if (d.tellp() == 0) continue;
-      o << "<path id=\"piece-" << v << "-cell-" << k++ << "\" class=\"" << flag_classes("cell", c.flags)
-        << "\" data-face-id=\"" << fid << "\" data-mesh-id=\"" << mid << "\" data-lit=\"" << flags_string(c.flags)
-        << "\" fill-rule=\"evenodd\" d=\"" << d.str() << "\" " << fill_attrs(hex(shade.rgb(c.flags))) << "/>\n";
-    }
-
-    // Edges: the outline where it runs along the face's boundary.
-    if (opt.edges) {
-      std::ostringstream d;
-      const std::size_t n = outline.size();
-      const bool clipped = outline.size() != chart.size() || outline != chart;
-      edges_d(d, px, [&](std::size_t e) {
-        if (whole && !clipped) return true;
-        return on_face_boundary(f, outline[e], outline[(e + 1) % n]);
-      });
-      if (d.tellp() > 0)
-        o << "<path id=\"piece-" << v << "-edge\" class=\"edge\" " << edge_style(opt.edge_width) << " d=\"" << d.str()
-          << "\"/>\n";
-    }
-    o << "</g>\n";
-  }
+  for (std::size_t rank = 0; rank < dord.order.size(); ++rank)
+    drawn += piece_group(o, scene, camera, dord, shadows, lights, frustum, pieces_of, rank, opt);
   o << "</g>\n";
 
   // Hidden edges: on top here (the pieces cover each other), dashed and light.
-  if (opt.hidden_edges) {
-    hidden_edges_layer(o, scene, camera, frustum);
-  }
-
+  if (opt.hidden_edges) hidden_edges_layer(o, scene, camera, frustum);
   if (opt.legend) {
     int cycles = static_cast<int>(dord.cycles.size());
     std::vector<std::string> info{

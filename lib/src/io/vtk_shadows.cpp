@@ -1,11 +1,12 @@
-// io/vtk.cpp — the shadow map as VTK PolyData (see io/vtk.h).
+// io/vtk_shadows.cpp — the shadow map as VTK PolyData (see io/vtk.h).
 //
 // A piece without holes is one polygon cell (its outer ring). A piece with holes is split exactly
 // into convex hole-free pieces by CGAL's vertical decomposition (convex_cells.h, shared with the
-// view writer io/view_vtk.cpp; compiled once in convex_cells.cpp). Rings are lifted
+// view writer io/vtk_view.cpp; compiled once in core/convex_cells.cpp). Rings are lifted
 // exactly with Face::lift (the chart keeps the face's orientation, so cells are counter-clockwise
 // seen from the front), and converted to double only when the points are stored.
 #include "io/vtk_write.h"
+#include "render/map_checks.h"
 #include "sciagraph/io/vtk.h"
 
 #include "sciagraph/core/error.h"
@@ -69,11 +70,7 @@ struct Cells {
 }  // namespace
 
 void write_shadows_vtp(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
-  for (std::size_t m = 0; m < maps.size(); ++m)
-    if (maps[m].faces.size() != scene.faces.size())
-      throw std::invalid_argument("write_shadows_vtp: shadow map " + std::to_string(m) + " has " +
-                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
-                                  std::to_string(scene.faces.size()));
+  detail::check_map_faces("write_shadows_vtp", scene, maps);
 
   Cells c;
   std::vector<Polygon2> parts;

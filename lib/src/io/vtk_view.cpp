@@ -1,7 +1,7 @@
-// io/view_vtk.cpp — the visible regions as VTK PolyData (see io/view.h).
+// io/vtk_view.cpp — the visible regions as VTK PolyData (see io/vtk.h).
 //
-// Each region's chart polygon is split into hole-free cells (convex_cells.h, the decomposition of
-// io/vtk.cpp), every ring lifted exactly with Face::lift and converted to double when stored.
+// Each region's chart polygon is split into hole-free cells (core/convex_cells.h, the decomposition of
+// io/vtk_shadows.cpp), every ring lifted exactly with Face::lift and converted to double when stored.
 #include "io/vtk_write.h"
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"

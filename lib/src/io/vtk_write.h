@@ -1,4 +1,4 @@
-// vtp_write.h (private) — write a vtkPolyData with VTK's XML writer, or throw InputError.
+// io/vtk_write.h (private) — write a vtkPolyData with VTK's XML writer, or throw InputError.
 #pragma once
 
 #include <string>

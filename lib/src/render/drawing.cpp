@@ -1,4 +1,4 @@
-// drawing.cpp — the 2D views shared by the SVG and raster writers (see drawing.h).
+// drawing.cpp — the 2D drawing projections shared by the SVG and raster writers (see drawing.h).
 #include "sciagraph/render/drawing.h"
 
 #include "sciagraph/core/error.h"
@@ -12,27 +12,25 @@ namespace {
 constexpr double kCos45 = 0.70710678118654752440;
 }  // namespace
 
-Projection parse_projection(const std::string& v) {
-  if (v == "plan") return Projection::Plan;
-  if (v == "front") return Projection::Front;
-  if (v == "back") return Projection::Back;
-  if (v == "left") return Projection::Left;
-  if (v == "right") return Projection::Right;
-  if (v == "oblique") return Projection::Oblique;
-  throw InputError("", "view", "unknown view '" + v + "' (plan, front, back, left, right, oblique)");
+const NamedView& named_view(Projection v) {
+  int k = 0;
+  for (const NamedView& nv : named_views())
+    if (nv.drawing && k++ == static_cast<int>(v)) return nv;
+  return named_views().front();  // not reached: one drawn entry per Projection (tests: drawing)
 }
 
-const char* projection_caption(Projection v) {
-  switch (v) {
-    case Projection::Plan: return "plan (looking down)";
-    case Projection::Front: return "front elevation (looking north, +y)";
-    case Projection::Back: return "back elevation (looking south, -y)";
-    case Projection::Left: return "left elevation (looking east, +x)";
-    case Projection::Right: return "right elevation (looking west, -x)";
-    case Projection::Oblique: return "plan oblique (cavalier 45\u00b0, from the south-west)";
+Projection parse_projection(const std::string& v) {
+  int k = 0;
+  std::string names;
+  for (const NamedView& nv : named_views()) {
+    if (!nv.drawing) continue;
+    if (v == nv.name) return static_cast<Projection>(k);
+    names += (k++ ? ", " : "") + std::string(nv.name);
   }
-  return "";
+  throw InputError("", "view", "unknown view '" + v + "' (" + names + ")");
 }
+
+const char* projection_caption(Projection v) { return named_view(v).caption; }
 
 std::array<double, 2> project(Projection v, double x, double y, double z) {
   switch (v) {
@@ -90,7 +88,7 @@ bool is_drawn(Projection v, const Scene& scene, const Face& f) {
   return two_sided ? s != 0 : s < 0;  // culled: turned away from the viewer, or edge-on
 }
 
-Layout layout(const Scene& scene, Projection view) {
+Layout layout(const Scene& scene, Projection proj) {
   struct Projected {
     int index = 0;
     double max_depth = 0;
@@ -100,18 +98,18 @@ Layout layout(const Scene& scene, Projection view) {
   double umin = std::numeric_limits<double>::infinity(), umax = -umin, wmin = umin, wmax = -umin;
   for (int i = 0; i < nf; ++i) {
     const Face& f = scene.faces[i];
-    if (!is_drawn(view, scene, f)) continue;
+    if (!is_drawn(proj, scene, f)) continue;
     Projected p;
     p.index = i;
     p.max_depth = -std::numeric_limits<double>::infinity();
     for (const auto& v : f.vertices) {
       const double x = to_double(v.x()), y = to_double(v.y()), z = to_double(v.z());
-      const auto q = project(view, x, y, z);
+      const auto q = project(proj, x, y, z);
       umin = std::min(umin, q[0]);
       umax = std::max(umax, q[0]);
       wmin = std::min(wmin, q[1]);
       wmax = std::max(wmax, q[1]);
-      p.max_depth = std::max(p.max_depth, depth(view, x, y, z));
+      p.max_depth = std::max(p.max_depth, depth(proj, x, y, z));
     }
     order.push_back(p);
   }

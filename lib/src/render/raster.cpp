@@ -8,7 +8,7 @@
 // (outer and holes), half-open in x and y (a centre on a left or top edge is inside, on a right
 // or bottom edge outside), so two pieces sharing an edge never both take, or both miss, a centre.
 // rasterize_view fills the view pass's regions (disjoint, in image coordinates) the same way, each
-// with one colour. The colour formula lives in shading_flat.h, shared with the view SVG writers.
+// with one colour. The colour formula lives in render/shading.h, shared with the SVG writers.
 #include "sciagraph/render/raster.h"
 
 #include "sciagraph/view/camera.h"
@@ -16,6 +16,7 @@
 #include "sciagraph/view/visibility.h"
 #include "sciagraph/render/shading.h"
 #include "sciagraph/render/drawing.h"
+#include "render/map_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,29 +87,28 @@ void fill_even_odd(const std::vector<Ring>& rings, int W, int H, Span&& span) {
 using shading::diffuse;
 using shading::to_byte;
 
-}  // namespace
-
-Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& maps, const RasterOptions& opt) {
-  const drawing::Projection view = drawing::parse_projection(opt.view);
+// Refuses a negative or non-finite ambient intensity or d0 (InputError naming the option).
+void check_shading_options(const RasterOptions& opt) {
   if (!std::isfinite(opt.ambient) || opt.ambient < 0)
     throw InputError("", "ambient", "ambient intensity must be finite and >= 0");
   if (!std::isfinite(opt.d0) || opt.d0 < 0) throw InputError("", "d0", "d0 must be finite and >= 0");
-  if (!std::isfinite(opt.scale) || opt.scale < 0)
-    throw InputError("", "scale", "scale must be finite and >= 0 (0 = fit into the width)");
-  for (std::size_t m = 0; m < maps.size(); ++m) {
-    if (maps[m].faces.size() != scene.faces.size())
-      throw std::invalid_argument("rasterize_shadows: shadow map " + std::to_string(m) + " has " +
-                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
-                                  std::to_string(scene.faces.size()));
-    if (maps[m].light < 0 || maps[m].light >= static_cast<int>(scene.lights.size()))
-      throw std::invalid_argument("rasterize_shadows: shadow map " + std::to_string(m) + " names light " +
-                                  std::to_string(maps[m].light) + ", the scene has " +
-                                  std::to_string(scene.lights.size()));
-  }
+}
 
-  const drawing::Layout lay = drawing::layout(scene, view);
-  const drawing::Fit ft = drawing::fit(lay, opt.scale, opt.width);
-  // The SVG's drawing area; 1e-6 px of slack so that a fitted width comes out exact.
+// A W x H image filled with `background`.
+Image blank_image(int W, int H, const std::array<std::uint8_t, 3>& background) {
+  Image img;
+  img.width = W;
+  img.height = H;
+  const std::size_t npix = static_cast<std::size_t>(W) * H;
+  img.rgb.resize(npix * 3);
+  for (std::size_t p = 0; p < npix; ++p)
+    for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = background[c];
+  return img;
+}
+
+// The blank image of a drawing: the SVG's page (the drawing plus two margins; 1e-6 px of slack so
+// that a fitted width comes out exact) and its world-to-pixel map. InputError over the pixel limit.
+Image drawing_image(const drawing::Fit& ft, const std::array<std::uint8_t, 3>& background) {
   const double wd = std::ceil(2 * ft.margin + ft.draw_w - 1e-6), hd = std::ceil(2 * ft.margin + ft.draw_h - 1e-6);
   if (!(wd * hd <= static_cast<double>(kMaxRasterPixels))) {
     char buf[160];
@@ -116,107 +116,132 @@ Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& map
                   wd, hd, kMaxRasterPixels);
     throw InputError("", "raster size", buf);
   }
-  Image img;
-  img.width = std::max(1, static_cast<int>(wd));
-  img.height = std::max(1, static_cast<int>(hd));
+  Image img = blank_image(std::max(1, static_cast<int>(wd)), std::max(1, static_cast<int>(hd)), background);
   img.scale = ft.scale;
   img.u0 = ft.umin - ft.margin / ft.scale;
   img.w0 = ft.wmin - ft.margin / ft.scale;
-  const int W = img.width, H = img.height;
-  const std::size_t npix = static_cast<std::size_t>(W) * H;
-  img.rgb.resize(npix * 3);
-  for (std::size_t p = 0; p < npix; ++p)
-    for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = opt.background[c];
-  if (lay.order.empty()) return img;
+  return img;
+}
 
-  // Runs of pixel centres: the face outline's, and each map's lit pieces' with its diffuse term.
-  struct Run {
-    int row, c0, c1;
-  };
-  struct LitRun {
-    int row, c0, c1;
-    std::array<double, 3> d;
-  };
-  std::vector<Run> face_runs;
-  std::vector<LitRun> lit_runs;
-  std::vector<double> acc(static_cast<std::size_t>(W) * 3);  // diffuse sum of one row
+// A run of pixel centres (c, row), c0 <= c < c1, and a lit run with its diffuse term.
+struct Run {
+  int row, c0, c1;
+};
+struct LitRun {
+  int row, c0, c1;
+  std::array<double, 3> d;
+};
 
-  auto to_pixels = [&](const Face& f, const Polygon2& ring) {
+// One face of a drawing, in pixels: its outline and its pieces, projected and fitted.
+struct FacePixels {
+  drawing::Projection proj;
+  const drawing::Fit& ft;
+  const Face& f;
+
+  Ring ring(const Polygon2& chart) const {
     Ring r;
-    r.reserve(ring.size());
-    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
-      const auto q = drawing::project(view, f.lift(*v));
+    r.reserve(chart.size());
+    for (auto v = chart.vertices_begin(); v != chart.vertices_end(); ++v) {
+      const auto q = drawing::project(proj, f.lift(*v));
       r.push_back({ft.x(q[0]), ft.y(q[1])});
     }
     return r;
-  };
+  }
+  Ring outline() const {
+    Ring r;
+    r.reserve(f.vertices.size());
+    for (const auto& v : f.vertices) {
+      const auto q = drawing::project(proj, v);
+      r.push_back({ft.x(q[0]), ft.y(q[1])});
+    }
+    return r;
+  }
+};
 
+// The runs of face fi's lit pieces, map by map (in map order, so that the diffuse terms are
+// summed in the lights' order), each with its map's diffuse term; maps whose term is zero add
+// nothing and are skipped. Sorted by row, stably.
+void lit_runs_of_face(const Scene& scene, const std::vector<OcclusionMap>& maps, int fi, const FacePixels& px,
+                      double d0, int W, int H, std::vector<LitRun>& out) {
+  out.clear();
   std::vector<Ring> rings;
+  for (const OcclusionMap& m : maps) {
+    const FaceOcclusion& fs = m.faces[fi];
+    if (fs.exposed.empty()) continue;
+    const auto d = diffuse(scene, px.f, scene.lights[m.light], d0);
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+    for (const PolygonWithHoles2& piece : fs.exposed) {
+      rings.clear();
+      rings.push_back(px.ring(piece.outer_boundary()));
+      for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) rings.push_back(px.ring(*h));
+      fill_even_odd(rings, W, H, [&](int row, int c0, int c1) { out.push_back({row, c0, c1, d}); });
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const LitRun& a, const LitRun& b) { return a.row < b.row; });
+}
+
+// Writes the pixels of one face: row by row (face runs come in row order), zero the row buffer
+// `acc` (W · 3 doubles) over the face's runs, add the lit runs of the row (outside the face's runs
+// the buffer is never read, and is zeroed before its next use), then colour · (ambient + sum).
+void shade_face(Image& img, const Material& mat, double ambient, const std::vector<Run>& face_runs,
+                const std::vector<LitRun>& lit_runs, std::vector<double>& acc) {
+  const int W = img.width;
+  const double amb = mat.kt * ambient;
+  std::size_t li = 0;
+  for (std::size_t a = 0; a < face_runs.size();) {
+    const int row = face_runs[a].row;
+    std::size_t b = a;
+    while (b < face_runs.size() && face_runs[b].row == row) ++b;
+    for (std::size_t r = a; r < b; ++r)
+      std::fill(acc.begin() + face_runs[r].c0 * 3, acc.begin() + face_runs[r].c1 * 3, 0.0);
+    while (li < lit_runs.size() && lit_runs[li].row < row) ++li;
+    for (; li < lit_runs.size() && lit_runs[li].row == row; ++li) {
+      const LitRun& L = lit_runs[li];
+      for (int c = L.c0; c < L.c1; ++c)
+        for (int ch = 0; ch < 3; ++ch) acc[c * 3 + ch] += L.d[ch];
+    }
+    for (std::size_t r = a; r < b; ++r) {
+      for (int c = face_runs[r].c0; c < face_runs[r].c1; ++c) {
+        std::uint8_t* out = &img.rgb[(static_cast<std::size_t>(row) * W + c) * 3];
+        for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(mat.color[ch] * (amb + acc[c * 3 + ch]));
+      }
+    }
+    a = b;
+  }
+}
+
+}  // namespace
+
+Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& maps, const RasterOptions& opt) {
+  const drawing::Projection proj = drawing::parse_projection(opt.view);
+  check_shading_options(opt);
+  if (!std::isfinite(opt.scale) || opt.scale < 0)
+    throw InputError("", "scale", "scale must be finite and >= 0 (0 = fit into the width)");
+  detail::check_map_faces("rasterize_shadows", scene, maps);
+  detail::check_map_lights("rasterize_shadows", scene, maps);
+
+  const drawing::Layout lay = drawing::layout(scene, proj);
+  const drawing::Fit ft = drawing::fit(lay, opt.scale, opt.width);
+  Image img = drawing_image(ft, opt.background);
+  const int W = img.width, H = img.height;
+  std::vector<Run> face_runs;
+  std::vector<LitRun> lit_runs;
+  std::vector<double> acc(static_cast<std::size_t>(W) * 3);  // diffuse sum of one row
   for (const int fi : lay.order) {
     const Face& f = scene.faces[fi];
-    const Material& mat = scene.meshes.at(f.mesh_id).material;
-
-    lit_runs.clear();
-    for (const OcclusionMap& m : maps) {
-      const FaceOcclusion& fs = m.faces[fi];
-      if (fs.exposed.empty()) continue;
-      const auto d = diffuse(scene, f, scene.lights[m.light], opt.d0);
-      if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
-      for (const PolygonWithHoles2& piece : fs.exposed) {
-        rings.clear();
-        rings.push_back(to_pixels(f, piece.outer_boundary()));
-        for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) rings.push_back(to_pixels(f, *h));
-        fill_even_odd(rings, W, H, [&](int row, int c0, int c1) { lit_runs.push_back({row, c0, c1, d}); });
-      }
-    }
-    std::stable_sort(lit_runs.begin(), lit_runs.end(),
-                     [](const LitRun& a, const LitRun& b) { return a.row < b.row; });
-
+    const FacePixels px{proj, ft, f};
+    lit_runs_of_face(scene, maps, fi, px, opt.d0, W, H, lit_runs);
     face_runs.clear();
-    rings.clear();
-    Ring outline;
-    outline.reserve(f.vertices.size());
-    for (const auto& v : f.vertices) {
-      const auto q = drawing::project(view, v);
-      outline.push_back({ft.x(q[0]), ft.y(q[1])});
-    }
-    rings.push_back(std::move(outline));
-    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) { face_runs.push_back({row, c0, c1}); });
-
-    // Row by row (face runs come in row order): zero the row buffer over the face's runs, add the
-    // lit runs of the row (outside the face's runs the buffer is never read, and is zeroed before
-    // its next use), write the face's pixels.
-    const double amb = mat.kt * opt.ambient;
-    std::size_t li = 0;
-    for (std::size_t a = 0; a < face_runs.size();) {
-      const int row = face_runs[a].row;
-      std::size_t b = a;
-      while (b < face_runs.size() && face_runs[b].row == row) ++b;
-      for (std::size_t r = a; r < b; ++r)
-        std::fill(acc.begin() + face_runs[r].c0 * 3, acc.begin() + face_runs[r].c1 * 3, 0.0);
-      while (li < lit_runs.size() && lit_runs[li].row < row) ++li;
-      for (; li < lit_runs.size() && lit_runs[li].row == row; ++li) {
-        const LitRun& L = lit_runs[li];
-        for (int c = L.c0; c < L.c1; ++c)
-          for (int ch = 0; ch < 3; ++ch) acc[c * 3 + ch] += L.d[ch];
-      }
-      for (std::size_t r = a; r < b; ++r) {
-        for (int c = face_runs[r].c0; c < face_runs[r].c1; ++c) {
-          std::uint8_t* out = &img.rgb[(static_cast<std::size_t>(row) * W + c) * 3];
-          for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(mat.color[ch] * (amb + acc[c * 3 + ch]));
-        }
-      }
-      a = b;
-    }
+    fill_even_odd(std::vector<Ring>{px.outline()}, W, H,
+                  [&](int row, int c0, int c1) { face_runs.push_back({row, c0, c1}); });
+    shade_face(img, scene.meshes.at(f.mesh_id).material, opt.ambient, face_runs, lit_runs, acc);
   }
   return img;
 }
 
 Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap& map,
                      const RasterOptions& opt) {
-  if (!std::isfinite(opt.ambient) || opt.ambient < 0)
-    throw InputError("", "ambient", "ambient intensity must be finite and >= 0");
-  if (!std::isfinite(opt.d0) || opt.d0 < 0) throw InputError("", "d0", "d0 must be finite and >= 0");
+  check_shading_options(opt);
   const double wd = camera.width, hd = camera.height;
   if (!(wd >= 1 && hd >= 1 && wd * hd <= static_cast<double>(kMaxRasterPixels))) {
     char buf[160];
@@ -224,14 +249,8 @@ Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap&
                   kMaxRasterPixels);
     throw InputError("", "raster size", buf);
   }
-  Image img;
-  img.width = camera.width;
-  img.height = camera.height;
+  Image img = blank_image(camera.width, camera.height, opt.background);
   const int W = img.width, H = img.height;
-  const std::size_t npix = static_cast<std::size_t>(W) * H;
-  img.rgb.resize(npix * 3);
-  for (std::size_t p = 0; p < npix; ++p)
-    for (int c = 0; c < 3; ++c) img.rgb[p * 3 + c] = opt.background[c];
 
   // The lights of the flags: VisibleMap::shadows[l].light.
   std::vector<int> lights;

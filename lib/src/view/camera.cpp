@@ -171,35 +171,41 @@ Camera make_camera(const CameraSpec& c, const Scene* fit) {
   return e;
 }
 
+const std::vector<NamedView>& named_views() {
+  // Plan oblique (cavalier): the plan at true shape, verticals at true length at 45°, seen from
+  // the south-west and above. Image plane horizontal; direction (s, s, -1), s = 1/√2 rounded once.
+  static const double s = std::sqrt(0.5);
+  static const std::vector<NamedView> views{
+      {"plan", "plan (looking down)", {0, 0, -1}, {0, 1, 0}, {0, 0, 0}, true},
+      {"front", "front elevation (looking north, +y)", {0, 1, 0}, {0, 0, 1}, {0, 0, 0}, true},
+      {"back", "back elevation (looking south, -y)", {0, -1, 0}, {0, 0, 1}, {0, 0, 0}, true},
+      {"left", "left elevation (looking east, +x)", {1, 0, 0}, {0, 0, 1}, {0, 0, 0}, true},
+      {"right", "right elevation (looking west, -x)", {-1, 0, 0}, {0, 0, 1}, {0, 0, 0}, true},
+      {"isometric", "isometric (from the south-west, above)", {1, 1, -1}, {0, 0, 1}, {0, 0, 0}, false},
+      {"oblique", "plan oblique (cavalier 45\u00b0, from the south-west)", {s, s, -1}, {0, 1, 0}, {0, 0, -1},
+       true},
+  };
+  return views;
+}
+
+const NamedView* find_named_view(const std::string& name) {
+  for (const NamedView& v : named_views())
+    if (name == v.name) return &v;
+  return nullptr;
+}
+
 CameraSpec camera_preset(const std::string& name, const Scene& scene, int width, int height) {
   CameraSpec c;
   c.width = width;
   c.height = height;
   c.type = CameraSpec::Type::Parallel;
-  c.up = {0, 0, 1};
-  if (name == "plan") {
-    c.direction = {0, 0, -1};
-    c.up = {0, 1, 0};
-  } else if (name == "front") {
-    c.direction = {0, 1, 0};
-  } else if (name == "back") {
-    c.direction = {0, -1, 0};
-  } else if (name == "left") {
-    c.direction = {1, 0, 0};
-  } else if (name == "right") {
-    c.direction = {-1, 0, 0};
-  } else if (name == "isometric") {
-    c.direction = {1, 1, -1};
-  } else if (name == "oblique") {
-    // Plan oblique (cavalier): the plan at true shape, verticals at true length at 45°, seen
-    // from the south-west and above. Image plane horizontal; direction (s, s, -1), s = 1/√2
-    // rounded once.
-    const double s = std::sqrt(0.5);
-    c.direction = {s, s, -1};
-    c.image_normal = {0, 0, -1};
-    c.up = {0, 1, 0};
+  if (const NamedView* v = find_named_view(name)) {
+    c.direction = v->direction;
+    c.up = v->up;
+    c.image_normal = v->image_normal;
   } else if (name == "perspective") {
     c.type = CameraSpec::Type::Perspective;
+    c.up = {0, 0, 1};
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (const auto& f : scene.faces)
       for (int k = 0; k < 3; ++k) {
@@ -213,8 +219,9 @@ CameraSpec camera_preset(const std::string& name, const Scene& scene, int width,
     c.eye = {cx - 0.8 * d, cy - 1.05 * d, cz + 0.75 * d};
     c.fov_deg = 42;
   } else {
-    throw InputError("", "camera '" + name + "'",
-                     "unknown camera (plan, front, back, left, right, isometric, oblique, perspective)");
+    std::string names;
+    for (const NamedView& v : named_views()) names += std::string(v.name) + ", ";
+    throw InputError("", "camera '" + name + "'", "unknown camera (" + names + "perspective)");
   }
   return c;
 }

@@ -1,37 +1,41 @@
-// io/svg.h — the shadow map as an SVG drawing (vector, layered, ids per face).
+// io/svg.h — the light pass's shadow map and the observer's pass's pictures as SVG drawings
+// (vector, layered, ids per face).
 //
-// Input: the scene, its shadow maps (one per light) and a view. Output: an SVG file.
-// Structure: <g id="faces"> holds one <g id="face-N" class="face" data-face-id data-part
-// data-mesh-id> per drawn face (N = index in Scene::faces), in drawing order; inside it, one
-// <g id="face-N-light-L" class="light light-L" data-light-id data-state> per map, holding one
-// <path> per piece (class "piece lit lit-L" or "piece shadow shadow-L", data-face-id /
-// data-mesh-id / data-light-id, fill-rule="evenodd", d = outer ring then hole rings), then the
-// face outline. Grouping per face (not per light) keeps the painter's order right; the per-light
-// layers are selectable through the classes. Several lights: the first map paints the face (lit
-// pieces in the material colour shaded by 0.7 + 0.3·max(0, n̂·l̂) for a sun, shadow pieces in a
-// darker solid colour); every further map adds its shadow pieces as a translucent overlay (one
-// colour per light, opacity 0.35, so overlapping shadows read darker) and keeps its lit pieces
-// as unfilled paths. Then a scale bar (1, 2 or 5 × 10^k scene units) and a legend (title, view,
-// faces drawn, one line per light with its swatches); the viewBox is fitted to the drawing plus
-// a 20 px margin (scale = opt.scale px per unit, or the drawing fitted into opt.width).
-// Views (screen x right, y down): "plan" (x, −y): looking down −z, north up; "front" looking +y
-// (x, −z); "back" looking −y (−x, −z); "left" looking +x (−y, −z); "right" looking −x (y, −z);
-// "oblique": plan oblique, cavalier 45° — the plan at true shape, heights at true length drawn
-// up-right at 45°: (x + z cos45°, −(y + z sin45°)); seen from the south-west and above (view
-// direction (cos45°, sin45°, −1)), so roofs and south- and west-facing walls show.
-// Faces turned away from the viewer (exact sign of n·view direction ≥ 0; edge-on faces too, e.g.
-// walls in the plan) are culled, except that two-sided faces are culled only edge-on. The rest
-// is drawn back to front by its farthest vertex along the view direction, ties by face index
-// (the exact visible map is the view pass's job). Coordinates are lifted exactly
-// (Face::lift) and converted to double here, at the end.
+// `write_shadows_svg` (shadows.svg). Input: the scene, its shadow maps (one per light) and a
+// drawing projection (SvgOptions::view: plan, front, back, left, right or oblique — the 2D
+// projections of render/drawing.h, with its culling, back-to-front order and fit, shared with
+// shadows.png). Output: an SVG file. Structure: <g id="faces"> holds one <g id="face-N"
+// class="face" data-face-id data-part data-mesh-id> per drawn face (N = index in Scene::faces),
+// in drawing order; inside it, one <g id="face-N-light-L" class="light light-L" data-light-id
+// data-state> per map, holding one <path> per piece (id face-N-light-L-lit-K / -shadow-K, class
+// "piece lit lit-L" or "piece shadow shadow-L", data-face-id / data-mesh-id / data-light-id,
+// fill-rule="evenodd", d = outer ring then hole rings), then the face outline. Grouping per face
+// (not per light) keeps the painter's order right; the per-light layers are selectable through
+// the classes. Colours are shadows.png's, region by region: render/shading.h's flat formula
+// C·(kt·It + Σ kr·IZ·Lc·max(0, n̂·l̂)/a) over the lights that reach the region, It =
+// SvgOptions::ambient, a = d + SvgOptions::d0 for a point light (the same bytes as the raster
+// for the same options; PNG pixel (x, y) covers user units [x, x+1] × [y, y+1]). Several lights:
+// the first map paints the face — its lit pieces in C·(kt·It + light 0's term), its shadow pieces
+// in C·kt·It; every further map L keeps its pieces as unfilled paths (for selection) and then
+// overlays, opaque, the cells of the face that light L reaches, each split by the lights before
+// it (id face-N-light-L-cell-K, class "cell lit lit-0 shadow-1 …", data-lit = "1,0,…,1" for
+// lights 0..L), in the colour of the lights 0..L that reach it. So after the groups of lights
+// 0..L the picture is that of those lights alone (hiding the groups of the last lights removes
+// their light), and after the last group every region has its final colour. The cells are cut
+// exactly (Booleans in the face's chart). No map: each face in its ambient colour C·kt·It. Then a
+// scale bar (1, 2 or 5 × 10^k scene units) and a legend (title, projection, faces drawn, one line
+// per light; light 0's with swatches of the default material lit at unit intensity and in
+// shadow); the viewBox is fitted to the drawing plus a 20 px margin (scale = opt.scale px per
+// unit, or the drawing fitted into opt.width). Coordinates are lifted exactly (Face::lift) and
+// converted to double here, at the end.
 //
-// The observer's pass (view.h before):
+// The observer's pass:
 // - `write_view_svg`: the visible-face map in pixel coordinates (viewBox = camera width ×
 //   height; Camera::to_pixel of every exact vertex of VisibleRegion::image). Layers per mesh
 //   (<g id="mesh-M">), inside them one <g id="face-N"> per face (N = index in Scene::faces) with
 //   one <path class="region …"> per region (fill-rule evenodd; data-face-id, data-part,
 //   data-mesh-id, data-lit = "1,0,…" per light; classes lit-L / shadow-L per light, and "lit"
-//   when lit by some light, else "shadow"), flat-shaded by shading_flat's formula (ambient
+//   when lit by some light, else "shadow"), flat-shaded by render/shading.h's formula (ambient
 //   kt·It plus, per light that lights the region, kr·IZ·max(0, n̂·l̂), divided by d + d0 for a
 //   point light, d from the light to the face's centroid). Then optionally every face's full
 //   outline clipped to the frustum, dashed (hidden edges, the drafting convention: above the fills,
@@ -63,14 +67,17 @@
 namespace sciagraph::io {
 
 struct SvgOptions {
-  std::string view = "plan";
-  double scale = 0;   ///< pixels per scene unit; 0 = fit into width
+  std::string view = "plan";  ///< drawing projection: plan | front | back | left | right | oblique
+  double scale = 0;           ///< pixels per scene unit; 0 = fit into width
   int width = 1000;
-  std::string title;  ///< shown in the legend
+  std::string title;          ///< shown in the legend
+  double ambient = 1.0;       ///< It (>= 0), as RasterOptions::ambient
+  double d0 = 1.0;            ///< point-light attenuation offset (>= 0), as RasterOptions::d0
 };
 
-/// Write `maps` of `scene` as SVG to `path`. \throws InputError on an unknown view or an
-/// unwritable path.
+/// Write `maps` of `scene` as SVG to `path` (see the contract above). \throws InputError on an
+/// unknown view (element "view"), a negative or non-finite ambient or d0, or an unwritable path;
+/// std::invalid_argument when a map's face count is not the scene's.
 void write_shadows_svg(const std::string& path, const Scene& scene,
                        const std::vector<OcclusionMap>& maps, const SvgOptions& opt = {});
 

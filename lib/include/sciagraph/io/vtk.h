@@ -6,7 +6,7 @@
 // data: face_id (input face, 0-based across the scene), mesh_id, light_id, lit (1 lit, 0
 // shadow), area (of the cell, double). Field data: light names.
 //
-// The observer's pass (view.h before):
+// The observer's pass:
 // - `write_view_vtp`: every region as polygon cells in 3D (VisibleRegion::chart lifted exactly by
 //   Face::lift; a region with holes split into convex hole-free cells). Cell data: face_id, part,
 //   mesh_id, lit_L (1/0) per light L and `lit` (= lit_0, only when there are lights),

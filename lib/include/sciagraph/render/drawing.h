@@ -1,14 +1,22 @@
-// drawing.h (private) — the 2D views of the shadow-map writers: projection, culling, painter's
-// order and the fit of the drawing into a width. Shared by io/svg.cpp and raster.cpp so that the
-// SVG and the PNG of the same view and width line up pixel for pixel.
+// render/drawing.h — the 2D drawing projections of the shadow-map writers (shadows.svg through
+// io/svg.h's write_shadows_svg, shadows.png through raster.h's rasterize_shadows): the projection
+// of a named parallel view to the page, culling, the painter's order and the fit of the drawing
+// into a width. One implementation for both, so that the SVG and the PNG of one projection and
+// width line up pixel for pixel. (The observer's pass — cameras, the exact visible map — is
+// view/; these drawings are the light pass's pictures and make no visibility claim.)
 //
-// Views (screen x right, y down, scene units): see io/svg.h. Culling is an exact sign test on
-// the exact normal (faces turned away from the viewer or edge-on are culled; two-sided faces
-// only when edge-on); the order is back to front by the farthest vertex along the view
-// direction, ties by face index. Everything after the sign test is double.
+// Projections (page x right, y down, scene units), by the named views of view/camera.h
+// (named_views(), the entries with `drawing` set): plan (x, −y), looking down −z; front (x, −z),
+// looking +y; back (−x, −z), looking −y; left (−y, −z), looking +x; right (y, −z), looking −x;
+// oblique (x + z cos45°, −(y + z sin45°)), the cavalier plan oblique looking along
+// (cos45°, sin45°, −1). Culling is an exact sign test on the exact normal (faces turned away from
+// the viewer or edge-on are culled; two-sided faces only when edge-on); the order is back to
+// front by the farthest vertex along the viewing direction, ties by face index. Everything after
+// the sign test is double.
 #pragma once
 
 #include "sciagraph/core/scene.h"
+#include "sciagraph/view/camera.h"
 
 #include <array>
 #include <string>
@@ -16,15 +24,21 @@
 
 namespace sciagraph::drawing {
 
+/// The drawing projections: the named views of view/camera.h that have a drawing, in the table's
+/// order.
 enum class Projection { Plan, Front, Back, Left, Right, Oblique };
 
-/// "plan" | "front" | "back" | "left" | "right" | "oblique". \throws InputError (element "view").
+/// The entry of view/camera.h's named_views() that `v` draws.
+const NamedView& named_view(Projection v);
+
+/// "plan" | "front" | "back" | "left" | "right" | "oblique" (the names of named_views() with a
+/// drawing). \throws InputError (element "view") on any other name.
 Projection parse_projection(const std::string& v);
 
-/// Human-readable name of the view (legend text).
+/// Human-readable name of the projection (legend text): its named view's caption.
 const char* projection_caption(Projection v);
 
-/// Screen coordinates (x right, y down; scene units) of a 3D point.
+/// Page coordinates (x right, y down; scene units) of a 3D point.
 std::array<double, 2> project(Projection v, double x, double y, double z);
 /// Idem for an exact point, converted to double first.
 std::array<double, 2> project(Projection v, const Point3& p);
@@ -35,17 +49,17 @@ double depth(Projection v, double x, double y, double z);
 /// Exact sign of n·d, d the viewing direction (the viewer looks along d).
 int facing_sign(Projection v, const Vector3& n);
 
-/// Is face f drawn in view v (not culled)?
+/// Is face f drawn in projection v (not culled)?
 bool is_drawn(Projection v, const Scene& scene, const Face& f);
 
-/// The faces drawn in a view, back to front, and the screen bounds of their vertices.
+/// The faces drawn in a projection, back to front, and the page bounds of their vertices.
 struct Layout {
   std::vector<int> order;  ///< indices into Scene::faces, farthest first, ties by index
-  double umin = 0, umax = 1, wmin = 0, wmax = 1;  ///< screen bounds (0..1 when nothing is drawn)
+  double umin = 0, umax = 1, wmin = 0, wmax = 1;  ///< page bounds (0..1 when nothing is drawn)
 };
 Layout layout(const Scene& scene, Projection v);
 
-/// Screen (scene units) to pixels: x = margin + (u − umin)·scale, y = margin + (w − wmin)·scale.
+/// Page (scene units) to pixels: x = margin + (u − umin)·scale, y = margin + (w − wmin)·scale.
 struct Fit {
   double margin = 20;  ///< pixels around the drawing
   double scale = 1;    ///< pixels per scene unit

@@ -1,17 +1,18 @@
 // raster.h — the shadow map as a flat-shaded raster image (for PNG output, io/png.h).
 //
-// Inputs: the scene, its shadow maps (OcclusionMap::light names the light of each) and a view,
-// the same views as the SVG writer (io/svg.h: plan, front, back, left, right, oblique), with the
-// same culling (exact sign of n·view direction), the same painter's order (back to front by the
-// farthest vertex, ties by face index) and the same fit: a 20 px margin and `scale` px per unit,
-// or the drawing fitted into `width` px, so the SVG and the PNG of one view and width line up
-// (PNG pixel (x, y) covers SVG user units [x, x+1] × [y, y+1]; the PNG has no legend or scale
-// bar). Output: an 8-bit RGB image, white where no face is drawn. Shading, flat per face and per
+// Inputs: the scene, its shadow maps (OcclusionMap::light names the light of each) and a drawing
+// projection (RasterOptions::view), the shadow-map drawings' of render/drawing.h (plan, front,
+// back, left, right, oblique), with the same culling (exact sign of n·viewing direction), the
+// same painter's order (back to front by the farthest vertex, ties by face index) and the same
+// fit as io/svg.h's shadows.svg: a 20 px margin and `scale` px per unit, or the drawing fitted
+// into `width` px, so the SVG and the PNG of one projection and width line up (PNG pixel (x, y)
+// covers SVG user units [x, x+1] × [y, y+1]; the PNG has no legend or scale bar) and have the
+// same colours region by region. Output: an 8-bit RGB image, white where no face is drawn. Shading, flat per face and per
 // piece (the lecture's model without specular term): colour = C · (kt·It + Σ kr·IZ·Lc·max(0, n̂·l̂)
 // / a), per channel, clamped to [0, 1], rounded to a byte (no gamma: colours are written as
 // given, as in the SVG); C, kt, kr from the face's material, It = `ambient`, IZ and Lc the
 // light's intensity and colour; the sum runs over the maps whose lit pieces contain the pixel
-// centre; l̂ toward the light from the face's area centroid; a = 1 for a sun, a = d + d0 for a
+// centre (render/shading.h, shared with the SVG writers); l̂ toward the light from the face's area centroid; a = 1 for a sun, a = d + d0 for a
 // point light, d the distance from the light to the centroid; |n̂·l̂| for a two-sided face. With
 // no map, faces get the ambient term only. Exact and approximate: the pieces are the exact map;
 // the raster is a floating-point image of it: each vertex is lifted exactly, converted to double
@@ -22,7 +23,7 @@
 // is the SVG's heuristic, not the exact visible map (the view pass's job).
 // `rasterize_view` rasterizes the view pass's exact visible-face map instead (visibility.h): an
 // image of the camera's width × height, pixel (x, y) covering [x, x+1] × [y, y+1] of
-// Camera::to_pixel (so it lines up with io/view.h's SVGs, whose viewBox is the same), each
+// Camera::to_pixel (so it lines up with io/svg.h's view.svg and painter.svg, whose viewBox is the same), each
 // region filled at pixel centres (same scanline fill) with the colour above for its lit flags
 // (VisibleRegion::lit[l] for the light of VisibleMap::shadows[l]). Regions are disjoint: no order.
 #pragma once
@@ -44,8 +45,8 @@ struct VisibleMap;
 struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  ///< width · height · 3 bytes
-  /// World-to-pixel map of the view: pixel coordinates (x right, y down; pixel (i, j) spans
-  /// [i, i+1] × [j, j+1]) of screen point (u, w) (io/svg.h's view coordinates, scene units) are
+  /// World-to-pixel map of the drawing: pixel coordinates (x right, y down; pixel (i, j) spans
+  /// [i, i+1] × [j, j+1]) of page point (u, w) (render/drawing.h's project, scene units) are
   /// ((u − u0)·scale, (w − w0)·scale).
   double scale = 0;
   double u0 = 0, w0 = 0;
@@ -57,7 +58,7 @@ struct Image {
 };
 
 struct RasterOptions {
-  std::string view = "plan";  ///< plan | front | back | left | right | oblique (as io/svg.h)
+  std::string view = "plan";  ///< drawing projection: plan | front | back | left | right | oblique (render/drawing.h)
   int width = 1000;           ///< fit the drawing into this width (px) when scale = 0
   double scale = 0;           ///< pixels per scene unit; 0 = fit into width
   double ambient = 1.0;       ///< It, ambient intensity (>= 0)

@@ -1,6 +1,6 @@
-// shading_flat.h (private) — the flat shading formula shared by the raster images (raster.cpp)
-// and the view writers (io/view_*.cpp), so that an SVG and a PNG of the same map agree to the
-// byte: colour = C · (kt·It + Σ_lit kr·IZ·Lc·max(0, n̂·l̂) / a), per channel, clamped to [0, 1] and
+// render/shading.h — the flat shading formula shared by the raster images (raster.cpp) and the
+// SVG writers (io/svg.h: shadows.svg, view.svg, painter.svg), so that an SVG and a PNG of the same
+// map agree to the byte: colour = C · (kt·It + Σ_lit kr·IZ·Lc·max(0, n̂·l̂) / a), per channel, clamped to [0, 1] and
 // rounded to a byte (no gamma). l̂ points toward the light from the face's area centroid; a = 1
 // for a sun, a = d + d0 for a point light, d the distance from the light to the centroid;
 // |n̂·l̂| for a two-sided face. The sum runs over the lights in their order, starting from 0.0,

@@ -6,8 +6,9 @@
 // x = v·r, y = v·u after projecting X along the view direction onto the image plane (an oblique
 // camera has an image plane that is not perpendicular to the direction). The window (field of
 // view, aspect) is rounded once to rational bounds in these image coordinates; pixels are
-// doubles (`to_pixel`). Everything but `to_pixel` is exact. Presets: plan, front, back, left,
-// right, isometric, oblique (cavalier plan oblique, as architects draw it), fitted to a scene.
+// doubles (`to_pixel`). Everything but `to_pixel` is exact. Presets: the named views (plan, front,
+// back, left, right, isometric, oblique — cavalier plan oblique, as architects draw it; one table,
+// named_views(), shared with the shadow-map drawings) and perspective, fitted to a scene.
 #pragma once
 
 #include "sciagraph/core/kernel.h"
@@ -52,9 +53,28 @@ struct Camera {
 /// `fit`: the scene a parallel camera with ortho_height = 0 is fitted to (required then).
 Camera make_camera(const CameraSpec& c, const Scene* fit = nullptr);
 
-/// A preset camera fitted to the scene's bounding box: "plan", "front", "back", "left", "right",
-/// "isometric", "oblique"; or "perspective" (a three-quarter view from the south-west, above).
-/// \throws InputError on an unknown name.
+/// One named parallel view of a scene: the viewer looks along `direction` (from the viewer into
+/// the scene), `up` is the picture's up and `image_normal` the normal of an oblique camera's image
+/// plane (0 = perpendicular to the direction). Doubles, as in CameraSpec; the oblique direction
+/// (s, s, −1) has s = √½ rounded once.
+struct NamedView {
+  const char* name;     ///< "plan", "front", …
+  const char* caption;  ///< what it shows, e.g. "front elevation (looking north, +y)" (legends)
+  Vec3d direction, up, image_normal;
+  bool drawing;  ///< also a 2D projection of the shadow-map drawings (render/drawing.h)
+};
+
+/// The named parallel views, one table for the camera presets and the shadow-map drawings: plan,
+/// front, back, left, right, isometric, oblique, in this order (drawing::Projection lists the
+/// entries with `drawing` set, in the same order).
+const std::vector<NamedView>& named_views();
+
+/// The entry of named_views() called `name`, or nullptr.
+const NamedView* find_named_view(const std::string& name);
+
+/// A preset camera fitted to the scene's bounding box: a named view ("plan", "front", "back",
+/// "left", "right", "isometric", "oblique"; named_views()), or "perspective" (a three-quarter view
+/// from the south-west, above). \throws InputError on an unknown name.
 CameraSpec camera_preset(const std::string& name, const Scene& scene, int width = 1000, int height = 750);
 
 }  // namespace sciagraph
