@@ -13,6 +13,8 @@
 //   2: roof, lit by both
 // Expected colours are computed here from the formula of raster.h, independently of the writers.
 #include "support.h"
+#include "io/writer_fixtures.h"
+#include "io/svg_common.h"
 
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/depth_order.h"
@@ -50,66 +52,13 @@ using namespace sciagraph;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> all_matches(const std::string& text, const std::string& re, int group = 1) {
-  std::vector<std::string> out;
-  std::regex r(re);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), r); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[group].str());
-  return out;
-}
-
-std::string attr(const std::string& element, const std::string& name) {
-  std::smatch m;
-  if (std::regex_search(element, m, std::regex("\\s" + name + "=\"([^\"]*)\""))) return m[1].str();
-  return "";
-}
-
-// The element (start tag) with id `id`, or "".
-std::string element(const std::string& svg, const std::string& id) {
-  const auto k = svg.find("id=\"" + id + "\"");
-  if (k == std::string::npos) return "";
-  const auto a = svg.rfind('<', k), b = svg.find('>', k);
-  return svg.substr(a, b - a + 1);
-}
-
-// Pixel coordinates "x y" of a point, formatted as the writers format numbers (3 decimals).
-std::string fmt(double x) {
-  if (std::abs(x) < 5e-4) return "0";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  std::string s(buf);
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s;
-}
-
-// All numbers of a path's d attribute, as (x, y) pairs.
-std::vector<std::array<double, 2>> path_points(const std::string& d) {
-  std::vector<std::array<double, 2>> out;
-  std::regex num("-?[0-9]+(\\.[0-9]+)?(e-?[0-9]+)?");
-  std::vector<double> v;
-  for (auto it = std::sregex_iterator(d.begin(), d.end(), num); it != std::sregex_iterator(); ++it)
-    v.push_back(std::stod(it->str()));
-  for (std::size_t k = 0; k + 1 < v.size(); k += 2) out.push_back({v[k], v[k + 1]});
-  return out;
-}
-
-Polygon2 square(const Face& f, double x0, double y0, double x1, double y1, double z, bool ccw = true) {
-  Polygon2 p;
-  for (const auto& q : std::vector<std::array<double, 2>>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}})
-    p.push_back(f.chart(Point3(q[0], q[1], z)));
-  if ((p.orientation() == CGAL::COUNTERCLOCKWISE) != ccw) p.reverse_orientation();
-  return p;
-}
+using test::all_matches;
+using test::attr;
+using test::element;
+using test::make_fs;
+using test::path_points;
+using test::slurp;
+using test::square;
 
 PolygonWithHoles2 to_image(const Camera& cam, const Face& f, const PolygonWithHoles2& chart) {
   auto ring = [&](const Polygon2& r) {
@@ -120,19 +69,6 @@ PolygonWithHoles2 to_image(const Camera& cam, const Face& f, const PolygonWithHo
   PolygonWithHoles2 out(ring(chart.outer_boundary()));
   for (auto h = chart.holes_begin(); h != chart.holes_end(); ++h) out.add_hole(ring(*h));
   return out;
-}
-
-FaceOcclusion make_fs(const Face& f, FaceState st, std::vector<PolygonWithHoles2> lit,
-                   std::vector<PolygonWithHoles2> shadow, std::vector<int> occ = {}) {
-  FaceOcclusion s;
-  s.state = st;
-  s.exposed = std::move(lit);
-  s.hidden = std::move(shadow);
-  s.area = f.area();
-  s.exposed_area = ExactArea{area(s.exposed), f.area_scale_sq()};
-  s.hidden_area = ExactArea{area(s.hidden), f.area_scale_sq()};
-  s.occluders = std::move(occ);
-  return s;
 }
 
 // Expected colour bytes of the formula: C · (kt·It + Σ lit diffuse), It = 1, d0 = 1.
@@ -245,7 +181,7 @@ Fixture make_fixture() {
 
 std::string px(const Fixture& fx, double x, double y, double z) {
   const auto p = fx.camera.to_pixel(fx.camera.image(Point3(x, y, z)));
-  return fmt(p[0]) + " " + fmt(p[1]);
+  return io::viewsvg::num(p[0]) + " " + io::viewsvg::num(p[1]);  // as the writers format numbers
 }
 
 }  // namespace
@@ -480,11 +416,7 @@ BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
   const Fixture fx = make_fixture();
   const std::string path = tmp.file("view.vtp");
   io::write_view_vtp(path, fx.scene, fx.map);
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* pd = reader->GetOutput();
-  BOOST_REQUIRE(pd != nullptr);
+  const vtkSmartPointer<vtkPolyData> pd = test::read_vtp(path);
   vtkCellData* cd = pd->GetCellData();
   auto* face_id = vtkIntArray::SafeDownCast(cd->GetArray("face_id"));
   auto* mesh_id = vtkIntArray::SafeDownCast(cd->GetArray("mesh_id"));
@@ -538,12 +470,10 @@ BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
   m.shadows.clear();
   for (auto& r : m.regions) r.lit.clear();
   io::write_view_vtp(path, fx.scene, m);
-  vtkNew<vtkXMLPolyDataReader> r2;
-  r2->SetFileName(path.c_str());
-  r2->Update();
-  BOOST_CHECK(r2->GetOutput()->GetCellData()->GetArray("lit") == nullptr);
-  BOOST_CHECK(r2->GetOutput()->GetCellData()->GetArray("face_id") != nullptr);
-  BOOST_CHECK_EQUAL(r2->GetOutput()->GetNumberOfCells(), n);
+  const vtkSmartPointer<vtkPolyData> pd2 = test::read_vtp(path);
+  BOOST_CHECK(pd2->GetCellData()->GetArray("lit") == nullptr);
+  BOOST_CHECK(pd2->GetCellData()->GetArray("face_id") != nullptr);
+  BOOST_CHECK_EQUAL(pd2->GetNumberOfCells(), n);
 }
 
 BOOST_AUTO_TEST_CASE(depth_order_json_fields) {
@@ -597,11 +527,7 @@ BOOST_AUTO_TEST_CASE(rasterize_view_colours) {
     const auto p = fx.camera.to_pixel(fx.camera.image(Point3(x, y, z)));
     return img.at(static_cast<int>(p[0]), static_cast<int>(p[1]));
   };
-  auto hex = [](const std::array<std::uint8_t, 3>& c) {
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
-    return std::string(buf);
-  };
+  using test::hex;
   BOOST_CHECK_EQUAL(hex(at(0.5, 0.5, 0)), expected_hex(fx.grass, fx.g_sun + fx.g_lamp));
   BOOST_CHECK_EQUAL(hex(at(2.5, 1.5, 0)), expected_hex(fx.grass, fx.g_lamp));
   BOOST_CHECK_EQUAL(hex(at(1.5, 1.5, 1)), expected_hex(fx.roof_mat, fx.r_sun + fx.r_lamp));
@@ -618,15 +544,7 @@ BOOST_AUTO_TEST_CASE(errors) {
   test::TempDir tmp("sciagraph_view_writers_");
   const Fixture fx = make_fixture();
   const std::string bad = "/nonexistent_sciagraph_dir/x";
-  auto expect_cannot_write = [&](auto&& f, const std::string& p) {
-    try {
-      f(p);
-      BOOST_FAIL("no InputError for " << p);
-    } catch (const InputError& e) {
-      BOOST_CHECK_EQUAL(e.file(), p);
-      BOOST_CHECK(std::string(e.what()).find("cannot write") != std::string::npos);
-    }
-  };
+  using test::expect_cannot_write;
   expect_cannot_write([&](const std::string& p) { io::write_view_svg(p, fx.scene, fx.camera, fx.map); }, bad + ".svg");
   expect_cannot_write(
       [&](const std::string& p) { io::write_painter_svg(p, fx.scene, fx.camera, fx.order, fx.map.shadows); },

@@ -14,8 +14,10 @@
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/core/scene.h"
 #include "sciagraph/light/occlusion.h"
+#include "sciagraph/render/raster.h"
 
 #include "support.h"
+#include "io/writer_fixtures.h"
 
 #include <boost/test/unit_test.hpp>
 #include <nlohmann/json.hpp>
@@ -33,7 +35,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,44 +53,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A polygon of 3D points of face f, in its chart, with the wanted orientation.
-Polygon2 chart_poly(const Face& f, const std::vector<std::array<double, 3>>& pts, bool ccw = true) {
-  Polygon2 p;
-  for (const auto& q : pts) p.push_back(f.chart(Point3(q[0], q[1], q[2])));
-  if ((p.orientation() == CGAL::COUNTERCLOCKWISE) != ccw) p.reverse_orientation();
-  return p;
-}
-Polygon2 chart_poly_exact(const Face& f, const std::vector<Point3>& pts) {
-  Polygon2 p;
-  for (const auto& q : pts) p.push_back(f.chart(q));
-  if (p.orientation() != CGAL::COUNTERCLOCKWISE) p.reverse_orientation();
-  return p;
-}
-
-FaceOcclusion make_fs(const Face& f, FaceState st, std::vector<PolygonWithHoles2> lit,
-                   std::vector<PolygonWithHoles2> shadow, std::vector<int> occ = {}) {
-  FaceOcclusion s;
-  s.state = st;
-  s.exposed = std::move(lit);
-  s.hidden = std::move(shadow);
-  s.area = f.area();
-  s.exposed_area = ExactArea{area(s.exposed), f.area_scale_sq()};
-  s.hidden_area = ExactArea{area(s.hidden), f.area_scale_sq()};
-  s.occluders = std::move(occ);
-  return s;
-}
-FaceOcclusion whole_lit(const Face& f) { return make_fs(f, FaceState::Facing, {PolygonWithHoles2(f.polygon)}, {}); }
-FaceOcclusion whole_shadow(const Face& f) {
-  return make_fs(f, FaceState::TurnedAway, {}, {PolygonWithHoles2(f.polygon)});
-}
+using test::all_matches;
+using test::attr;
+using test::chart_poly;
+using test::chart_poly_exact;
+using test::make_fs;
+using test::slurp;
+using test::whole_lit;
+using test::whole_shadow;
 
 const std::vector<std::array<double, 3>> kHexagon{{1, 1, 0}, {2, 1, 0}, {3, 2, 0},
                                                   {3, 3, 0}, {2, 3, 0}, {1, 2, 0}};
@@ -200,20 +174,6 @@ bool inside_hexagon(double x, double y) {
   return true;
 }
 
-std::vector<std::string> all_matches(const std::string& text, const std::string& re, int group = 1) {
-  std::vector<std::string> out;
-  std::regex r(re);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), r); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[group].str());
-  return out;
-}
-
-std::string attr(const std::string& element, const std::string& name) {
-  std::smatch m;
-  if (std::regex_search(element, m, std::regex("\\s" + name + "=\"([^\"]*)\""))) return m[1].str();
-  return "";
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(writers)
@@ -224,11 +184,7 @@ BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
   const std::string path = tmp.file("shadows.vtp");
   io::write_shadows_vtp(path, fx.scene, fx.maps);
 
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* pd = reader->GetOutput();
-  BOOST_REQUIRE(pd != nullptr);
+  const vtkSmartPointer<vtkPolyData> pd = test::read_vtp(path);
   auto* face_id = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("face_id"));
   auto* part = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("part"));
   auto* mesh_id = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("mesh_id"));
@@ -325,14 +281,8 @@ BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
 
 BOOST_AUTO_TEST_CASE(vtp_unwritable_path) {
   const Fixture fx = make_fixture(false);
-  const std::string bad = "/nonexistent_sciagraph_dir/x.vtp";
-  try {
-    io::write_shadows_vtp(bad, fx.scene, fx.maps);
-    BOOST_FAIL("no InputError");
-  } catch (const InputError& e) {
-    BOOST_CHECK_EQUAL(e.file(), bad);
-    BOOST_CHECK(std::string(e.what()).find("cannot write") != std::string::npos);
-  }
+  test::expect_cannot_write([&](const std::string& p) { io::write_shadows_vtp(p, fx.scene, fx.maps); },
+                            "/nonexistent_sciagraph_dir/x.vtp");
 }
 
 BOOST_AUTO_TEST_CASE(svg_plan) {
@@ -437,6 +387,102 @@ BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
   for (int i : {1, 4, 5}) BOOST_CHECK(ob.find("id=\"face-" + std::to_string(i) + "\"") == std::string::npos);
 }
 
+// shadows.svg has shadows.png's colours, region by region (one formula, render/shading.h): at
+// pixel centres more than 1.5 px from every path edge (closer, the SVG's 3-decimal coordinates and
+// the raster's sampling may disagree), the fill of the SVG's topmost filled path is the PNG's pixel.
+// Plan and oblique; both lights (the lamp's cells repaint light 0's pieces), light 0 alone, and
+// no light (ambient only).
+BOOST_AUTO_TEST_CASE(svg_colours_are_the_pngs) {
+  test::TempDir tmp("sciagraph_writers_");
+  const Fixture fx = make_fixture(true);
+  struct Fill {
+    std::string id, colour;
+    std::vector<test::PathRing> rings;
+  };
+  const std::vector<std::vector<OcclusionMap>> cases{fx.maps, {fx.maps[0]}, {}};
+  for (const char* view : {"plan", "oblique"}) {
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      BOOST_TEST_CONTEXT("view " << view << ", " << cases[c].size() << " map(s)") {
+        io::SvgOptions so;
+        so.view = view;
+        so.scale = 60;
+        const std::string path = tmp.file("colours.svg");
+        io::write_shadows_svg(path, fx.scene, cases[c], so);
+        RasterOptions ro;
+        ro.view = view;
+        ro.scale = 60;
+        const Image img = rasterize_shadows(fx.scene, cases[c], ro);
+        std::vector<Fill> fills;  // document order: later paths paint over earlier ones
+        for (const std::string& e : all_matches(slurp(path), "(<path [^>]*>)")) {
+          const std::string fill = attr(e, "fill");
+          if (fill.empty() || fill == "none") continue;
+          fills.push_back({attr(e, "id"), fill, test::path_rings(attr(e, "d"))});
+        }
+        BOOST_REQUIRE(!fills.empty());
+        std::set<std::string> ids, colours;
+        long long checked = 0, wrong = 0;
+        for (int y = 0; y < img.height; y += 2)
+          for (int x = 0; x < img.width; x += 2) {
+            const double cx = x + 0.5, cy = y + 0.5;
+            const Fill* top = nullptr;
+            double near = std::numeric_limits<double>::infinity();
+            for (const Fill& f : fills) {
+              if (test::inside_even_odd(f.rings, cx, cy)) top = &f;
+              near = std::min(near, test::distance_to_edges(f.rings, cx, cy));
+            }
+            if (!top || near < 1.5) continue;
+            ++checked;
+            ids.insert(top->id);
+            colours.insert(top->colour);
+            const std::string png = test::hex(img.at(x, y));
+            if (png != top->colour && ++wrong <= 5)
+              BOOST_ERROR("pixel (" << x << ", " << y << "): PNG " << png << ", SVG " << top->id << " " << top->colour);
+          }
+        BOOST_CHECK_EQUAL(wrong, 0);
+        BOOST_CHECK_GT(checked, 1000);
+        BOOST_CHECK_GE(colours.size(), 3u);
+        if (c == 0 && std::string(view) == "plan") {
+          // The ground under both lights: the lamp's cells, lit by both and in the sun's shadow;
+          // the cube top: lit by both where the lamp reaches (x < 4/3), else light 0's lit piece.
+          for (const char* id : {"face-0-light-1-cell-0", "face-0-light-1-cell-1", "face-2-light-1-cell-0",
+                                 "face-2-light-0-lit-0"})
+            BOOST_CHECK_MESSAGE(ids.count(id), id << " sampled");
+        }
+      }
+    }
+  }
+}
+
+// Several lights: light 1's group keeps its pieces unfilled and repaints, opaque, the cells of the
+// face it reaches, split by light 0 (data-lit for lights 0..1).
+BOOST_AUTO_TEST_CASE(svg_further_lights_repaint_cells) {
+  test::TempDir tmp("sciagraph_writers_");
+  const Fixture fx = make_fixture(true);
+  const std::string path = tmp.file("plan.svg");
+  io::write_shadows_svg(path, fx.scene, fx.maps);
+  const std::string svg = slurp(path);
+  using test::element;
+  // Light 0 paints; light 1's pieces are kept for selection only.
+  BOOST_CHECK_NE(attr(element(svg, "face-0-light-0-shadow-0"), "fill"), "none");
+  BOOST_CHECK_EQUAL(attr(element(svg, "face-2-light-1-shadow-0"), "fill"), "none");
+  BOOST_CHECK_EQUAL(attr(element(svg, "face-2-light-1-lit-0"), "fill"), "none");
+  // The ground: light 1 reaches all of it, so both of light 0's cells are repainted.
+  const std::string g0 = element(svg, "face-0-light-1-cell-0"), g1 = element(svg, "face-0-light-1-cell-1");
+  BOOST_CHECK_EQUAL(attr(g0, "data-lit"), "1,1");
+  BOOST_CHECK_EQUAL(attr(g0, "class"), "cell lit lit-0 lit-1");
+  BOOST_CHECK_EQUAL(attr(g1, "data-lit"), "0,1");
+  const std::string d0 = attr(g0, "d");
+  BOOST_CHECK_EQUAL(std::count(d0.begin(), d0.end(), 'M'), 2);  // the square with the hexagon as a hole
+  BOOST_CHECK(element(svg, "face-0-light-1-cell-2").empty());
+  // The cube top: light 1 reaches x < 4/3 only; the cell is that part (one cell), not the face.
+  BOOST_CHECK_EQUAL(attr(element(svg, "face-2-light-1-cell-0"), "data-lit"), "1,1");
+  BOOST_CHECK(element(svg, "face-2-light-1-cell-1").empty());
+  BOOST_CHECK_NE(attr(element(svg, "face-2-light-1-cell-0"), "fill"), attr(element(svg, "face-2-light-0-lit-0"), "fill"));
+  // Ids stay unique.
+  const auto idv = all_matches(svg, "\\sid=\"([^\"]*)\"");
+  BOOST_CHECK_EQUAL(std::set<std::string>(idv.begin(), idv.end()).size(), idv.size());
+}
+
 BOOST_AUTO_TEST_CASE(svg_errors) {
   test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(false);
@@ -452,14 +498,8 @@ BOOST_AUTO_TEST_CASE(svg_errors) {
   }
   BOOST_CHECK(!fs::exists(tmp.file("x.svg")));
   opt.view = "plan";
-  const std::string bad = "/nonexistent_sciagraph_dir/x.svg";
-  try {
-    io::write_shadows_svg(bad, fx.scene, fx.maps, opt);
-    BOOST_FAIL("no InputError");
-  } catch (const InputError& e) {
-    BOOST_CHECK_EQUAL(e.file(), bad);
-    BOOST_CHECK(std::string(e.what()).find("cannot write") != std::string::npos);
-  }
+  test::expect_cannot_write([&](const std::string& p) { io::write_shadows_svg(p, fx.scene, fx.maps, opt); },
+                            "/nonexistent_sciagraph_dir/x.svg");
 }
 
 BOOST_AUTO_TEST_CASE(json_summary) {
@@ -556,12 +596,8 @@ BOOST_AUTO_TEST_CASE(json_exact_totals) {
   BOOST_CHECK(close_rel(t1["lit_area"].get<double>(), 61.0 / 3.0));
   BOOST_CHECK(j["diagnostics"].empty());
 
-  try {
-    io::write_summary_json("/nonexistent_sciagraph_dir/s.json", fx.scene, fx.maps);
-    BOOST_FAIL("no InputError");
-  } catch (const InputError& e) {
-    BOOST_CHECK_EQUAL(e.file(), "/nonexistent_sciagraph_dir/s.json");
-  }
+  test::expect_cannot_write([&](const std::string& p) { io::write_summary_json(p, fx.scene, fx.maps); },
+                            "/nonexistent_sciagraph_dir/s.json");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

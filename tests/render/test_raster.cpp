@@ -8,10 +8,13 @@
 // Colours (byte = round(255 v)): ambient only 0.2 C = (51, 30.6, 10.2) -> (51, 31, 10); lit by
 // a vertical sun 0.8 C = (204, 122.4, 40.8) -> (204, 122, 41).
 #include "support.h"
+#include "io/writer_fixtures.h"
 
 #include "sciagraph/io/png.h"
 #include "sciagraph/io/svg.h"
+#include "sciagraph/render/drawing.h"
 #include "sciagraph/render/raster.h"
+#include "sciagraph/view/camera.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -121,12 +124,7 @@ double ring_length(const std::vector<std::array<double, 2>>& r) {
   return l;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 // Read a PNG with libpng's simplified API as 8-bit RGB.
 bool read_png_rgb(const std::string& path, int& w, int& h, std::vector<std::uint8_t>& rgb) {
@@ -412,6 +410,51 @@ BOOST_AUTO_TEST_CASE(lines_up_with_svg) {
         BOOST_CHECK_SMALL(std::stod(m[2].str()) - (w - img.w0) * img.scale, 2e-3);
       }
     }
+  }
+}
+
+// The drawing projections are the named views of view/camera.h (one table): each parses from its
+// view's name, looks along its view's direction (the direction projects to a point and goes away
+// from the viewer; a face turned toward the viewer is drawn), and the camera preset of that name
+// looks the same way. The unknown-name messages list the table's names.
+BOOST_AUTO_TEST_CASE(projections_are_the_named_views) {
+  using drawing::Projection;
+  const Scene s = ground_scene();
+  int drawn = 0;
+  for (const NamedView& nv : named_views()) drawn += nv.drawing;
+  BOOST_CHECK_EQUAL(drawn, 6);
+  for (const Projection p : {Projection::Plan, Projection::Front, Projection::Back, Projection::Left,
+                             Projection::Right, Projection::Oblique}) {
+    const NamedView& nv = drawing::named_view(p);
+    BOOST_TEST_CONTEXT(nv.name) {
+      BOOST_CHECK(nv.drawing);
+      BOOST_CHECK(drawing::parse_projection(nv.name) == p);
+      BOOST_CHECK_EQUAL(drawing::projection_caption(p), nv.caption);
+      const Vec3d& d = nv.direction;
+      const auto q = drawing::project(p, d[0], d[1], d[2]);
+      BOOST_CHECK_SMALL(q[0], 1e-15);
+      BOOST_CHECK_SMALL(q[1], 1e-15);
+      BOOST_CHECK_GT(drawing::depth(p, d[0], d[1], d[2]), 0.0);
+      BOOST_CHECK_LT(drawing::facing_sign(p, Vector3(-d[0], -d[1], -d[2])), 0);
+      const CameraSpec c = camera_preset(nv.name, s);
+      BOOST_CHECK(c.type == CameraSpec::Type::Parallel);
+      BOOST_CHECK(c.direction == d);
+    }
+  }
+  try {
+    drawing::parse_projection("isometric");
+    BOOST_ERROR("isometric has no drawing");
+  } catch (const InputError& e) {
+    BOOST_CHECK(std::string(e.what()).find("unknown view 'isometric' (plan, front, back, left, right, oblique)") !=
+                std::string::npos);
+  }
+  try {
+    camera_preset("sideways", s);
+    BOOST_ERROR("no InputError");
+  } catch (const InputError& e) {
+    BOOST_CHECK(std::string(e.what()).find(
+                    "unknown camera (plan, front, back, left, right, isometric, oblique, perspective)") !=
+                std::string::npos);
   }
 }
 
