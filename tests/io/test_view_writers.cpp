@@ -179,6 +179,16 @@ Fixture make_fixture() {
   return fx;
 }
 
+// The depth order with the ground split at x = 2 (pieces 0 west, 1 east; 2 the roof, above both),
+// drawn in `order`.
+void split_ground(Fixture& fx, std::vector<int> order) {
+  const Face& G = fx.scene.faces[0];
+  fx.order.pieces = {{0, square(G, 0, 0, 2, 4, 0)}, {0, square(G, 2, 0, 4, 4, 0)}, {1, fx.scene.faces[1].polygon}};
+  fx.order.edges = {{2, 0}, {2, 1}};
+  fx.order.order = std::move(order);
+  fx.order.splits = 1;
+}
+
 std::string px(const Fixture& fx, double x, double y, double z) {
   const auto p = fx.camera.to_pixel(fx.camera.image(Point3(x, y, z)));
   return io::viewsvg::num(p[0]) + " " + io::viewsvg::num(p[1]);  // as the writers format numbers
@@ -346,12 +356,8 @@ BOOST_AUTO_TEST_CASE(painter_svg_order_and_shadows) {
 BOOST_AUTO_TEST_CASE(painter_svg_split_pieces) {
   test::TempDir tmp("sciagraph_view_writers_");
   Fixture fx = make_fixture();
-  const Face& G = fx.scene.faces[0];
   // The ground split at x = 2: the shadow [2,3] x [1,2] lies in the east piece only.
-  fx.order.pieces = {{0, square(G, 0, 0, 2, 4, 0)}, {0, square(G, 2, 0, 4, 4, 0)}, {1, fx.scene.faces[1].polygon}};
-  fx.order.edges = {{2, 0}, {2, 1}};
-  fx.order.order = {0, 1, 2};
-  fx.order.splits = 1;
+  split_ground(fx, {0, 1, 2});
   const std::string path = tmp.file("painter.svg");
   io::write_painter_svg(path, fx.scene, fx.camera, fx.order, fx.map.shadows);
   const std::string svg = slurp(path);
@@ -479,12 +485,8 @@ BOOST_AUTO_TEST_CASE(vtp_cells_and_arrays) {
 BOOST_AUTO_TEST_CASE(depth_order_json_fields) {
   test::TempDir tmp("sciagraph_view_writers_");
   Fixture fx = make_fixture();
-  const Face& G = fx.scene.faces[0];
-  fx.order.pieces = {{0, square(G, 0, 0, 2, 4, 0)}, {0, square(G, 2, 0, 4, 4, 0)}, {1, fx.scene.faces[1].polygon}};
-  fx.order.edges = {{2, 0}, {2, 1}};
-  fx.order.order = {1, 0, 2};
+  split_ground(fx, {1, 0, 2});
   fx.order.cycles = {{0, 1}};
-  fx.order.splits = 1;
   fx.order.resolved = true;
   const std::string path = tmp.file("depth_order.json");
   io::write_depth_order_json(path, fx.scene, fx.order, fx.map.shadows);

@@ -71,44 +71,34 @@ struct Fixture {
   bool extras = true;
 };
 
+// A mesh called `name`, from the file "<name>.test".
+RawMesh raw_mesh(const std::string& name, std::vector<Vec3d> vertices, std::vector<std::vector<int>> faces) {
+  RawMesh m;
+  m.name = name;
+  m.source = name + ".test";
+  m.vertices = std::move(vertices);
+  m.faces = std::move(faces);
+  return m;
+}
+
 // extras: the irrational roof and the triangulated warped quad.
 Fixture make_fixture(bool extras) {
   Fixture fx;
   fx.extras = extras;
   Scene& s = fx.scene;
 
-  RawMesh ground;
-  ground.name = "ground";
-  ground.source = "ground.test";
-  ground.vertices = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}};
-  ground.faces = {{0, 1, 2, 3}};
   Material grass;
   grass.color = {0.55, 0.75, 0.45};
-  add_mesh(s, ground, grass);
-
-  RawMesh cube;
-  cube.name = "cube";
-  cube.source = "cube.test";
-  cube.vertices = {{1, 1, 0}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}, {1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}};
-  cube.faces = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  add_mesh(s, raw_mesh("ground", {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}}, {{0, 1, 2, 3}}), grass);
+  RawMesh cube = raw_mesh("cube", {{1, 1, 0}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}, {1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}},
+                          {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}});
   cube.closed = true;
   Material brick;
   brick.color = {0.85, 0.55, 0.4};
   add_mesh(s, cube, brick);
-
   if (extras) {
-    RawMesh roof;
-    roof.name = "roof";
-    roof.source = "roof.test";
-    roof.vertices = {{0, 5, 0}, {2, 5, 0}, {2, 6, 1}, {0, 6, 1}};
-    roof.faces = {{0, 1, 2, 3}};
-    add_mesh(s, roof);
-    RawMesh warped;
-    warped.name = "warped";
-    warped.source = "warped.test";
-    warped.vertices = {{10, 0, 0}, {11, 0, 0}, {11, 1, 0.5}, {10, 1, 0}};
-    warped.faces = {{0, 1, 2, 3}};
-    add_mesh(s, warped);
+    add_mesh(s, raw_mesh("roof", {{0, 5, 0}, {2, 5, 0}, {2, 6, 1}, {0, 6, 1}}, {{0, 1, 2, 3}}));
+    add_mesh(s, raw_mesh("warped", {{10, 0, 0}, {11, 0, 0}, {11, 1, 0.5}, {10, 1, 0}}, {{0, 1, 2, 3}}));
   }
   s.lights.push_back(sun_from_direction({-1, -1, 1}, "sun"));
   s.lights.push_back(point_light({3, 3, 5}, 1.0, "lamp"));
@@ -158,6 +148,14 @@ Fixture make_fixture(bool extras) {
   for (const auto& m : fx.maps)
     for (const auto& f : m.faces) BOOST_REQUIRE(f.exposed_area.planar + f.hidden_area.planar == f.area.planar);
   return fx;
+}
+
+// shadows.svg of `maps` with `opt`, written to a temporary file and read back.
+std::string shadows_svg(const Scene& scene, const std::vector<OcclusionMap>& maps, const io::SvgOptions& opt = {}) {
+  test::TempDir tmp("sciagraph_writers_");
+  const std::string path = tmp.file("shadows.svg");
+  io::write_shadows_svg(path, scene, maps, opt);
+  return slurp(path);
 }
 
 bool close_rel(double a, double b, double rel = 1e-12) {
@@ -286,15 +284,12 @@ BOOST_AUTO_TEST_CASE(vtp_unwritable_path) {
 }
 
 BOOST_AUTO_TEST_CASE(svg_plan) {
-  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
-  const std::string path = tmp.file("plan.svg");
   io::SvgOptions opt;
   opt.view = "plan";
   opt.scale = 100;  // 100 px per unit: screen = (20 + 100 x, 20 + 100 (6 - y))
   opt.title = "writers test";
-  io::write_shadows_svg(path, fx.scene, fx.maps, opt);
-  const std::string svg = slurp(path);
+  const std::string svg = shadows_svg(fx.scene, fx.maps, opt);
   BOOST_REQUIRE(!svg.empty());
   BOOST_CHECK(svg.rfind("<?xml", 0) == 0);
   BOOST_CHECK(svg.find("</svg>") != std::string::npos);
@@ -359,13 +354,10 @@ BOOST_AUTO_TEST_CASE(svg_plan) {
 }
 
 BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
-  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
-  const std::string path = tmp.file("front.svg");
   io::SvgOptions opt;
   opt.view = "front";
-  io::write_shadows_svg(path, fx.scene, fx.maps, opt);
-  const std::string svg = slurp(path);
+  const std::string svg = shadows_svg(fx.scene, fx.maps, opt);
   // Seen from the south: the cube's south wall (3) and the roof (7); the ground is edge-on.
   BOOST_CHECK(svg.find("id=\"face-3\"") != std::string::npos);
   BOOST_CHECK(svg.find("id=\"face-7\"") != std::string::npos);
@@ -379,10 +371,8 @@ BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
   BOOST_CHECK(vb[0].rfind("0 0 1000 ", 0) == 0);
 
   // Oblique from the south-west, looking down: roofs, south and west walls; not north, east, bottom.
-  const std::string opath = tmp.file("oblique.svg");
   opt.view = "oblique";
-  io::write_shadows_svg(opath, fx.scene, fx.maps, opt);
-  const std::string ob = slurp(opath);
+  const std::string ob = shadows_svg(fx.scene, fx.maps, opt);
   for (int i : {0, 2, 3, 6, 7}) BOOST_CHECK(ob.find("id=\"face-" + std::to_string(i) + "\"") != std::string::npos);
   for (int i : {1, 4, 5}) BOOST_CHECK(ob.find("id=\"face-" + std::to_string(i) + "\"") == std::string::npos);
 }
@@ -393,7 +383,6 @@ BOOST_AUTO_TEST_CASE(svg_front_and_oblique) {
 // Plan and oblique; both lights (the lamp's cells repaint light 0's pieces), light 0 alone, and
 // no light (ambient only).
 BOOST_AUTO_TEST_CASE(svg_colours_are_the_pngs) {
-  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
   struct Fill {
     std::string id, colour;
@@ -406,14 +395,12 @@ BOOST_AUTO_TEST_CASE(svg_colours_are_the_pngs) {
         io::SvgOptions so;
         so.view = view;
         so.scale = 60;
-        const std::string path = tmp.file("colours.svg");
-        io::write_shadows_svg(path, fx.scene, cases[c], so);
         RasterOptions ro;
         ro.view = view;
         ro.scale = 60;
         const Image img = rasterize_shadows(fx.scene, cases[c], ro);
         std::vector<Fill> fills;  // document order: later paths paint over earlier ones
-        for (const std::string& e : all_matches(slurp(path), "(<path [^>]*>)")) {
+        for (const std::string& e : all_matches(shadows_svg(fx.scene, cases[c], so), "(<path [^>]*>)")) {
           const std::string fill = attr(e, "fill");
           if (fill.empty() || fill == "none") continue;
           fills.push_back({attr(e, "id"), fill, test::path_rings(attr(e, "d"))});
@@ -456,11 +443,8 @@ BOOST_AUTO_TEST_CASE(svg_colours_are_the_pngs) {
 // Several lights: light 1's group keeps its pieces unfilled and repaints, opaque, the cells of the
 // face it reaches, split by light 0 (data-lit for lights 0..1).
 BOOST_AUTO_TEST_CASE(svg_further_lights_repaint_cells) {
-  test::TempDir tmp("sciagraph_writers_");
   const Fixture fx = make_fixture(true);
-  const std::string path = tmp.file("plan.svg");
-  io::write_shadows_svg(path, fx.scene, fx.maps);
-  const std::string svg = slurp(path);
+  const std::string svg = shadows_svg(fx.scene, fx.maps);
   using test::element;
   // Light 0 paints; light 1's pieces are kept for selection only.
   BOOST_CHECK_NE(attr(element(svg, "face-0-light-0-shadow-0"), "fill"), "none");

@@ -10,6 +10,7 @@
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/io/json.h"
+#include "sciagraph/core/polygons.h"
 #include "sciagraph/core/scene.h"
 
 #include "sciagraph/render/shading.h"
@@ -197,6 +198,11 @@ void edges_d(std::ostringstream& d, const std::vector<std::array<double, 2>>& px
   if (all) d << " Z";
 }
 
+/// "perspective" or "parallel".
+inline const char* camera_kind(const Camera& cam) {
+  return cam.type == CameraSpec::Type::Perspective ? "perspective" : "parallel";
+}
+
 /// The document head: viewBox = the camera's pixels, title, description, background.
 inline void open_svg(std::ostringstream& o, const Camera& cam, const std::string& title,
                      const std::string& desc, const std::string& kind) {
@@ -204,7 +210,7 @@ inline void open_svg(std::ostringstream& o, const Camera& cam, const std::string
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << w << "\" height=\"" << h
     << "\" viewBox=\"0 0 " << w << ' ' << h << "\" data-kind=\"" << kind << "\" data-camera=\""
-    << (cam.type == CameraSpec::Type::Perspective ? "perspective" : "parallel") << "\">\n";
+    << camera_kind(cam) << "\">\n";
   o << "<title>" << xml_escape(title) << "</title>\n";
   o << "<desc>" << xml_escape(desc) << "</desc>\n";
   o << "<style>text{font-family:sans-serif;font-size:12px;fill:#222}"
@@ -321,6 +327,21 @@ inline void save(const std::string& path, const std::string& text) {
   out << text;
   out.flush();
   if (!out) throw InputError(path, "", "cannot write");
+}
+
+/// Splits `cell`, a part of a face's chart, exactly by that face's pieces `by` (a light map's lit
+/// or shadow pieces; `rest` the others, so that by ∪ rest is the face): in = cell ∩ by, out =
+/// cell − by (polygons.h). `whole`: the cell is the whole face, so in = by and out = rest, no
+/// Boolean.
+inline void split_region(const Region& cell, const Region& by, const Region& rest, bool whole, Region& in,
+                         Region& out) {
+  if (whole) {
+    in = by;
+    out = rest;
+  } else {
+    in = intersection(cell, by);
+    out = difference(cell, by);
+  }
 }
 
 /// Light indices of the maps (VisibleRegion::lit[l] is for maps[l].light).

@@ -69,13 +69,7 @@ std::vector<Cell> piece_cells(const DepthPiece& piece, const std::vector<Occlusi
     std::vector<Cell> next;
     for (Cell& c : cells) {
       Region in, out;
-      if (whole && first) {
-        in = fs.hidden;
-        out = fs.exposed;
-      } else {
-        in = intersection(c.region, fs.hidden);
-        out = difference(c.region, fs.hidden);
-      }
+      split_region(c.region, fs.hidden, fs.exposed, whole && first, in, out);
       if (!in.empty()) {
         std::vector<char> fl = c.flags;
         fl[l] = 0;
@@ -120,24 +114,36 @@ void cell_paths(std::ostringstream& o, const PieceFrame& pf, int v, const std::v
   }
 }
 
-// The group of piece v (rank in the order): its fill, its cells, its outline along the face's
-// boundary. False when nothing of it is in the window (nothing written).
-bool piece_group(std::ostringstream& o, const Scene& scene, const Camera& camera, const DepthOrder& dord,
-                 const std::vector<OcclusionMap>& shadows, const std::vector<int>& lights,
-                 const std::vector<Plane3>& frustum, const std::vector<int>& pieces_of, std::size_t rank,
-                 const ViewSvgOptions& opt) {
-  const int v = dord.order[rank];
-  const DepthPiece& piece = dord.pieces[v];
+// What all pieces of one picture share: the inputs, the maps' lights, the frustum and the number
+// of pieces of each face.
+struct Picture {
+  const Scene& scene;
+  const Camera& camera;
+  const DepthOrder& dord;
+  const std::vector<OcclusionMap>& shadows;
+  const ViewSvgOptions& opt;
+  std::vector<int> lights;
+  std::vector<Plane3> frustum;
+  std::vector<int> pieces_of;
+};
+
+// The group of the piece at `rank` in the order: its fill, its cells, its outline along the
+// face's boundary. False when nothing of it is in the window (nothing written).
+bool piece_group(std::ostringstream& o, const Picture& pic, std::size_t rank) {
+  const Camera& camera = pic.camera;
+  const int v = pic.dord.order[rank];
+  const DepthPiece& piece = pic.dord.pieces[v];
   const int i = piece.face;
-  const Face& f = scene.faces[i];
-  const PieceFrame pf{camera, f, chart_window(f, frustum), std::to_string(f.face_id), std::to_string(f.mesh_id)};
+  const Face& f = pic.scene.faces[i];
+  const PieceFrame pf{camera, f, chart_window(f, pic.frustum), std::to_string(f.face_id), std::to_string(f.mesh_id)};
   const std::vector<Point2> chart = ring_points(piece.chart);
   const std::vector<Point2> outline = clip_ring(chart, pf.w);
   std::vector<std::array<double, 2>> px;
   if (outline.size() < 3 || !to_pixels(camera, f, outline, px)) return false;
-  const bool whole = pieces_of[i] == 1 && piece.chart.container() == f.polygon.container();
-  const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
-  const std::vector<char> base = base_flags(shadows, i);
+  const bool whole = pic.pieces_of[i] == 1 && piece.chart.container() == f.polygon.container();
+  const ViewSvgOptions& opt = pic.opt;
+  const shading::FaceShade shade = shading::face_shade(pic.scene, f, pic.lights, opt.ambient, opt.d0);
+  const std::vector<char> base = base_flags(pic.shadows, i);
   std::ostringstream fill_d;
   ring_d(fill_d, px);
   o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
@@ -146,7 +152,7 @@ bool piece_group(std::ostringstream& o, const Scene& scene, const Camera& camera
   o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
     << pf.fid << "\" data-mesh-id=\"" << pf.mid << "\" data-lit=\"" << flags_string(base)
     << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";
-  cell_paths(o, pf, v, piece_cells(piece, shadows, base, whole), base, shade);
+  cell_paths(o, pf, v, piece_cells(piece, pic.shadows, base, whole), base, shade);
   if (opt.edges) {  // the outline where it runs along the face's boundary
     std::ostringstream d;
     const std::size_t n = outline.size();
@@ -170,28 +176,25 @@ void write_painter_svg(const std::string& path, const Scene& scene, const Camera
   detail::check_map_faces("write_painter_svg", scene, shadows);
   detail::check_depth_pieces("write_painter_svg", scene, dord);
   detail::check_depth_order("write_painter_svg", dord);
-  const int nf = static_cast<int>(scene.faces.size());
   const int np = static_cast<int>(dord.pieces.size());
-  const std::vector<int> lights = light_indices(shadows);
-  const std::vector<Plane3> frustum = camera.frustum();
+  Picture pic{scene, camera, dord, shadows, opt, light_indices(shadows), camera.frustum(),
+              std::vector<int>(scene.faces.size(), 0)};
+  for (const auto& p : dord.pieces) pic.pieces_of[p.face]++;
   const std::string title = opt.title.empty() ? "sciagraph painter's view" : opt.title;
-  const std::string cam_name = camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel";
+  const std::string cam_name = camera_kind(camera);
 
   std::ostringstream o;
   open_svg(o, camera, title,
            "sciagraph painter's picture (" + cam_name +
                " camera): every piece of the depth order drawn whole, farthest first, its shadows on top.",
            "painter");
-  std::vector<int> pieces_of(nf, 0);
-  for (const auto& p : dord.pieces) pieces_of[p.face]++;
   o << "<g id=\"pieces\">\n";
   int drawn = 0;
-  for (std::size_t rank = 0; rank < dord.order.size(); ++rank)
-    drawn += piece_group(o, scene, camera, dord, shadows, lights, frustum, pieces_of, rank, opt);
+  for (std::size_t rank = 0; rank < dord.order.size(); ++rank) drawn += piece_group(o, pic, rank);
   o << "</g>\n";
 
   // Hidden edges: on top here (the pieces cover each other), dashed and light.
-  if (opt.hidden_edges) hidden_edges_layer(o, scene, camera, frustum);
+  if (opt.hidden_edges) hidden_edges_layer(o, scene, camera, pic.frustum);
   if (opt.legend) {
     int cycles = static_cast<int>(dord.cycles.size());
     std::vector<std::string> info{
@@ -199,7 +202,7 @@ void write_painter_svg(const std::string& path, const Scene& scene, const Camera
         std::to_string(drawn) + " of " + std::to_string(np) + " pieces drawn whole, farthest first",
         std::to_string(cycles) + " cycle(s), " + std::to_string(dord.splits) + " split(s)" +
             (dord.resolved ? "" : ", NOT resolved: the order is not a valid painter's order")};
-    legend(o, scene, lights, title, info, opt.ambient);
+    legend(o, scene, pic.lights, title, info, opt.ambient);
   }
   o << "</svg>\n";
   save(path, o.str());

@@ -160,17 +160,12 @@ std::vector<Cell> split_cells(const std::vector<Cell>& cells, const FaceOcclusio
   painted.clear();
   for (const Cell& c : cells) {
     Region in, out;
-    if (fs.exposed.empty()) {
+    if (fs.exposed.empty())
       out = c.region;
-    } else if (fs.hidden.empty()) {
+    else if (fs.hidden.empty())
       in = c.region;
-    } else if (cells.size() == 1) {  // the whole face
-      in = fs.exposed;
-      out = fs.hidden;
-    } else {
-      in = intersection(c.region, fs.exposed);
-      out = difference(c.region, fs.exposed);
-    }
+    else
+      viewsvg::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/cells.size() == 1, in, out);
     std::vector<char> lit = c.lit;
     lit.push_back(1);
     if (!in.empty()) {

@@ -121,7 +121,7 @@ void write_view_svg(const std::string& path, const Scene& scene, const Camera& c
   int visible_faces = 0;
   for (int i = 0; i < nf; ++i) visible_faces += !regions_of[i].empty();
   const std::string title = opt.title.empty() ? "sciagraph view" : opt.title;
-  const std::string cam_name = camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel";
+  const std::string cam_name = camera_kind(camera);
 
   std::ostringstream o;
   open_svg(o, camera, title,

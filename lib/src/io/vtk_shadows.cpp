@@ -17,7 +17,6 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -37,14 +36,12 @@ namespace {
 struct Cells {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIntArray> face_id, part, mesh_id, light_id, lit;
+  detail::FaceArrays faces;
+  vtkNew<vtkIntArray> light_id, lit;
   vtkNew<vtkDoubleArray> area;
 
   Cells() {
     points->SetDataTypeToDouble();
-    face_id->SetName("face_id");
-    part->SetName("part");
-    mesh_id->SetName("mesh_id");
     light_id->SetName("light_id");
     lit->SetName("lit");
     area->SetName("area");
@@ -52,18 +49,11 @@ struct Cells {
 
   void add(const Face& f, const Polygon2& ring, int light, bool is_lit) {
     if (ring.size() < 3) return;
-    vtkNew<vtkIdList> ids;
-    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
-      const Point3 p = f.lift(*v);
-      ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
-    }
-    polys->InsertNextCell(ids);
-    face_id->InsertNextValue(f.face_id);
-    part->InsertNextValue(f.part);
-    mesh_id->InsertNextValue(f.mesh_id);
+    const double a = detail::add_lifted_cell(points, polys, f, ring);
+    faces.add(f);
     light_id->InsertNextValue(light);
     lit->InsertNextValue(is_lit ? 1 : 0);
-    area->InsertNextValue(ExactArea{CGAL::abs(ring.area()), f.area_scale_sq()}.value());
+    area->InsertNextValue(a);
   }
 };
 
@@ -92,9 +82,9 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
   pd->SetPoints(c.points);
   pd->SetPolys(c.polys);
   vtkCellData* cd = pd->GetCellData();
-  cd->AddArray(c.face_id);
-  cd->AddArray(c.part);
-  cd->AddArray(c.mesh_id);
+  cd->AddArray(c.faces.face_id);
+  cd->AddArray(c.faces.part);
+  cd->AddArray(c.faces.mesh_id);
   cd->AddArray(c.light_id);
   cd->AddArray(c.lit);
   cd->AddArray(c.area);

@@ -15,7 +15,6 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -47,11 +46,9 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIntArray> face_id, part, mesh_id, lit;
+  detail::FaceArrays faces;
+  vtkNew<vtkIntArray> lit;
   vtkNew<vtkDoubleArray> visible_area;
-  face_id->SetName("face_id");
-  part->SetName("part");
-  mesh_id->SetName("mesh_id");
   lit->SetName("lit");
   visible_area->SetName("visible_area");
   std::vector<vtkSmartPointer<vtkIntArray>> lit_l(nl);
@@ -67,18 +64,11 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
     detail::hole_free_cells(r.chart, cells);
     for (const Polygon2& ring : cells) {
       if (ring.size() < 3) continue;
-      vtkNew<vtkIdList> ids;
-      for (const auto& v : ring.container()) {
-        const Point3 p = f.lift(v);
-        ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
-      }
-      polys->InsertNextCell(ids);
-      face_id->InsertNextValue(f.face_id);
-      part->InsertNextValue(f.part);
-      mesh_id->InsertNextValue(f.mesh_id);
+      const double a = detail::add_lifted_cell(points, polys, f, ring);
+      faces.add(f);
       for (std::size_t l = 0; l < nl; ++l) lit_l[l]->InsertNextValue(r.lit[l] ? 1 : 0);
       if (nl > 0) lit->InsertNextValue(r.lit[0] ? 1 : 0);
-      visible_area->InsertNextValue(ExactArea{CGAL::abs(ring.area()), f.area_scale_sq()}.value());
+      visible_area->InsertNextValue(a);
     }
   }
 
@@ -86,9 +76,9 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   pd->SetPoints(points);
   pd->SetPolys(polys);
   vtkCellData* cd = pd->GetCellData();
-  cd->AddArray(face_id);
-  cd->AddArray(part);
-  cd->AddArray(mesh_id);
+  cd->AddArray(faces.face_id);
+  cd->AddArray(faces.part);
+  cd->AddArray(faces.mesh_id);
   if (nl > 0) cd->AddArray(lit);
   for (auto& a : lit_l) cd->AddArray(a);
   cd->AddArray(visible_area);
