@@ -191,7 +191,7 @@ void split_ground(Fixture& fx, std::vector<int> order) {
 
 std::string px(const Fixture& fx, double x, double y, double z) {
   const auto p = fx.camera.to_pixel(fx.camera.image(Point3(x, y, z)));
-  return io::viewsvg::num(p[0]) + " " + io::viewsvg::num(p[1]);  // as the writers format numbers
+  return io::svg_common::num(p[0]) + " " + io::svg_common::num(p[1]);  // as the writers format numbers
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Raster back end: pixel counts against exact areas, flat-shading colours against the formula of
 // raster.h (hand-computed bytes), even-odd holes and islands, painter's order and culling in the
-// six views, the fit shared with the SVG, and the PNG round trip (read back with libpng).
+// six drawing projections, the fit shared with the SVG, and the PNG round trip (read back with
+// libpng).
 //
 // The base scene: a 10 x 10 ground quad on z = 0, material kt = 0.2, kr = 0.6, colour
 // (1, 0.6, 0.2); plan view, width 140 = 2 x 20 px margin + 10 units x 10 px, so 1 unit = 10 px
@@ -319,8 +320,9 @@ BOOST_AUTO_TEST_CASE(holes_and_islands) {
   BOOST_CHECK_EQUAL(runs, "WLSLSLW");
 }
 
-// Culling and the painter's order in the six views: a box on the ground under a vertical sun.
-BOOST_AUTO_TEST_CASE(views_cull_and_order) {
+// Culling and the painter's order in the six drawing projections: a box on the ground under a
+// vertical sun.
+BOOST_AUTO_TEST_CASE(projections_cull_and_order) {
   Scene s = ground_scene();
   Material brick;
   brick.kt = 0.4;

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace sciagraph::io::viewsvg {
+namespace sciagraph::io::svg_common {
 
 inline std::string num(double x) {
   if (std::abs(x) < 5e-4) return "0";
@@ -351,4 +351,4 @@ inline std::vector<int> light_indices(const std::vector<OcclusionMap>& maps) {
   return out;
 }
 
-}  // namespace sciagraph::io::viewsvg
+}  // namespace sciagraph::io::svg_common

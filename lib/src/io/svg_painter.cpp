@@ -25,7 +25,7 @@
 
 namespace sciagraph::io {
 
-using namespace viewsvg;
+using namespace svg_common;
 
 namespace {
 

@@ -26,14 +26,14 @@ namespace sciagraph::io {
 
 namespace {
 
-using viewsvg::fill_attrs;
-using viewsvg::flag_classes;
-using viewsvg::flags_string;
-using viewsvg::hex;
-using viewsvg::light_caption;
-using viewsvg::num;
-using viewsvg::short_num;
-using viewsvg::xml_escape;
+using svg_common::fill_attrs;
+using svg_common::flag_classes;
+using svg_common::flags_string;
+using svg_common::hex;
+using svg_common::light_caption;
+using svg_common::num;
+using svg_common::short_num;
+using svg_common::xml_escape;
 
 constexpr double kRow = 18;  // legend row height, px
 
@@ -165,7 +165,7 @@ std::vector<Cell> split_cells(const std::vector<Cell>& cells, const FaceOcclusio
     else if (fs.hidden.empty())
       in = c.region;
     else
-      viewsvg::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/cells.size() == 1, in, out);
+      svg_common::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/cells.size() == 1, in, out);
     std::vector<char> lit = c.lit;
     lit.push_back(1);
     if (!in.empty()) {
@@ -221,7 +221,7 @@ void face_group(std::ostringstream& o, const Page& page, const Scene& scene, con
     << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\" data-mesh=\""
     << xml_escape(scene.meshes.at(f.mesh_id).name) << "\">\n";
   const shading::FaceShade shade =
-      shading::face_shade(scene, f, viewsvg::light_indices(maps), opt.ambient, opt.d0);
+      shading::face_shade(scene, f, svg_common::light_indices(maps), opt.ambient, opt.d0);
   if (maps.empty())
     o << "<path class=\"face-fill\" d=\"" << paths.outline() << "\" fill=\"" << hex(shade.rgb({}))
       << "\" data-face-id=\"" << fid << "\" data-mesh-id=\"" << mid << "\"/>\n";
@@ -280,7 +280,7 @@ void legend(std::ostringstream& o, const Page& p, const std::vector<OcclusionMap
       << "\" stroke=\"#333\" stroke-width=\"0.5\"/>\n";
     text(nullptr, x + 18, label);
   };
-  const viewsvg::Swatches sw = viewsvg::neutral_swatches(ambient);
+  const svg_common::Swatches sw = svg_common::neutral_swatches(ambient);
   for (int l = 0; l < nl; ++l) {
     o << "<g class=\"legend-light\" data-light-id=\"" << maps[l].light << "\">\n";
     if (l == 0) {
@@ -317,7 +317,7 @@ void write_shadows_svg(const std::string& path, const Scene& scene, const std::v
   scale_bar(o, page);
   legend(o, page, maps, opt.ambient);
   o << "</svg>\n";
-  viewsvg::save(path, o.str());
+  svg_common::save(path, o.str());
 }
 
 }  // namespace sciagraph::io

@@ -15,7 +15,7 @@
 
 namespace sciagraph::io {
 
-using namespace viewsvg;
+using namespace svg_common;
 
 namespace {
 
