@@ -1,5 +1,6 @@
 // Run time against error (see accuracy.h).
 #include "sciagraph/check/accuracy.h"
+#include "sciagraph/io/xml.h"
 
 #include "sciagraph/check/selftest.h"
 #include "sciagraph/core/generate.h"
@@ -308,16 +309,8 @@ struct Panel {
   double py(double v) const { return y0 + h - (std::log10(v) - ly0) / (ly1 - ly0) * h; }
 };
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
+// Plot labels are method names and parameters (no quotes): the escaper of every SVG writer.
+std::string esc(const std::string& s) { return io::xml_escape(s); }
 
 std::string series_key(const AccuracyRow& r) {
   return r.method == "ray-sampled" && !r.engine.empty() ? r.method + " (" + r.engine + ")" : r.method;

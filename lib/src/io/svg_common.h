@@ -10,6 +10,7 @@
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/io/json.h"
+#include "sciagraph/io/xml.h"
 #include "sciagraph/core/polygons.h"
 #include "sciagraph/core/scene.h"
 
@@ -45,21 +46,7 @@ inline std::string short_num(double x) {
   return buf;
 }
 
-inline std::string xml_escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+using sciagraph::io::xml_escape;
 
 /// "#rrggbb" of a colour, rounded as the raster rounds it (shading::to_byte).
 inline std::string hex(const shading::Rgb& c) {
