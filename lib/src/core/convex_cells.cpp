@@ -1,22 +1,72 @@
-// convex_cells.cpp — see convex_cells.h.
+// core/convex_cells.cpp — see convex_cells.h.
+//
+// A polygon with holes becomes the triangles of its constrained Delaunay triangulation (the
+// rings as constraints; a face is inside when reaching it from the infinite face crosses an odd
+// number of constraints). Measured (sciagraph shadows on a one-mesh OBJ city of 4,000 boxes, whose
+// ground has one hole per building): CGAL's Polygon_vertical_decomposition_2, used before, took
+// 31 s of the 34.6 s run (Compare_xy_2 58 % of all samples, quadratic in the holes); the
+// triangulation is O(n log n). Exact: CGAL::Epeck with exact predicates (rings from the Boolean
+// operations do not cross; should two constraints meet anyway, Exact_intersections_tag makes
+// the crossing point exactly).
 #include "sciagraph/core/convex_cells.h"
 
-#include <CGAL/Polygon_vertical_decomposition_2.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 
-#include <iterator>
+#include <deque>
+#include <utility>
 
 namespace sciagraph::detail {
+
+namespace {
+
+struct FaceInfo {
+  int nesting = -1;  // number of constraints crossed from the infinite face; -1: not reached
+};
+using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_intersections_tag>;
+
+void insert_ring(Cdt& cdt, const Polygon2& ring) {
+  const std::size_t n = ring.size();
+  for (std::size_t k = 0; k < n; ++k) cdt.insert_constraint(ring[k], ring[(k + 1) % n]);
+}
+
+// Breadth-first over faces: the nesting level of every face (CGAL's polygon triangulation example).
+void mark_nesting(Cdt& cdt) {
+  std::deque<std::pair<Cdt::Face_handle, int>> queue{{cdt.infinite_face(), 0}};
+  while (!queue.empty()) {
+    auto [f, level] = queue.front();
+    queue.pop_front();
+    if (f->info().nesting != -1) continue;
+    f->info().nesting = level;
+    for (int i = 0; i < 3; ++i) {
+      const Cdt::Face_handle g = f->neighbor(i);
+      if (g->info().nesting != -1) continue;
+      if (cdt.is_constrained(Cdt::Edge(f, i))) queue.emplace_back(g, level + 1);
+      else queue.emplace_front(g, level);
+    }
+  }
+}
+
+}  // namespace
 
 void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out) {
   if (p.number_of_holes() == 0) {
     out.push_back(p.outer_boundary());
     return;
   }
-  CGAL::Polygon_vertical_decomposition_2<Kernel> decompose;
-  const std::size_t first = out.size();
-  decompose(p, std::back_inserter(out));
-  for (std::size_t k = first; k < out.size(); ++k)
-    if (out[k].orientation() == CGAL::CLOCKWISE) out[k].reverse_orientation();
+  Cdt cdt;
+  insert_ring(cdt, p.outer_boundary());
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(cdt, *h);
+  mark_nesting(cdt);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().nesting % 2 != 1) continue;
+    const Point2 tri[3] = {f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()};
+    out.emplace_back(tri, tri + 3);  // counter-clockwise, as every triangulation face
+  }
 }
 
 }  // namespace sciagraph::detail

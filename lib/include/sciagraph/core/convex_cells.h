@@ -1,6 +1,7 @@
-// convex_cells.h (private) — polygons with holes as hole-free cells, for writers whose polygons
-// cannot have holes (VTK). Exact: CGAL's vertical decomposition (Minkowski_sum_2 package), which
-// instantiates the arrangement machinery, so it is compiled once, in convex_cells.cpp.
+// core/convex_cells.h — polygons with holes as hole-free cells, for writers whose polygons
+// cannot have holes (VTK). Exact: the triangles of a constrained Delaunay triangulation of the
+// rings (CGAL, Epeck), compiled once, in convex_cells.cpp; O(n log n) in the number of vertices,
+// so a ground with thousands of holes (one per building) costs what its vertices cost.
 #pragma once
 
 #include "sciagraph/core/kernel.h"
@@ -10,8 +11,8 @@
 namespace sciagraph::detail {
 
 /// Appends to `out` hole-free counter-clockwise cells whose union is `p` (interiors disjoint): the
-/// outer boundary itself when p has no hole (not necessarily convex), else the convex pieces of
-/// p's vertical decomposition.
+/// outer boundary itself when p has no hole (not necessarily convex), else the triangles of p's
+/// constrained triangulation (convex).
 void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out);
 
 }  // namespace sciagraph::detail
