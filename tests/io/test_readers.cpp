@@ -91,6 +91,13 @@ std::string tetra_binary_stl() {
   return s;
 }
 
+// Closedness as the scene decides it (add_mesh; readers leave RawMesh::closed false).
+bool closed_in_scene(const RawMesh& m) {
+  Scene s;
+  add_mesh(s, m);
+  return s.meshes.at(0).closed;
+}
+
 const char* kCubeFaces =
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 1 5 8 4\nf 2 3 7 6\n";
 const char* kCubeVerts =
@@ -103,6 +110,7 @@ BOOST_AUTO_TEST_SUITE(mesh_io)
 
 BOOST_AUTO_TEST_CASE(obj_cube_counts_order_closed) {
   RawMesh m = io::read_mesh(kData + "/meshes/cube.obj");
+  BOOST_CHECK(!m.closed);  // the reader does not decide closedness
   BOOST_CHECK_EQUAL(m.name, "cube");
   BOOST_CHECK_EQUAL(m.source, kData + "/meshes/cube.obj");
   BOOST_REQUIRE_EQUAL(m.vertices.size(), 8u);
@@ -113,7 +121,7 @@ BOOST_AUTO_TEST_CASE(obj_cube_counts_order_closed) {
   BOOST_CHECK(m.faces[1] == face({4, 5, 6, 7}));
   BOOST_CHECK(m.faces[5] == face({1, 2, 6, 5}));
   BOOST_CHECK(m.vertices[6] == (Vec3d{1, 1, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
   // Source lines of the faces (comments in between).
   BOOST_REQUIRE_EQUAL(m.face_lines.size(), 6u);
   BOOST_CHECK_EQUAL(m.face_lines[0], 11);
@@ -127,13 +135,13 @@ BOOST_AUTO_TEST_CASE(obj_open_and_inconsistent_cubes_are_not_closed) {
   std::string five = faces.substr(0, faces.rfind("f 2 3 7 6"));
   RawMesh open = io::read_mesh(t.write("open.obj", std::string(kCubeVerts) + five));
   BOOST_CHECK_EQUAL(open.faces.size(), 5u);
-  BOOST_CHECK(!open.closed);
+  BOOST_CHECK(!closed_in_scene(open));
   // One face flipped: no boundary once duplicated, but inconsistent orientation.
   std::string flipped = std::string(kCubeVerts) + "f 1 2 3 4\n" + faces.substr(faces.find('\n') + 1);
   RawMesh bad = io::read_mesh(t.write("flipped.obj", flipped));
   BOOST_CHECK_EQUAL(bad.faces.size(), 6u);
   BOOST_CHECK(bad.faces[0] == face({0, 1, 2, 3}));  // kept as in the file
-  BOOST_CHECK(!bad.closed);
+  BOOST_CHECK(!closed_in_scene(bad));
 }
 
 BOOST_AUTO_TEST_CASE(obj_nonmanifold_faces_keep_file_order) {
@@ -147,7 +155,9 @@ BOOST_AUTO_TEST_CASE(obj_nonmanifold_faces_keep_file_order) {
   BOOST_CHECK(m.faces[2] == face({0, 1, 4}));
   BOOST_CHECK(m.faces[3] == face({2, 1, 4, 3}));
   BOOST_CHECK_EQUAL(m.vertices.size(), 5u);  // no duplicated vertices leak into the RawMesh
-  BOOST_CHECK(!m.closed);
+  RawMesh fan = m;
+  fan.faces.pop_back();  // non-planar, its projection not simple: add_mesh would reject it
+  BOOST_CHECK(!closed_in_scene(fan));  // three faces on edge 1-2
 }
 
 BOOST_AUTO_TEST_CASE(obj_relative_indices_slashes_and_repeats) {
@@ -182,7 +192,7 @@ BOOST_AUTO_TEST_CASE(obj_uppercase_extension) {
   RawMesh m = io::read_mesh(t.write("CUBE.OBJ", std::string(kCubeVerts) + kCubeFaces));
   BOOST_CHECK_EQUAL(m.faces.size(), 6u);
   BOOST_CHECK_EQUAL(m.name, "CUBE");
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(obj_with_byte_order_mark_and_crlf) {
@@ -198,7 +208,7 @@ BOOST_AUTO_TEST_CASE(off_quad_is_open) {
   BOOST_REQUIRE_EQUAL(m.faces.size(), 1u);
   BOOST_CHECK(m.faces[0] == face({0, 1, 2, 3}));
   BOOST_CHECK(m.vertices[2] == (Vec3d{1, 1, 0}));
-  BOOST_CHECK(!m.closed);
+  BOOST_CHECK(!closed_in_scene(m));
   BOOST_CHECK((m.face_lines == std::vector<int>{8}));
 }
 
@@ -213,7 +223,7 @@ BOOST_AUTO_TEST_CASE(off_variants_counts_on_header_line_and_colours) {
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[3] == face({1, 3, 2}));
   BOOST_CHECK(m.vertices[3] == (Vec3d{0, 0, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(off_binary_tetra) {
@@ -242,7 +252,7 @@ BOOST_AUTO_TEST_CASE(off_binary_tetra) {
   BOOST_CHECK_EQUAL(m.vertices[3][2], double(0.1f));
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[3] == face({1, 2, 3}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_pentagon_stays_a_pentagon) {
@@ -253,7 +263,7 @@ BOOST_AUTO_TEST_CASE(ply_pentagon_stays_a_pentagon) {
   BOOST_CHECK_EQUAL(m.vertices[0][0], 1.0);
   BOOST_CHECK_EQUAL(m.vertices[1][0], 0.30901699437494745);  // a double property stays a double
   BOOST_CHECK_EQUAL(m.vertices[3][1], -0.5877852522924731);
-  BOOST_CHECK(!m.closed);
+  BOOST_CHECK(!closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_binary_cube_closed_in_order) {
@@ -278,7 +288,7 @@ BOOST_AUTO_TEST_CASE(ply_binary_cube_closed_in_order) {
   for (int i = 0; i < 6; ++i)
     BOOST_CHECK(m.faces[i] == std::vector<int>(f[i], f[i] + 4));
   BOOST_CHECK(m.vertices[6] == (Vec3d{1, 1, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_face_with_repeated_vertex_is_not_dropped) {
@@ -367,7 +377,7 @@ BOOST_AUTO_TEST_CASE(stl_ascii_tetra_closed) {
   BOOST_CHECK(m.vertices[1] == (Vec3d{0, 1, 0}));
   BOOST_CHECK(m.faces[3] == face({2, 1, 3}));
   BOOST_CHECK((m.face_lines == std::vector<int>{2, 9, 16, 23}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
@@ -376,7 +386,7 @@ BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
   BOOST_CHECK_EQUAL(m.vertices.size(), 4u);
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[1] == face({0, 2, 3}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
   // A binary STL whose header starts with "solid" is still binary (size matches).
   std::string s = tetra_binary_stl();
   s.replace(0, 5, "solid");
@@ -389,7 +399,7 @@ BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
       "vertex 0 1 0\nendloop\nendfacet\nendsolid d\n"));
   BOOST_REQUIRE_EQUAL(d.faces.size(), 2u);
   BOOST_CHECK(d.faces[0] == face({0, 0, 1}));
-  BOOST_CHECK(!d.closed);
+  BOOST_CHECK(!closed_in_scene(d));
 }
 
 BOOST_AUTO_TEST_CASE(errors_name_file_and_line) {
@@ -602,6 +612,11 @@ BOOST_AUTO_TEST_CASE(inline_closed_claim_is_verified) {
   const std::string flipped = R"("vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]],
                                  "faces": [[0,1,2],[0,1,3],[0,3,2],[1,2,3]], "closed": true)";
   CHECK_CONTAINS(parse_error("{\"meshes\": [{" + flipped + "}]}"), "meshes[0].closed: mesh is not closed");
+  // The claim is checked against the scene's verdict: a face that ends on a copy of its first
+  // vertex (the same point) still closes the tetrahedron (OpenMesh's test, used before, said no).
+  const std::string copy = R"("vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1],[0,0,0]],
+                              "faces": [[0,2,1,4],[0,1,3],[0,3,2],[1,2,3]], "closed": true)";
+  BOOST_CHECK(parse("{\"meshes\": [{" + copy + "}]}").scene.meshes.at(0).closed);
 }
 
 BOOST_AUTO_TEST_CASE(documented_example_parses) {

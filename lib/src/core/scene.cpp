@@ -109,6 +109,20 @@ bool make_face(Face& f) {
 // Closedness from the faces' index lists: every directed edge used once and its reverse used
 // once. Otherwise, when the boundary edges form loops that are planar with non-zero area and the
 // mesh lies behind each loop's plane, the mesh is "capped": closed once those loops are capped.
+//
+// The one place that decides closedness, for every mesh source (mesh files, inline meshes,
+// CityJSON, GeoJSON, generators); the scene file checks a "closed" claim against it. Until the
+// house, read_mesh also ran OpenMesh's test (RawMesh::closed) — read by nothing but that claim
+// check, while the light pass (light/units.cpp) always used this one. This one stays because it
+// sees the faces the pass sees (zero-area faces dropped, repeats removed by exact coordinates,
+// non-planar faces triangulated), it also finds capped meshes, and it covers the CityJSON and
+// GeoJSON meshes, which OpenMesh's never saw. Measured on the 648 meshes of the bundled data
+// (data/meshes, data/scenes, data/degenerate, the CityJSON and GeoJSON samples, make_box): the two
+// agree on 644. data/degenerate/repeated_vertices.json's cube (a face ends on a copy of its first
+// vertex): OpenMesh "open", this "closed" (right: the copy is the same point). Three 3DBAG
+// buildings: OpenMesh "closed", this "open": the exact triangulation of a non-planar roof puts a
+// diagonal on an edge two other faces share (four faces at one edge). Conservative: the pass then
+// also tests their back faces, and no result changes.
 void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
   std::map<std::pair<int, int>, int> directed;
   for (const auto& f : faces)

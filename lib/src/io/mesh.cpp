@@ -1,6 +1,5 @@
 // io/mesh.cpp — read_mesh (see io/mesh.h): the dispatch by extension to the per-format readers
-// (obj.cpp, off.cpp, ply.cpp, stl.cpp; io/mesh_readers.h), the text helpers they share, and the
-// closedness step.
+// (obj.cpp, off.cpp, ply.cpp, stl.cpp; io/mesh_readers.h) and the text helpers they share.
 //
 // What OpenMesh 9 does, checked in its headers and sources and measured here, and why the parsing
 // is ours (each reader's file says what its format's OpenMesh reader does wrong):
@@ -16,20 +15,12 @@
 // here: exact doubles, every face in file order as written (repeated vertices and degenerate
 // triangles included: add_mesh removes repeats and drops zero-area faces with a Diagnostic,
 // keeping face ids), line numbers for messages.
-// Closedness is OpenMesh's: the faces are added to a PolyMesh in order; the mesh is closed iff
-// every face is accepted (none would need duplicated vertices: manifold and consistently
-// oriented) and no halfedge is on the boundary. STL corners are merged by exact coordinate
-// equality first (a triangle soup has no shared vertices otherwise).
+// Closedness is not decided here: add_mesh decides it for every mesh source (core/scene.cpp,
+// analyse_topology, says why and what was measured). STL corners are merged by exact coordinate
+// equality (a triangle soup has no shared vertices otherwise), so that its faces share edges.
 #include "sciagraph/io/mesh.h"
 
 #include "io/mesh_readers.h"
-
-// OpenMesh's property containers default-construct VectorT (uninitialised by design); GCC 12
-// warns inside OpenMesh's templates. Not ours to fix.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
 #include <charconv>
@@ -120,35 +111,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-  typedef OpenMesh::Vec3d Normal;
-};
-using OMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
-
-// OpenMesh reports through omerr()/omlog(); keep them quiet while we read (we throw our own
-// errors), and restore the previous state afterwards.
-class QuietOpenMesh {
- public:
-  QuietOpenMesh()
-      : err_(::omerr().is_enabled()), log_(::omlog().is_enabled()),
-        out_(::omout().is_enabled()) {
-    ::omerr().disable();
-    ::omlog().disable();
-    ::omout().disable();
-  }
-  ~QuietOpenMesh() {
-    if (err_) ::omerr().enable();
-    if (log_) ::omlog().enable();
-    if (out_) ::omout().enable();
-  }
-  QuietOpenMesh(const QuietOpenMesh&) = delete;
-  QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
-
- private:
-  bool err_, log_, out_;
-};
-
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
@@ -163,44 +125,7 @@ std::string read_file(const std::string& path) {
   return s;
 }
 
-// ------------------------------------------------------------------------------- closedness
-
-// Add the faces to an OpenMesh PolyMesh in order. Closed iff OpenMesh accepts every face (so
-// none would be added on duplicated vertices: manifold and consistently oriented) and no halfedge
-// is on the boundary. A face with a repeated vertex (after removing consecutive repeats, which
-// add_mesh removes too) cannot be added: not closed.
-bool closed_topology(const RawMesh& raw) {
-  if (raw.faces.empty()) return false;
-  OMesh mesh;
-  std::vector<OpenMesh::VertexHandle> vh(raw.vertices.size());
-  for (std::size_t i = 0; i < raw.vertices.size(); ++i)
-    vh[i] = mesh.add_vertex(OMesh::Point(raw.vertices[i][0], raw.vertices[i][1], raw.vertices[i][2]));
-  std::vector<OpenMesh::VertexHandle> f;
-  for (const auto& face : raw.faces) {
-    f.clear();
-    for (int v : face)
-      if (f.empty() || vh[v] != f.back()) f.push_back(vh[v]);
-    while (f.size() > 1 && f.front() == f.back()) f.pop_back();
-    if (f.size() < 3) return false;
-    std::vector<OpenMesh::VertexHandle> sorted = f;
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
-    if (!mesh.add_face(f).is_valid()) return false;
-  }
-  for (auto h : mesh.halfedges())
-    if (mesh.is_boundary(h)) return false;
-  return true;
-}
-
 }  // namespace
-
-namespace detail {
-// Also used by scene_json.cpp to verify an inline mesh declared "closed": true.
-bool is_closed(const RawMesh& raw) {
-  QuietOpenMesh quiet;
-  return closed_topology(raw);
-}
-}  // namespace detail
 
 RawMesh read_mesh(const std::string& path) {
   const fs::path p(path);
@@ -219,7 +144,6 @@ RawMesh read_mesh(const std::string& path) {
   else if (ext == ".ply") meshr::read_ply(path, text, m);
   else meshr::read_stl(path, text, m);
   if (m.faces.empty()) throw InputError(path, "", "no faces");
-  m.closed = detail::is_closed(m);
   return m;
 }
 

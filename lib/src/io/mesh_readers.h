@@ -5,8 +5,9 @@
 // blanked) into `m`: the vertices as the file's doubles, every face in file order as written, and
 // for text formats the source line of each face (`m.face_lines`). The first bad record throws
 // InputError(path, element, reason), the element a line ("line 12"), a record ("vertex 3 (line
-// 14)", "facet 2 vertex 1") or "header". A reader does not check that the mesh has faces and
-// does not decide closedness (read_mesh does both). Doubles only: nothing here is exact.
+// 14)", "facet 2 vertex 1") or "header". A reader does not check that the mesh has faces
+// (read_mesh does) and does not decide closedness (add_mesh does, core/scene.h). Doubles only:
+// nothing here is exact.
 #pragma once
 
 #include "sciagraph/io/mesh.h"

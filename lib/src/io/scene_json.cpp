@@ -22,10 +22,6 @@
 
 namespace sciagraph::io {
 
-namespace detail {
-bool is_closed(const RawMesh& raw);  // io/mesh.cpp: OpenMesh's closedness test
-}
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -315,12 +311,6 @@ RawMesh parse_inline_mesh(const Checker& c, const json& j, const std::string& pa
     }
     raw.faces.push_back(std::move(idx));
   }
-  raw.closed = j.contains("closed") ? c.boolean(j["closed"], key_path(path, "closed")) : false;
-  // A wrong claim would let back faces be skipped as occluders: verify it.
-  if (raw.closed && !detail::is_closed(raw))
-    c.fail(key_path(path, "closed"),
-           "mesh is not closed (OpenMesh finds a boundary edge, a non-manifold edge or vertex, or "
-           "inconsistently oriented faces)");
   return raw;
 }
 
@@ -374,13 +364,19 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
     raw = parse_inline_mesh(c, j, path);
     raw.name = "mesh" + std::to_string(index);
   }
+  const bool claimed_closed = j.contains("closed") && c.boolean(j["closed"], key_path(path, "closed"));
   if (j.contains("name")) raw.name = c.string(j["name"], key_path(path, "name"));
   if (det_sign < 0) {
     // A mirroring transform would turn every face inside out; reversing the vertex order keeps
     // the fronts where they were (a mirrored solid keeps outward normals). Face ids unchanged.
     for (auto& f : raw.faces) std::reverse(f.begin(), f.end());
   }
-  add_mesh(scene, raw, mat, xf);
+  const int id = add_mesh(scene, raw, mat, xf);
+  // A claim is checked against add_mesh's verdict, the one the light pass uses (core/scene.cpp).
+  if (claimed_closed && !scene.meshes[id].closed)
+    c.fail(key_path(path, "closed"),
+           "mesh is not closed (a boundary edge, an edge of more than two faces, or inconsistently "
+           "oriented faces, once zero-area faces are dropped)");
 }
 
 // --------------------------------------------------------------------------------- lights

@@ -5,7 +5,9 @@
 // exactly, into Epeck (a NaN or infinite coordinate is an InputError naming file and vertex), then
 // per input face: removes repeated consecutive vertices, computes the exact Newell normal, drops a
 // zero-area face (Diagnostic), triangulates a non-planar face exactly (Diagnostic; every triangle
-// keeps the input face id), and rejects a self-intersecting face (InputError).
+// keeps the input face id), and rejects a self-intersecting face (InputError); then per mesh,
+// from the kept faces' vertex indices, decides closed, capped and convex (Mesh) — the one place
+// that does, for every mesh source (readers leave RawMesh::closed false).
 // Outputs: `Scene::faces`, each planar, simple, with non-zero area, its exact plane and its 2D
 // chart (the normal's dominant axis dropped, counter-clockwise). Faces are one-sided: the front is
 // the side the normal (right-hand rule on the vertex order) points to, unless the material is
@@ -47,7 +49,9 @@ struct RawMesh {
   std::vector<Vec3d> vertices;
   std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from the front
   std::vector<int> face_lines;          ///< optional: the source line of each face, for messages
-  bool closed = false;                  ///< watertight, consistently oriented (from OpenMesh)
+  bool closed = false;                  ///< not read: add_mesh decides Mesh::closed itself.
+                                        ///< Readers leave it false; only core/generate.cpp and
+                                        ///< two tests still set it (to be removed with them)
 };
 
 /// Affine map x -> A x + t, applied exactly (entries are the doubles given, as rationals).
@@ -86,7 +90,8 @@ struct Face {
 struct Mesh {
   std::string name, source;
   Material material;
-  /// Watertight and consistently oriented: back faces never occlude (for a light outside it).
+  /// Watertight and consistently oriented: every directed edge of the kept faces is used once
+  /// and its reverse once. Back faces never occlude (for a light outside it).
   bool closed = false;
   /// Closed once its planar boundary loops are capped (a box without its bottom): `caps` holds
   /// the outward normals of those caps. Back faces never occlude for a light that every cap

@@ -1,12 +1,14 @@
-// io/mesh.h — mesh files through OpenMesh: OBJ, OFF, PLY, STL (by extension, case-insensitive).
+// io/mesh.h — mesh files: OBJ, OFF, PLY, STL (by extension, case-insensitive); format in
+// docs/formats.md.
 //
-// Input: a path. Output: a RawMesh in doubles with polygons of any size, in file order, and
-// `closed` set when OpenMesh finds the mesh watertight (no boundary halfedge, every face added).
-// OpenMesh keeps faces in file order (a face it cannot add to the connectivity is added on
-// duplicated vertices); a light pre-scan of OBJ/OFF text gives line numbers for messages.
-// Errors (missing file, unknown extension,
-// unreadable or truncated file, index out of range, fewer than 3 vertices, NaN or infinite
-// coordinate) throw InputError naming the file and the line or element. Nothing is exact here.
+// Input: a path. Output: a RawMesh in doubles (the file's coordinates exactly) with polygons of any
+// size, one face per face record in file order (nothing dropped or merged, but STL corners with
+// equal coordinates, which become one vertex), and for text formats each face's source line.
+// `closed` is left false: add_mesh decides closedness for every mesh source (core/scene.h).
+// The parsing is ours, not OpenMesh's (which rounds coordinates to float and drops faces; see
+// io/mesh.cpp). Errors (missing file, unknown extension, unreadable, empty or truncated file,
+// index out of range, fewer than 3 vertices, NaN or infinite coordinate, no faces) throw
+// InputError naming the file and the line or element. Nothing is exact here.
 #pragma once
 
 #include "sciagraph/core/scene.h"
