@@ -16,8 +16,6 @@ std::string where(const RawMesh& raw, int f) {
   return s.str();
 }
 
-FT coord(const Point3& p, int i) { return p.cartesian(i); }
-
 Vector3 newell(const std::vector<Point3>& v) {
   FT x = 0, y = 0, z = 0;
   const std::size_t n = v.size();
@@ -195,13 +193,148 @@ Point2 Face::chart(const Point3& p) const { return to_chart(p, ua, ub); }
 
 ExactArea Face::area() const { return ExactArea{polygon.area(), area_scale_sq()}; }
 
-int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const Transform& xf) {
+namespace {
+
+// \throws InputError on a non-finite transform or a mesh without faces.
+void check_input(const RawMesh& raw, const Transform& xf) {
   for (double a : xf.A)
     if (!std::isfinite(a)) throw InputError(raw.source, "transform", "non-finite matrix entry");
   for (double a : xf.t)
     if (!std::isfinite(a)) throw InputError(raw.source, "transform", "non-finite translation");
   if (raw.faces.empty()) throw InputError(raw.source, "", "mesh has no faces");
+}
 
+// raw's vertices converted exactly and mapped by xf (the identity skips the arithmetic).
+// \throws InputError naming the first non-finite vertex.
+std::vector<Point3> exact_vertices(const RawMesh& raw, const Transform& xf) {
+  const bool identity = xf.is_identity();
+  FT A[9], t[3];
+  for (int i = 0; i < 9; ++i) A[i] = FT(xf.A[i]);
+  for (int i = 0; i < 3; ++i) t[i] = FT(xf.t[i]);
+  std::vector<Point3> out;
+  out.reserve(raw.vertices.size());
+  for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
+    const Vec3d& v = raw.vertices[i];
+    for (double c : v)
+      if (!std::isfinite(c)) throw InputError(raw.source, "vertex " + std::to_string(i), "non-finite coordinate");
+    if (identity) {
+      out.emplace_back(v[0], v[1], v[2]);
+      continue;
+    }
+    FT x[3];
+    for (int r = 0; r < 3; ++r)
+      x[r] = FT(CGAL::exact(A[3 * r] * FT(v[0]) + A[3 * r + 1] * FT(v[1]) + A[3 * r + 2] * FT(v[2]) + t[r]));
+    out.emplace_back(x[0], x[1], x[2]);
+  }
+  return out;
+}
+
+// One input face being added: where it is (for errors and diagnostics) and whose it is.
+struct InputFace {
+  const RawMesh& raw;
+  int index;        // in raw.faces
+  int face_id;      // across the scene
+  int mesh_id;
+  std::string at;   // "source: face N (line L)", the diagnostics' `where`
+  std::string where_in_source() const { return where(raw, index); }
+};
+
+// The face's vertex indices with repeated consecutive vertices (equal exact points, also last =
+// first) removed. \throws InputError on an index out of range.
+std::vector<int> distinct_corners(const InputFace& in, const std::vector<Point3>& vertices) {
+  std::vector<int> ids;
+  for (int v : in.raw.faces[in.index]) {
+    if (v < 0 || v >= static_cast<int>(vertices.size()))
+      throw InputError(in.raw.source, in.where_in_source(), "vertex index " + std::to_string(v) + " out of range");
+    if (ids.empty() || vertices[ids.back()] != vertices[v]) ids.push_back(v);
+  }
+  while (ids.size() > 1 && vertices[ids.front()] == vertices[ids.back()]) ids.pop_back();
+  return ids;
+}
+
+// A non-planar face f as exact triangles (ear clipping in its chart, the projection along the
+// Newell normal's dominant axis), appended to `faces` with parts 0, 1, …; zero-area triangles
+// are dropped with a Diagnostic. \throws InputError when the projection is not simple.
+void triangulate_non_planar(const InputFace& in, const Face& f, Scene& scene, std::vector<Face>& faces) {
+  std::vector<Point2> c;
+  for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
+  std::vector<std::array<int, 3>> tris;
+  Polygon2 proj(c.begin(), c.end());
+  if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE || !ear_clip(c, tris))
+    throw InputError(in.raw.source, in.where_in_source(),
+                     "non-planar face whose projection is not simple (cannot triangulate)");
+  scene.triangulated_faces++;
+  scene.diagnostics.push_back({in.at, "non-planar face triangulated into " + std::to_string(tris.size()) + " triangles"});
+  int part = 0;
+  for (const auto& tri : tris) {
+    Face t3;
+    t3.face_id = in.face_id;
+    t3.mesh_id = in.mesh_id;
+    t3.part = part;
+    for (int k : tri) {
+      t3.vertices.push_back(f.vertices[k]);
+      t3.vidx.push_back(f.vidx[k]);
+    }
+    if (!make_face(t3)) {
+      scene.diagnostics.push_back({in.at, "zero-area triangle of a non-planar face dropped"});
+      continue;
+    }
+    ++part;
+    faces.push_back(std::move(t3));
+  }
+}
+
+// One input face into `faces` (see scene.h): repeats removed, a zero-area face dropped and a
+// non-planar one triangulated (each with a Diagnostic). \throws InputError on a bad index, a
+// self-intersecting face or a non-planar face that cannot be triangulated.
+void add_input_face(const InputFace& in, const std::vector<Point3>& vertices, Scene& scene,
+                    std::vector<Face>& faces) {
+  const std::vector<int> ids = distinct_corners(in, vertices);
+  if (ids.size() < in.raw.faces[in.index].size()) scene.diagnostics.push_back({in.at, "repeated vertices removed"});
+  if (ids.size() < 3) {
+    scene.dropped_faces++;
+    scene.diagnostics.push_back({in.at, "zero-area face dropped (fewer than 3 distinct vertices)"});
+    return;
+  }
+  Face f;
+  f.face_id = in.face_id;
+  f.mesh_id = in.mesh_id;
+  f.vidx = ids;
+  for (int v : ids) f.vertices.push_back(vertices[v]);
+  if (!make_face(f)) {
+    scene.dropped_faces++;
+    scene.diagnostics.push_back({in.at, "zero-area face dropped"});
+    return;
+  }
+  bool planar = true;
+  for (const auto& p : f.vertices)
+    if (f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) { planar = false; break; }
+  if (!planar) return triangulate_non_planar(in, f, scene, faces);
+  if (!f.polygon.is_simple()) throw InputError(in.raw.source, in.where_in_source(), "self-intersecting face");
+  faces.push_back(std::move(f));
+}
+
+// Convexity (exact) of a closed or capped mesh: every vertex on or behind every face's plane, and
+// some vertex strictly behind each (a flat, zero-volume mesh is no convex solid: its hull is not
+// its shadow). Not decided (false) beyond 4e6 vertex-plane tests.
+bool is_convex_solid(const Mesh& mesh, const std::vector<Face>& faces) {
+  if (!(mesh.closed || mesh.capped) || faces.size() * mesh.vertices.size() > 4000000) return false;
+  for (const auto& f : faces) {
+    bool behind = false;
+    for (const auto& p : mesh.vertices) {
+      const CGAL::Oriented_side side = f.plane.oriented_side(p);
+      if (side == CGAL::ON_POSITIVE_SIDE) return false;
+      if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
+    }
+    if (!behind) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const Transform& xf) {
+  check_input(raw, xf);
   Mesh mesh;
   mesh.name = raw.name;
   mesh.source = raw.source;
@@ -210,114 +343,20 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   mesh.first_face_id = scene.input_faces;
   mesh.input_face_count = static_cast<int>(raw.faces.size());
   const int mesh_id = static_cast<int>(scene.meshes.size());
-
-  const bool identity = xf.is_identity();
-  FT A[9], t[3];
-  for (int i = 0; i < 9; ++i) A[i] = FT(xf.A[i]);
-  for (int i = 0; i < 3; ++i) t[i] = FT(xf.t[i]);
-  mesh.vertices.reserve(raw.vertices.size());
-  for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
-    const Vec3d& v = raw.vertices[i];
-    for (double c : v)
-      if (!std::isfinite(c))
-        throw InputError(raw.source, "vertex " + std::to_string(i), "non-finite coordinate");
-    if (identity) {
-      mesh.vertices.emplace_back(v[0], v[1], v[2]);
-    } else {
-      FT x[3];
-      for (int r = 0; r < 3; ++r)
-        x[r] = FT(CGAL::exact(A[3 * r] * FT(v[0]) + A[3 * r + 1] * FT(v[1]) + A[3 * r + 2] * FT(v[2]) + t[r]));
-      mesh.vertices.emplace_back(x[0], x[1], x[2]);
-    }
-  }
+  mesh.vertices = exact_vertices(raw, xf);
 
   std::vector<Face> faces;
   for (std::size_t fi = 0; fi < raw.faces.size(); ++fi) {
-    const int face_id = mesh.first_face_id + static_cast<int>(fi);
-    const std::string at = raw.source + ": " + where(raw, static_cast<int>(fi));
-    std::vector<int> ids;
-    for (int v : raw.faces[fi]) {
-      if (v < 0 || v >= static_cast<int>(mesh.vertices.size()))
-        throw InputError(raw.source, where(raw, static_cast<int>(fi)),
-                         "vertex index " + std::to_string(v) + " out of range");
-      if (ids.empty() || mesh.vertices[ids.back()] != mesh.vertices[v]) ids.push_back(v);
-    }
-    while (ids.size() > 1 && mesh.vertices[ids.front()] == mesh.vertices[ids.back()]) ids.pop_back();
-    if (ids.size() < raw.faces[fi].size())
-      scene.diagnostics.push_back({at, "repeated vertices removed"});
-    if (ids.size() < 3) {
-      scene.dropped_faces++;
-      scene.diagnostics.push_back({at, "zero-area face dropped (fewer than 3 distinct vertices)"});
-      continue;
-    }
-    Face f;
-    f.face_id = face_id;
-    f.mesh_id = mesh_id;
-    f.vidx = ids;
-    for (int v : ids) f.vertices.push_back(mesh.vertices[v]);
-    if (!make_face(f)) {
-      scene.dropped_faces++;
-      scene.diagnostics.push_back({at, "zero-area face dropped"});
-      continue;
-    }
-    bool planar = true;
-    for (const auto& p : f.vertices)
-      if (f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) { planar = false; break; }
-    if (planar && !f.polygon.is_simple())
-      throw InputError(raw.source, where(raw, static_cast<int>(fi)), "self-intersecting face");
-    if (planar) {
-      faces.push_back(std::move(f));
-      continue;
-    }
-    // Non-planar: triangulate exactly in the projection along the Newell normal's dominant axis.
-    std::vector<Point2> c;
-    for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
-    std::vector<std::array<int, 3>> tris;
-    Polygon2 proj(c.begin(), c.end());
-    if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE || !ear_clip(c, tris))
-      throw InputError(raw.source, where(raw, static_cast<int>(fi)),
-                       "non-planar face whose projection is not simple (cannot triangulate)");
-    scene.triangulated_faces++;
-    scene.diagnostics.push_back(
-        {at, "non-planar face triangulated into " + std::to_string(tris.size()) + " triangles"});
-    int part = 0;
-    for (const auto& tri : tris) {
-      Face t3;
-      t3.face_id = face_id;
-      t3.mesh_id = mesh_id;
-      t3.part = part;
-      for (int k : tri) {
-        t3.vertices.push_back(f.vertices[k]);
-        t3.vidx.push_back(f.vidx[k]);
-      }
-      if (!make_face(t3)) {
-        scene.diagnostics.push_back({at, "zero-area triangle of a non-planar face dropped"});
-        continue;
-      }
-      ++part;
-      faces.push_back(std::move(t3));
-    }
+    const int i = static_cast<int>(fi);
+    add_input_face({raw, i, mesh.first_face_id + i, mesh_id, raw.source + ": " + where(raw, i)}, mesh.vertices,
+                   scene, faces);
   }
   scene.input_faces += static_cast<int>(raw.faces.size());
   if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
 
   mesh.face_count = static_cast<int>(faces.size());
   analyse_topology(mesh, faces);
-  // Convexity (exact): every vertex on or behind every face's plane. Bounded cost.
-  if ((mesh.closed || mesh.capped) && faces.size() * mesh.vertices.size() <= 4000000) {
-    bool convex = true;
-    for (const auto& f : faces) {
-      bool behind = false;  // a flat (zero-volume) mesh is no convex solid: its hull is not its shadow
-      for (const auto& p : mesh.vertices) {
-        const CGAL::Oriented_side side = f.plane.oriented_side(p);
-        if (side == CGAL::ON_POSITIVE_SIDE) { convex = false; break; }
-        if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
-      }
-      if (!behind) convex = false;
-      if (!convex) break;
-    }
-    mesh.convex = convex;
-  }
+  mesh.convex = is_convex_solid(mesh, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;
