@@ -6,18 +6,14 @@
 #include "sciagraph/io/cityjson.h"
 
 #include "io/exact_frame.h"
+#include "io/file_text.h"
 #include "io/json_read.h"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace sciagraph::io {
 
@@ -37,14 +33,6 @@ struct Lod {
   std::string text;
 };
 
-// A LoD as a number: JSON numbers (CityJSON 1.0) or numeric strings ("2.2").
-bool parse_lod_text(const std::string& s, double& v) {
-  const char* b = s.data();
-  const char* e = b + s.size();
-  auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
-}
-
 Lod read_lod(const Access& a, const json& g, const std::string& path) {
   const std::string p = key_path(path, "lod");
   const json& l = a.member(g, path, "lod", "every geometry but a GeometryInstance needs a LoD");
@@ -54,7 +42,7 @@ Lod read_lod(const Access& a, const json& g, const std::string& path) {
     lod.text = l.is_number_float() ? fmt(lod.value) : l.dump();
   } else if (l.is_string()) {
     lod.text = l.get<std::string>();
-    if (!parse_lod_text(lod.text, lod.value)) a.fail(p, "LoD \"" + lod.text + "\" is not a number");
+    if (!jsonr::number_text(lod.text, lod.value)) a.fail(p, "LoD \"" + lod.text + "\" is not a number");
   } else {
     a.fail(p, std::string("expected a LoD (a string such as \"2.2\" or a number), got ") + type_name(l));
   }
@@ -90,15 +78,13 @@ class Reader {
  public:
   Reader(const std::string& origin, const CityReadOptions& opt) : a_{origin}, opt_(opt) {
     m_.source = origin;
-    if (!opt.lod.empty() && !parse_lod_text(opt.lod, want_lod_))
+    if (!opt.lod.empty() && !jsonr::number_text(opt.lod, want_lod_))
       throw InputError(origin, "option lod", "LoD \"" + opt.lod + "\" is not a number");
   }
   CityModel run(const json& root);
 
  private:
-  void diag(const std::string& path, const std::string& what) {
-    m_.diagnostics.push_back({a_.origin + (path.empty() ? "" : ": " + path), what});
-  }
+  void diag(const std::string& path, const std::string& what) { m_.diagnostics.push_back(a_.diagnostic(path, what)); }
   void read_header(const json& root);
   void read_transform(const json& root);
   void read_vertices(const json& vs);
@@ -566,14 +552,11 @@ CityModel parse_cityjson(const std::string& text, const std::string& origin, con
 }
 
 CityModel read_cityjson(const std::string& path, const CityReadOptions& opt) {
-  return parse_cityjson(jsonr::read_text(path), path, opt);
+  return parse_cityjson(read_file_text(path, "file"), path, opt);
 }
 
 bool is_cityjson(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (name.size() > 10 && name.compare(name.size() - 10, 10, ".city.json") == 0) return true;
-  return jsonr::top_level_type(path) == "CityJSON";
+  return jsonr::name_ends_with(path, ".city.json") || jsonr::top_level_type(path) == "CityJSON";
 }
 
 FrameMap local_to_real(const CityModel& model, const Vec3d& offset) {
@@ -590,15 +573,6 @@ Vec3d real_origin(const CityModel& model) {
 // ---------------------------------------------------------------------------- to meshes
 
 namespace {
-
-std::string file_stem(const std::string& source) {
-  std::string s = std::filesystem::path(source).filename().string();
-  for (const char* ext : {".city.json", ".json"}) {
-    const std::size_t n = std::strlen(ext);
-    if (s.size() > n && s.compare(s.size() - n, n, ext) == 0) return s.substr(0, s.size() - n);
-  }
-  return s;
-}
 
 // Appends the surfaces [first, first + count) to `mesh`, re-indexing vertices through `local`.
 void append_surfaces(const CityModel& m, int first, int count, RawMesh& mesh,
@@ -633,7 +607,7 @@ CityMeshes to_meshes(const CityModel& model, const CityMeshOptions& opt) {
   if (opt.one_mesh) {
     out.meshes.emplace_back();
     out.faces.emplace_back();
-    out.meshes[0].name = file_stem(model.source);
+    out.meshes[0].name = jsonr::stem_without(model.source, {".city.json", ".json"});
     out.meshes[0].source = model.source;
     append_surfaces(model, 0, static_cast<int>(model.surfaces.size()), out.meshes[0], out.faces[0], local);
     return out;

@@ -6,15 +6,13 @@
 #include "sciagraph/io/geojson.h"
 
 #include "io/exact_frame.h"
+#include "io/file_text.h"
 #include "io/json_read.h"
 
 #include <gmpxx.h>
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
 namespace sciagraph::io {
@@ -53,9 +51,7 @@ class GeoReader {
   GeoModel run(const json& root);
 
  private:
-  void diag(const std::string& path, const std::string& what) {
-    m_.diagnostics.push_back({a_.origin + (path.empty() ? "" : ": " + path), what});
-  }
+  void diag(const std::string& path, const std::string& what) { m_.diagnostics.push_back(a_.diagnostic(path, what)); }
   void read_crs(const json& root);
   void read_feature(const json& f, int fi, const std::string& path);
   bool read_level(const json& props, const std::string& name, const std::string& path, double& out);
@@ -122,8 +118,7 @@ bool GeoReader::read_level(const json& props, const std::string& name, const std
   }
   if (v.is_string()) {
     const std::string s = v.get<std::string>();
-    auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    if (r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(out)) return true;
+    if (jsonr::number_text(s, out)) return true;
     diag(vp, "\"" + s + "\" is not a number: feature skipped");
     return false;
   }
@@ -346,15 +341,6 @@ void GeoReader::add_ground(RawMesh& mesh, std::vector<GeoFace>& faces) {
   faces.push_back({-1, 0, -1, -1, PrismPart::Ground, {}});
 }
 
-std::string stem(const std::string& source) {
-  std::string s = std::filesystem::path(source).filename().string();
-  for (const char* ext : {".geojson", ".json"}) {
-    const std::string e(ext);
-    if (s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0) return s.substr(0, s.size() - e.size());
-  }
-  return s;
-}
-
 void GeoReader::build() {
   const auto fresh = [&](const std::string& name) {
     m_.meshes.emplace_back();
@@ -362,7 +348,7 @@ void GeoReader::build() {
     m_.meshes.back().source = m_.source;
     m_.faces.emplace_back();
   };
-  if (opt_.one_mesh && !prints_.empty()) fresh(stem(m_.source));
+  if (opt_.one_mesh && !prints_.empty()) fresh(jsonr::stem_without(m_.source, {".geojson", ".json"}));
   for (const Footprint& fp : prints_) {
     if (!opt_.one_mesh) {
       const GeoFeature& f = m_.features[fp.feature];
@@ -388,13 +374,11 @@ GeoModel parse_geojson(const std::string& text, const std::string& origin, const
 }
 
 GeoModel read_geojson(const std::string& path, const GeoReadOptions& opt) {
-  return parse_geojson(jsonr::read_text(path), path, opt);
+  return parse_geojson(read_file_text(path, "file"), path, opt);
 }
 
 bool is_geojson(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (name.size() > 8 && name.compare(name.size() - 8, 8, ".geojson") == 0) return true;
+  if (jsonr::name_ends_with(path, ".geojson")) return true;
   const std::string t = jsonr::top_level_type(path);
   return t == "FeatureCollection" || t == "Feature";
 }

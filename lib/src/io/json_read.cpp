@@ -2,17 +2,16 @@
 #include "io/json_read.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 namespace sciagraph::io::jsonr {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -25,40 +24,42 @@ bool identifier(const std::string& k) {
 
 // Tracks the JSON path during parsing to report duplicate keys and to name the element a
 // number-range error happened in.
+template <class Json>
 class PathTracker {
  public:
-  explicit PathTracker(const std::string& origin) : origin_(origin) {}
-  bool operator()(int /*depth*/, json::parse_event_t ev, json& parsed) {
+  PathTracker(const std::string& origin, bool dotted) : origin_(origin), dotted_(dotted) {}
+  bool operator()(int /*depth*/, typename Json::parse_event_t ev, Json& parsed) {
+    using E = typename Json::parse_event_t;
     switch (ev) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
+      case E::object_start:
+      case E::array_start:
         if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
-        stack_.push_back({ev == json::parse_event_t::array_start, -1, {}, {}});
+        stack_.push_back({ev == E::array_start, -1, {}, {}});
         break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
+      case E::object_end:
+      case E::array_end:
         if (!stack_.empty()) stack_.pop_back();
         break;
-      case json::parse_event_t::key: {
+      case E::key: {
         Frame& f = stack_.back();
-        std::string k = parsed.get<std::string>();
-        if (!f.keys.insert(k).second)
-          throw InputError(origin_, key_path(path(), k, quoted(stack_.size() - 1)), "duplicate key");
+        std::string k = parsed.template get<std::string>();
+        if (!f.keys.insert(k).second) throw InputError(origin_, member(path(), k, stack_.size() - 1), "duplicate key");
         f.key = std::move(k);
         break;
       }
-      case json::parse_event_t::value:
+      case E::value:
         if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
         break;
     }
     return true;
   }
-  // Path of the value being parsed when the parser stopped.
+  // Path of the value being parsed when the parser stopped (the next array element, or the
+  // value of the last key read).
   std::string pending_path() const {
     if (stack_.empty()) return "";
     const Frame& top = stack_.back();
     return top.array ? index_path(path(), static_cast<std::size_t>(top.index + 1))
-                     : key_path(path(), top.key, quoted(stack_.size() - 1));
+                     : member(path(), top.key, stack_.size() - 1);
   }
 
  private:
@@ -68,19 +69,20 @@ class PathTracker {
     std::string key;
     std::set<std::string> keys;
   };
-  // Keys of the object at stack level `level` are CityObject ids when its parent key is
-  // "CityObjects" at the top level.
-  bool quoted(std::size_t level) const {
-    return level == 1 && !stack_[0].array && stack_[0].key == "CityObjects";
+  // Path of `key` in the object at stack level `level`. Quoted paths: the keys of the object
+  // under the top-level "CityObjects" are CityObject ids, always quoted.
+  std::string member(const std::string& parent, const std::string& key, std::size_t level) const {
+    if (dotted_) return dotted_path(parent, key);
+    return key_path(parent, key, level == 1 && !stack_[0].array && stack_[0].key == "CityObjects");
   }
   std::string path() const {  // of the innermost open container
     std::string p;
     for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
-      p = stack_[i].array ? index_path(p, static_cast<std::size_t>(stack_[i].index))
-                          : key_path(p, stack_[i].key, quoted(i));
+      p = stack_[i].array ? index_path(p, static_cast<std::size_t>(stack_[i].index)) : member(p, stack_[i].key, i);
     return p;
   }
   std::string origin_;
+  bool dotted_;
   std::vector<Frame> stack_;
 };
 
@@ -126,6 +128,10 @@ std::string top_level_type(const std::string& path) {
 
 std::string key_path(const std::string& parent, const std::string& key, bool quoted) {
   if (quoted || !identifier(key)) return parent + "[" + json(key).dump() + "]";
+  return dotted_path(parent, key);
+}
+
+std::string dotted_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
@@ -133,16 +139,17 @@ std::string index_path(const std::string& parent, std::size_t i) {
   return parent + "[" + std::to_string(i) + "]";
 }
 
-const char* type_name(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    case json::value_t::number_float: return "a number";
+const char* type_name(nlohmann::json::value_t t) {
+  using V = nlohmann::json::value_t;
+  switch (t) {
+    case V::null: return "null";
+    case V::object: return "an object";
+    case V::array: return "an array";
+    case V::string: return "a string";
+    case V::boolean: return "a boolean";
+    case V::number_integer:
+    case V::number_unsigned: return "an integer";
+    case V::number_float: return "a number";
     default: return "an unsupported value";
   }
 }
@@ -153,24 +160,13 @@ std::string fmt(double x) {
   return std::string(buf, r.ptr);
 }
 
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return ss.str();
-}
-
-json parse(const std::string& text, const std::string& origin, const std::string& what) {
+template <class Json>
+Json parse(const std::string& text, const std::string& origin, const std::string& what, const ParseOptions& opt) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(origin, "", "empty " + what);
-  PathTracker tracker(origin);
+  PathTracker<Json> tracker(origin, opt.dotted);
   try {
-    return json::parse(text, std::ref(tracker), /*allow_exceptions=*/true, /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
+    return Json::parse(text, std::ref(tracker), /*allow_exceptions=*/true, opt.comments);
+  } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based count of bytes read when the error was found.
     const std::size_t byte = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
     int line = 1, col = 1;
@@ -181,13 +177,17 @@ json parse(const std::string& text, const std::string& origin, const std::string
                      "line " + std::to_string(line) + ", column " + std::to_string(col) + " (byte " +
                          std::to_string(e.byte) + ")",
                      "invalid JSON: " + after(e.what(), "parse error", ": "));
-  } catch (const json::out_of_range& e) {
+  } catch (const nlohmann::json::out_of_range& e) {
     // nlohmann-json rejects a number literal that overflows a double (e.g. 1e999).
     throw InputError(origin, tracker.pending_path(), "not a finite number (" + after(e.what(), "", "] ") + ")");
-  } catch (const json::exception& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(origin, "", std::string("invalid JSON: ") + e.what());
   }
 }
+
+template json parse<json>(const std::string&, const std::string&, const std::string&, const ParseOptions&);
+template nlohmann::json parse<nlohmann::json>(const std::string&, const std::string&, const std::string&,
+                                              const ParseOptions&);
 
 const json& Access::object(const json& v, const std::string& path) const {
   if (!v.is_object()) fail(path, std::string("expected an object, got ") + type_name(v));
@@ -218,6 +218,31 @@ const json& Access::member(const json& obj, const std::string& path, const char*
   auto it = obj.find(key);
   if (it == obj.end()) fail(key_path(path, key), "missing (" + what_for + ")");
   return *it;
+}
+Diagnostic Access::diagnostic(const std::string& path, const std::string& what) const {
+  return {origin + (path.empty() ? "" : ": " + path), what};
+}
+
+bool number_text(const std::string& s, double& v) {
+  const char* b = s.data();
+  const char* e = b + s.size();
+  auto r = std::from_chars(b, e, v);
+  return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
+}
+
+bool name_ends_with(const std::string& path, const std::string& suffix) {
+  std::string name = std::filesystem::path(path).filename().string();
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string stem_without(const std::string& source, std::initializer_list<const char*> suffixes) {
+  const std::string s = std::filesystem::path(source).filename().string();
+  for (const char* ext : suffixes) {
+    const std::size_t n = std::strlen(ext);
+    if (s.size() > n && s.compare(s.size() - n, n, ext) == 0) return s.substr(0, s.size() - n);
+  }
+  return s;
 }
 
 }  // namespace sciagraph::io::jsonr

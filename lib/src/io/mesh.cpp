@@ -20,15 +20,13 @@
 // equality (a triangle soup has no shared vertices otherwise), so that its faces share edges.
 #include "sciagraph/io/mesh.h"
 
+#include "io/file_text.h"
 #include "io/mesh_readers.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <system_error>
 
 namespace sciagraph::io {
 
@@ -107,33 +105,14 @@ std::vector<Line> lines_of(const std::string& s) {
 
 }  // namespace meshr
 
-namespace {
-
-namespace fs = std::filesystem;
-
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  std::string s = ss.str();
-  if (s.empty()) throw InputError(path, "", "empty file");
-  return s;
-}
-
-}  // namespace
-
 RawMesh read_mesh(const std::string& path) {
-  const fs::path p(path);
+  const std::filesystem::path p(path);
   const std::string ext = meshr::lower(p.extension().string());
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
     throw InputError(path, "", "unknown mesh extension '" + p.extension().string() +
                                    "' (expected .obj, .off, .ply or .stl)");
-  std::string text = read_file(path);
+  std::string text = read_file_text(path, "mesh file");
+  if (text.empty()) throw InputError(path, "", "empty file");
   if ((ext == ".obj" || ext == ".off") && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
     text.replace(0, 3, "   ");  // UTF-8 byte order mark: keep columns, drop the bytes
   RawMesh m;

@@ -8,52 +8,32 @@
 
 #include "sciagraph/io/mesh.h"
 
+#include "io/file_text.h"
+#include "io/json_read.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <map>
-#include <set>
-#include <sstream>
 
 namespace sciagraph::io {
 
 namespace {
 
 namespace fs = std::filesystem;
+// Members sorted by key (not jsonr::json, in file order): the checks visit keys in that order, so
+// which of several errors is reported stays as it was.
 using json = nlohmann::json;
 
-std::string key_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-std::string index_path(const std::string& parent, std::size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
-}
+using jsonr::fmt;
+using jsonr::index_path;
+using jsonr::type_name;
 
-const char* type_name(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
-  }
-}
-
-// Shortest text that reads back as x ("0.1", not "0.10000000000000001").
-std::string fmt(double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+// Scene-file paths are dotted whatever the key: "meshes[2].material.kz", "materials.red brick".
+std::string key_path(const std::string& parent, const std::string& key) { return jsonr::dotted_path(parent, key); }
 
 // The checks, all throwing InputError(origin, path, reason).
 class Checker {
@@ -503,101 +483,12 @@ SceneOutput parse_output(const Checker& c, const json& j, const std::string& pat
   return out;
 }
 
-// ------------------------------------------------------------------------------- parsing
-
-// Tracks the JSON path during parsing to report duplicate keys, which nlohmann-json would
-// otherwise resolve silently to the last value.
-class DuplicateKeyCheck {
- public:
-  explicit DuplicateKeyCheck(const Checker& c) : c_(c) {}
-  bool operator()(int /*depth*/, json::parse_event_t ev, json& parsed) {
-    switch (ev) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
-        stack_.push_back({ev == json::parse_event_t::array_start, -1, {}, {}});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!stack_.empty()) stack_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        Frame& f = stack_.back();
-        const std::string k = parsed.get<std::string>();
-        if (!f.keys.insert(k).second) c_.fail(key_path(path(), k), "duplicate key");
-        f.key = k;
-        break;
-      }
-      case json::parse_event_t::value:
-        if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
-        break;
-    }
-    return true;
-  }
-
-  struct Frame {
-    bool array;
-    long index;
-    std::string key;
-    std::set<std::string> keys;
-  };
-  // Path of the value being parsed when the parser stopped (the next array element, or the
-  // value of the last key read).
-  std::string pending_path() const {
-    if (stack_.empty()) return "";
-    const Frame& top = stack_.back();
-    return top.array ? index_path(path(), static_cast<std::size_t>(top.index + 1))
-                     : key_path(path(), top.key);
-  }
-
- private:
-  // Path of the innermost open container.
-  std::string path() const {
-    std::string p;
-    for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
-      p = stack_[i].array ? index_path(p, static_cast<std::size_t>(stack_[i].index))
-                          : key_path(p, stack_[i].key);
-    return p;
-  }
-  const Checker& c_;
-  std::vector<Frame> stack_;
-};
-
-json parse_text(const Checker& c, const std::string& text) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) c.fail("", "empty scene file");
-  DuplicateKeyCheck dup(c);
-  try {
-    return json::parse(text, std::ref(dup), /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    // Position: e.byte is the 1-based count of bytes read when the error was found.
-    std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
-    byte = std::min(byte, text.size());
-    int line = 1, col = 1;
-    for (std::size_t i = 0; i < byte; ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string msg = e.what();
-    const auto at = msg.find(": ", msg.find("parse error"));
-    if (at != std::string::npos) msg = msg.substr(at + 2);
-    c.fail("line " + std::to_string(line) + ", column " + std::to_string(col) + " (byte " +
-               std::to_string(e.byte) + ")",
-           "invalid JSON: " + msg);
-  } catch (const json::out_of_range& e) {
-    // nlohmann-json rejects a number literal that overflows a double (e.g. 1e999).
-    std::string msg = e.what();
-    const auto at = msg.find("] ");
-    if (at != std::string::npos) msg = msg.substr(at + 2);
-    c.fail(dup.pending_path(), "not a finite number (" + msg + ")");
-  } catch (const json::exception& e) {
-    c.fail("", std::string("invalid JSON: ") + e.what());
-  }
-}
-
 }  // namespace
 
 SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir) {
   const Checker c(origin);
-  const json root = parse_text(c, text);
+  // Comments are allowed; duplicate keys are errors (nlohmann-json would keep the last one).
+  const json root = jsonr::parse<json>(text, origin, "scene file", {/*comments=*/true, /*dotted=*/true});
   c.object(root, "");
   c.keys(root, "", {"comment", "version", "materials", "meshes", "lights", "camera", "output"});
   SceneFile out;
@@ -641,15 +532,8 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
 }
 
 SceneFile read_scene(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string base = fs::path(path).parent_path().string();
-  return parse_scene(ss.str(), path, base);
+  const std::string text = read_file_text(path, "scene file");
+  return parse_scene(text, path, fs::path(path).parent_path().string());
 }
 
 }  // namespace sciagraph::io
