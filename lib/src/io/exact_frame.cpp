@@ -37,6 +37,23 @@ bool small_integers(const std::vector<V3>& ring) {
   return true;
 }
 
+// Whether the three sums of the Newell normal of `ring` vanish, computed in T (each coordinate
+// converted by `to`): exact when T holds every partial sum.
+template <class T, class To>
+bool newell_is_zero(const std::vector<V3>& ring, To to) {
+  const std::size_t n = ring.size();
+  T s[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3& a = ring[i];
+    const V3& b = ring[(i + 1) % n];
+    for (int k = 0; k < 3; ++k) {
+      const int u = (k + 1) % 3, w = (k + 2) % 3;
+      s[k] += (T(to(a[u])) - T(to(b[u]))) * (T(to(a[w])) + T(to(b[w])));
+    }
+  }
+  return s[0] == 0 && s[1] == 0 && s[2] == 0;
+}
+
 }  // namespace
 
 AxisOrigin choose_origin(const std::vector<double>& values) {
@@ -50,31 +67,9 @@ AxisOrigin choose_origin(const std::vector<double>& values) {
 }
 
 bool zero_vector_area(const std::vector<V3>& ring) {
-  const std::size_t n = ring.size();
-  if (small_integers(ring)) {
-    __int128 s[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) {
-      const V3& a = ring[i];
-      const V3& b = ring[(i + 1) % n];
-      for (int k = 0; k < 3; ++k) {
-        const int u = (k + 1) % 3, w = (k + 2) % 3;
-        const __int128 d = static_cast<long long>(a[u]) - static_cast<long long>(b[u]);
-        const __int128 t = static_cast<long long>(a[w]) + static_cast<long long>(b[w]);
-        s[k] += d * t;
-      }
-    }
-    return s[0] == 0 && s[1] == 0 && s[2] == 0;
-  }
-  mpq_class s[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const V3& a = ring[i];
-    const V3& b = ring[(i + 1) % n];
-    for (int k = 0; k < 3; ++k) {
-      const int u = (k + 1) % 3, w = (k + 2) % 3;
-      s[k] += (q(a[u]) - q(b[u])) * (q(a[w]) + q(b[w]));
-    }
-  }
-  return s[0] == 0 && s[1] == 0 && s[2] == 0;
+  if (small_integers(ring))
+    return newell_is_zero<__int128>(ring, [](double c) { return static_cast<__int128>(static_cast<long long>(c)); });
+  return newell_is_zero<mpq_class>(ring, q);
 }
 
 int area_sign(const std::vector<V2>& ring) {

@@ -119,16 +119,24 @@ OffCounts off_counts(const std::string& path, const std::vector<Line>& recs,
   return c;
 }
 
+// The record recs[r], the i-th of the `declared` `what` ("vertices", "faces") the counts announce.
+// \throws InputError at the counts' line when the file ends before it.
+const Line& off_record(const std::string& path, const std::vector<Line>& recs, std::size_t r, const OffCounts& c,
+                       long long declared, long long i, const char* what) {
+  if (r >= recs.size())
+    throw InputError(path, line_el(c.line), "truncated file: the header declares " + std::to_string(declared) +
+                                                " " + what + ", found " + std::to_string(i));
+  return recs[r];
+}
+
 // The c.vertices vertex records from recs[r]; advances r.
 void off_vertices(const std::string& path, const std::vector<Line>& recs, const OffCounts& c,
                   std::size_t& r, RawMesh& m) {
   m.vertices.reserve(static_cast<std::size_t>(std::min<long long>(c.vertices, 1 << 24)));
   for (long long i = 0; i < c.vertices; ++i, ++r) {
-    if (r >= recs.size())
-      throw InputError(path, line_el(c.line), "truncated file: the header declares " + std::to_string(c.vertices) +
-                                                  " vertices, found " + std::to_string(i));
-    auto t = split_ws(recs[r].text);
-    const std::string el = line_el(recs[r].number);
+    const Line& rec = off_record(path, recs, r, c, c.vertices, i, "vertices");
+    auto t = split_ws(rec.text);
+    const std::string el = line_el(rec.number);
     if (t.size() < 3)
       throw InputError(path, el, "vertex " + std::to_string(i) + " has " + std::to_string(t.size()) +
                                      " coordinates (3 needed)");
@@ -143,11 +151,9 @@ void off_vertices(const std::string& path, const std::vector<Line>& recs, const 
 void off_faces(const std::string& path, const std::vector<Line>& recs, const OffCounts& c,
                std::size_t& r, RawMesh& m) {
   for (long long i = 0; i < c.faces; ++i, ++r) {
-    if (r >= recs.size())
-      throw InputError(path, line_el(c.line), "truncated file: the header declares " + std::to_string(c.faces) +
-                                                  " faces, found " + std::to_string(i));
-    auto t = split_ws(recs[r].text);
-    const std::string el = line_el(recs[r].number);
+    const Line& rec = off_record(path, recs, r, c, c.faces, i, "faces");
+    auto t = split_ws(rec.text);
+    const std::string el = line_el(rec.number);
     long long n = 0;
     if (!parse_int(t[0], n))
       throw InputError(path, el, "malformed vertex count '" + std::string(t[0]) + "' of face " + std::to_string(i));
@@ -169,7 +175,7 @@ void off_faces(const std::string& path, const std::vector<Line>& recs, const Off
     for (std::size_t k = static_cast<std::size_t>(n) + 1; k < t.size(); ++k)
       parse_coord(t[k], path, el, "face colour");
     m.faces.push_back(std::move(f));
-    m.face_lines.push_back(recs[r].number);
+    m.face_lines.push_back(rec.number);
   }
 }
 
