@@ -1,17 +1,15 @@
-// io/json.cpp — summary.json of a light pass (see io/json.h).
+// io/json_summary.cpp — summary.json of a light pass (see io/json.h).
 //
 // Per-face areas are written as doubles and as exact strings (ExactArea::exact_string). A light's
 // total is a sum of terms planar_i · sqrt(scale_sq_i): it is written exactly (one rational) when
 // every face's scale_sq is a perfect square, and as null with a "total_exact_note" otherwise.
 #include "sciagraph/io/json.h"
 
-#include "sciagraph/core/error.h"
+#include "io/json_write.h"
 
 #include <gmpxx.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,109 +57,112 @@ Json stats_json(const OcclusionStats& s) {
   return j;
 }
 
+// The scene's counts.
+Json scene_json(const Scene& scene) {
+  return {{"faces", scene.faces.size()},
+          {"meshes", scene.meshes.size()},
+          {"input_faces", scene.input_faces},
+          {"dropped_faces", scene.dropped_faces},
+          {"triangulated_faces", scene.triangulated_faces}};
+}
+
+// The light of `map` (name, type, direction or position, double and exact) into `l`; nulls when
+// the map names no light of the scene.
+void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
+  l["light"] = map.light;
+  if (map.light < 0 || map.light >= static_cast<int>(scene.lights.size())) {
+    l["name"] = nullptr;
+    l["type"] = nullptr;
+    return;
+  }
+  const Light& L = scene.lights[map.light];
+  l["name"] = L.name;
+  l["type"] = L.is_sun() ? "sun" : "point";
+  if (L.is_sun()) {
+    l["direction"] = vec3(L.direction.x(), L.direction.y(), L.direction.z());
+    l["direction_exact"] = vec3_exact(L.direction.x(), L.direction.y(), L.direction.z());
+  } else {
+    l["position"] = vec3(L.position.x(), L.position.y(), L.position.z());
+    l["position_exact"] = vec3_exact(L.position.x(), L.position.y(), L.position.z());
+  }
+}
+
+// A light's area, lit and shadow totals over all faces, exact while every term is rational.
+Json light_totals(const OcclusionMap& map) {
+  Total area, lit, shadow;
+  for (const FaceOcclusion& fs : map.faces) {
+    area.add(fs.area);
+    lit.add(fs.exposed_area);
+    shadow.add(fs.hidden_area);
+  }
+  Json t;
+  t["area"] = area.value;
+  t["area_exact"] = area.exact_json();
+  t["lit_area"] = lit.value;
+  t["lit_area_exact"] = lit.exact_json();
+  t["shadow_area"] = shadow.value;
+  t["shadow_area_exact"] = shadow.exact_json();
+  if (!area.rational || !lit.rational || !shadow.rational)
+    t["total_exact_note"] =
+        "some faces are not axis-aligned and have an irrational area (planar * sqrt(scale)); a "
+        "total of such terms is not one rational, so the exact totals are null (per-face exact "
+        "areas are in \"faces\")";
+  return t;
+}
+
+// Face i of the scene: ids, mesh, and per light its state, areas and occluders (face ids).
+Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap>& maps) {
+  const Face& f = scene.faces[i];
+  Json jf;
+  jf["face_id"] = f.face_id;
+  jf["part"] = f.part;
+  jf["mesh_id"] = f.mesh_id;
+  jf["mesh"] = f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size()) ? Json(scene.meshes[f.mesh_id].name)
+                                                                                   : Json(nullptr);
+  Json per = Json::array();
+  for (const OcclusionMap& map : maps) {
+    const FaceOcclusion& fs = map.faces[i];
+    Json p;
+    p["light"] = map.light;
+    p["state"] = to_string(fs.state);
+    p["area"] = fs.area.value();
+    p["area_exact"] = fs.area.exact_string();
+    p["lit_area"] = fs.exposed_area.value();
+    p["lit_area_exact"] = fs.exposed_area.exact_string();
+    p["shadow_area"] = fs.hidden_area.value();
+    p["shadow_area_exact"] = fs.hidden_area.exact_string();
+    Json occ = Json::array();
+    for (int j : fs.occluders)
+      occ.push_back(j >= 0 && j < static_cast<int>(scene.faces.size()) ? Json(scene.faces[j].face_id) : Json(nullptr));
+    p["occluders"] = std::move(occ);
+    per.push_back(std::move(p));
+  }
+  jf["per_light"] = std::move(per);
+  return jf;
+}
+
 }  // namespace
 
 void write_summary_json(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
-  for (std::size_t m = 0; m < maps.size(); ++m)
-    if (maps[m].faces.size() != scene.faces.size())
-      throw std::invalid_argument("write_summary_json: shadow map " + std::to_string(m) + " has " +
-                                  std::to_string(maps[m].faces.size()) + " faces, the scene " +
-                                  std::to_string(scene.faces.size()));
-
+  jsonw::check_map_sizes("write_summary_json", "shadow map", scene, maps);
   Json root;
-  root["scene"] = {{"faces", scene.faces.size()},
-                   {"meshes", scene.meshes.size()},
-                   {"input_faces", scene.input_faces},
-                   {"dropped_faces", scene.dropped_faces},
-                   {"triangulated_faces", scene.triangulated_faces}};
-
+  root["scene"] = scene_json(scene);
   Json lights = Json::array();
   for (const OcclusionMap& map : maps) {
     Json l;
-    l["light"] = map.light;
-    const bool known = map.light >= 0 && map.light < static_cast<int>(scene.lights.size());
-    if (known) {
-      const Light& L = scene.lights[map.light];
-      l["name"] = L.name;
-      l["type"] = L.is_sun() ? "sun" : "point";
-      if (L.is_sun()) {
-        l["direction"] = vec3(L.direction.x(), L.direction.y(), L.direction.z());
-        l["direction_exact"] = vec3_exact(L.direction.x(), L.direction.y(), L.direction.z());
-      } else {
-        l["position"] = vec3(L.position.x(), L.position.y(), L.position.z());
-        l["position_exact"] = vec3_exact(L.position.x(), L.position.y(), L.position.z());
-      }
-    } else {
-      l["name"] = nullptr;
-      l["type"] = nullptr;
-    }
-    Total area, lit, shadow;
-    for (const FaceOcclusion& fs : map.faces) {
-      area.add(fs.area);
-      lit.add(fs.exposed_area);
-      shadow.add(fs.hidden_area);
-    }
-    Json t;
-    t["area"] = area.value;
-    t["area_exact"] = area.exact_json();
-    t["lit_area"] = lit.value;
-    t["lit_area_exact"] = lit.exact_json();
-    t["shadow_area"] = shadow.value;
-    t["shadow_area_exact"] = shadow.exact_json();
-    if (!area.rational || !lit.rational || !shadow.rational)
-      t["total_exact_note"] =
-          "some faces are not axis-aligned and have an irrational area (planar * sqrt(scale)); a "
-          "total of such terms is not one rational, so the exact totals are null (per-face exact "
-          "areas are in \"faces\")";
-    l["totals"] = std::move(t);
+    light_identity(scene, map, l);
+    l["totals"] = light_totals(map);
     l["stats"] = stats_json(map.stats);
     lights.push_back(std::move(l));
   }
   root["lights"] = std::move(lights);
-
   Json faces = Json::array();
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) {
-    const Face& f = scene.faces[i];
-    Json jf;
-    jf["face_id"] = f.face_id;
-    jf["part"] = f.part;
-    jf["mesh_id"] = f.mesh_id;
-    jf["mesh"] = f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size())
-                     ? Json(scene.meshes[f.mesh_id].name)
-                     : Json(nullptr);
-    Json per = Json::array();
-    for (const OcclusionMap& map : maps) {
-      const FaceOcclusion& fs = map.faces[i];
-      Json p;
-      p["light"] = map.light;
-      p["state"] = to_string(fs.state);
-      p["area"] = fs.area.value();
-      p["area_exact"] = fs.area.exact_string();
-      p["lit_area"] = fs.exposed_area.value();
-      p["lit_area_exact"] = fs.exposed_area.exact_string();
-      p["shadow_area"] = fs.hidden_area.value();
-      p["shadow_area_exact"] = fs.hidden_area.exact_string();
-      Json occ = Json::array();
-      for (int j : fs.occluders)
-        occ.push_back(j >= 0 && j < static_cast<int>(scene.faces.size()) ? Json(scene.faces[j].face_id)
-                                                                         : Json(nullptr));
-      p["occluders"] = std::move(occ);
-      per.push_back(std::move(p));
-    }
-    jf["per_light"] = std::move(per);
-    faces.push_back(std::move(jf));
-  }
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps));
   root["faces"] = std::move(faces);
-
   Json diags = Json::array();
   for (const Diagnostic& d : scene.diagnostics) diags.push_back({{"where", d.where}, {"what", d.what}});
   root["diagnostics"] = std::move(diags);
-
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, "", "cannot write");
-  out << root.dump(2) << '\n';
-  out.flush();
-  if (!out) throw InputError(path, "", "cannot write");
+  jsonw::write_json(path, root, 2);
 }
 
 }  // namespace sciagraph::io
