@@ -16,14 +16,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
 using namespace sciagraph;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -397,7 +395,7 @@ BOOST_AUTO_TEST_CASE(recognition) {
 
 BOOST_AUTO_TEST_CASE(error_paths) {
   std::string el;
-  input_error([] { io::read_cityjson(kDir + "bad/vertex_index_range.city.json"); }, &el);
+  input_error([] { io::read_cityjson(std::string(SCIAGRAPH_DATA_DIR) + "/bad/vertex_index_range.city.json"); }, &el);
   BOOST_CHECK_EQUAL(el, "CityObjects[\"NL.IMBAG.Pand.0503100000031316\"].geometry[0].boundaries[0][2][0][2]");
   input_error([] { io::parse_cityjson(R"({"type": "CityJSON", "version": "2.0", "CityObjects": {"a b": {"type": 3}},
                                           "vertices": []})", "t.json"); }, &el);
@@ -408,34 +406,6 @@ BOOST_AUTO_TEST_CASE(error_paths) {
   BOOST_CHECK(big.find("t.json: vertices[0][0]: integer 9007199254740993 is not exact as a double") != std::string::npos);
   const std::string msg = input_error([] { io::read_cityjson(kDir + "no_such_file.city.json"); });
   BOOST_CHECK(msg.find("no_such_file.city.json: file not found") != std::string::npos);
-}
-
-// Every file under data/cityjson/bad/ is rejected with the message of its .expected sibling
-// (the data/bad/ catalogue's format; see data/cityjson/bad/README.md).
-BOOST_AUTO_TEST_CASE(bad_files) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(kDir + "bad")) {
-    const std::string n = e.path().filename().string();
-    if (n != "README.md" && e.path().extension() != ".expected") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  BOOST_CHECK_EQUAL(files.size(), 26u);
-  for (const auto& p : files) {
-    BOOST_TEST_CONTEXT(p.filename().string()) {
-      std::ifstream ex(p.string() + ".expected");
-      std::string expected;
-      std::getline(ex, expected);
-      BOOST_REQUIRE_MESSAGE(!expected.empty(), "no expected message");
-      const bool geo = io::is_geojson(p.string());
-      BOOST_CHECK(geo != io::is_cityjson(p.string()));
-      const std::string msg = input_error([&] {
-        if (geo) io::read_geojson(p.string());
-        else io::read_cityjson(p.string());
-      });
-      BOOST_CHECK_MESSAGE(msg.find(expected) != std::string::npos,
-                          "message '" << msg << "' does not contain '" << expected << "'");
-    }
-  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
