@@ -149,8 +149,8 @@ BOOST_AUTO_TEST_CASE(obj_open_and_inconsistent_cubes_are_not_closed) {
 
 BOOST_AUTO_TEST_CASE(obj_nonmanifold_faces_keep_file_order) {
   TempDir t;
-  // Three triangles on one edge (1-2): OpenMesh cannot add the third to the connectivity; the
-  // face list must still be the file's.
+  // Three triangles on one edge (1-2), which OpenMesh's importer would add on duplicated vertices:
+  // the face list and the vertices must still be the file's.
   RawMesh m = io::read_mesh(t.write("fan.obj",
                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
                                     "f 1 2 3\nf 2 1 4\nf 1 2 5\nf 3 2 5 4\n"));
