@@ -1,4 +1,7 @@
-// Tests of io/mesh.h and io/scene_json.h: suites mesh_io, scene_json, bad_input.
+// Tests of io/mesh.h and io/scene_json.h: suites mesh_io, scene_json; and bad_input, the
+// catalogue data/bad/ through every reader (mesh files, scene files, CityJSON, GeoJSON).
+#include "sciagraph/io/cityjson.h"
+#include "sciagraph/io/geojson.h"
 #include "sciagraph/io/mesh.h"
 #include "sciagraph/io/scene_json.h"
 
@@ -91,6 +94,13 @@ std::string tetra_binary_stl() {
   return s;
 }
 
+// Closedness as the scene decides it (add_mesh; readers leave RawMesh::closed false).
+bool closed_in_scene(const RawMesh& m) {
+  Scene s;
+  add_mesh(s, m);
+  return s.meshes.at(0).closed;
+}
+
 const char* kCubeFaces =
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 1 5 8 4\nf 2 3 7 6\n";
 const char* kCubeVerts =
@@ -103,6 +113,7 @@ BOOST_AUTO_TEST_SUITE(mesh_io)
 
 BOOST_AUTO_TEST_CASE(obj_cube_counts_order_closed) {
   RawMesh m = io::read_mesh(kData + "/meshes/cube.obj");
+  BOOST_CHECK(!m.closed);  // the reader does not decide closedness
   BOOST_CHECK_EQUAL(m.name, "cube");
   BOOST_CHECK_EQUAL(m.source, kData + "/meshes/cube.obj");
   BOOST_REQUIRE_EQUAL(m.vertices.size(), 8u);
@@ -113,7 +124,7 @@ BOOST_AUTO_TEST_CASE(obj_cube_counts_order_closed) {
   BOOST_CHECK(m.faces[1] == face({4, 5, 6, 7}));
   BOOST_CHECK(m.faces[5] == face({1, 2, 6, 5}));
   BOOST_CHECK(m.vertices[6] == (Vec3d{1, 1, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
   // Source lines of the faces (comments in between).
   BOOST_REQUIRE_EQUAL(m.face_lines.size(), 6u);
   BOOST_CHECK_EQUAL(m.face_lines[0], 11);
@@ -127,19 +138,19 @@ BOOST_AUTO_TEST_CASE(obj_open_and_inconsistent_cubes_are_not_closed) {
   std::string five = faces.substr(0, faces.rfind("f 2 3 7 6"));
   RawMesh open = io::read_mesh(t.write("open.obj", std::string(kCubeVerts) + five));
   BOOST_CHECK_EQUAL(open.faces.size(), 5u);
-  BOOST_CHECK(!open.closed);
+  BOOST_CHECK(!closed_in_scene(open));
   // One face flipped: no boundary once duplicated, but inconsistent orientation.
   std::string flipped = std::string(kCubeVerts) + "f 1 2 3 4\n" + faces.substr(faces.find('\n') + 1);
   RawMesh bad = io::read_mesh(t.write("flipped.obj", flipped));
   BOOST_CHECK_EQUAL(bad.faces.size(), 6u);
   BOOST_CHECK(bad.faces[0] == face({0, 1, 2, 3}));  // kept as in the file
-  BOOST_CHECK(!bad.closed);
+  BOOST_CHECK(!closed_in_scene(bad));
 }
 
 BOOST_AUTO_TEST_CASE(obj_nonmanifold_faces_keep_file_order) {
   TempDir t;
-  // Three triangles on one edge (1-2): OpenMesh cannot add the third to the connectivity; the
-  // face list must still be the file's.
+  // Three triangles on one edge (1-2), which OpenMesh's importer would add on duplicated vertices:
+  // the face list and the vertices must still be the file's.
   RawMesh m = io::read_mesh(t.write("fan.obj",
                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
                                     "f 1 2 3\nf 2 1 4\nf 1 2 5\nf 3 2 5 4\n"));
@@ -147,7 +158,9 @@ BOOST_AUTO_TEST_CASE(obj_nonmanifold_faces_keep_file_order) {
   BOOST_CHECK(m.faces[2] == face({0, 1, 4}));
   BOOST_CHECK(m.faces[3] == face({2, 1, 4, 3}));
   BOOST_CHECK_EQUAL(m.vertices.size(), 5u);  // no duplicated vertices leak into the RawMesh
-  BOOST_CHECK(!m.closed);
+  RawMesh fan = m;
+  fan.faces.pop_back();  // non-planar, its projection not simple: add_mesh would reject it
+  BOOST_CHECK(!closed_in_scene(fan));  // three faces on edge 1-2
 }
 
 BOOST_AUTO_TEST_CASE(obj_relative_indices_slashes_and_repeats) {
@@ -182,7 +195,7 @@ BOOST_AUTO_TEST_CASE(obj_uppercase_extension) {
   RawMesh m = io::read_mesh(t.write("CUBE.OBJ", std::string(kCubeVerts) + kCubeFaces));
   BOOST_CHECK_EQUAL(m.faces.size(), 6u);
   BOOST_CHECK_EQUAL(m.name, "CUBE");
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(obj_with_byte_order_mark_and_crlf) {
@@ -198,7 +211,7 @@ BOOST_AUTO_TEST_CASE(off_quad_is_open) {
   BOOST_REQUIRE_EQUAL(m.faces.size(), 1u);
   BOOST_CHECK(m.faces[0] == face({0, 1, 2, 3}));
   BOOST_CHECK(m.vertices[2] == (Vec3d{1, 1, 0}));
-  BOOST_CHECK(!m.closed);
+  BOOST_CHECK(!closed_in_scene(m));
   BOOST_CHECK((m.face_lines == std::vector<int>{8}));
 }
 
@@ -213,7 +226,7 @@ BOOST_AUTO_TEST_CASE(off_variants_counts_on_header_line_and_colours) {
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[3] == face({1, 3, 2}));
   BOOST_CHECK(m.vertices[3] == (Vec3d{0, 0, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(off_binary_tetra) {
@@ -242,7 +255,7 @@ BOOST_AUTO_TEST_CASE(off_binary_tetra) {
   BOOST_CHECK_EQUAL(m.vertices[3][2], double(0.1f));
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[3] == face({1, 2, 3}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_pentagon_stays_a_pentagon) {
@@ -253,7 +266,7 @@ BOOST_AUTO_TEST_CASE(ply_pentagon_stays_a_pentagon) {
   BOOST_CHECK_EQUAL(m.vertices[0][0], 1.0);
   BOOST_CHECK_EQUAL(m.vertices[1][0], 0.30901699437494745);  // a double property stays a double
   BOOST_CHECK_EQUAL(m.vertices[3][1], -0.5877852522924731);
-  BOOST_CHECK(!m.closed);
+  BOOST_CHECK(!closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_binary_cube_closed_in_order) {
@@ -278,7 +291,7 @@ BOOST_AUTO_TEST_CASE(ply_binary_cube_closed_in_order) {
   for (int i = 0; i < 6; ++i)
     BOOST_CHECK(m.faces[i] == std::vector<int>(f[i], f[i] + 4));
   BOOST_CHECK(m.vertices[6] == (Vec3d{1, 1, 1}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(ply_face_with_repeated_vertex_is_not_dropped) {
@@ -367,7 +380,7 @@ BOOST_AUTO_TEST_CASE(stl_ascii_tetra_closed) {
   BOOST_CHECK(m.vertices[1] == (Vec3d{0, 1, 0}));
   BOOST_CHECK(m.faces[3] == face({2, 1, 3}));
   BOOST_CHECK((m.face_lines == std::vector<int>{2, 9, 16, 23}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
 }
 
 BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
@@ -376,7 +389,7 @@ BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
   BOOST_CHECK_EQUAL(m.vertices.size(), 4u);
   BOOST_REQUIRE_EQUAL(m.faces.size(), 4u);
   BOOST_CHECK(m.faces[1] == face({0, 2, 3}));
-  BOOST_CHECK(m.closed);
+  BOOST_CHECK(closed_in_scene(m));
   // A binary STL whose header starts with "solid" is still binary (size matches).
   std::string s = tetra_binary_stl();
   s.replace(0, 5, "solid");
@@ -389,7 +402,7 @@ BOOST_AUTO_TEST_CASE(stl_binary_tetra_closed_and_degenerate_kept) {
       "vertex 0 1 0\nendloop\nendfacet\nendsolid d\n"));
   BOOST_REQUIRE_EQUAL(d.faces.size(), 2u);
   BOOST_CHECK(d.faces[0] == face({0, 0, 1}));
-  BOOST_CHECK(!d.closed);
+  BOOST_CHECK(!closed_in_scene(d));
 }
 
 BOOST_AUTO_TEST_CASE(errors_name_file_and_line) {
@@ -602,6 +615,11 @@ BOOST_AUTO_TEST_CASE(inline_closed_claim_is_verified) {
   const std::string flipped = R"("vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]],
                                  "faces": [[0,1,2],[0,1,3],[0,3,2],[1,2,3]], "closed": true)";
   CHECK_CONTAINS(parse_error("{\"meshes\": [{" + flipped + "}]}"), "meshes[0].closed: mesh is not closed");
+  // The claim is checked against the scene's verdict: a face that ends on a copy of its first
+  // vertex (the same point) still closes the tetrahedron (OpenMesh's test, used before, said no).
+  const std::string copy = R"("vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1],[0,0,0]],
+                              "faces": [[0,2,1,4],[0,1,3],[0,3,2],[1,2,3]], "closed": true)";
+  BOOST_CHECK(parse("{\"meshes\": [{" + copy + "}]}").scene.meshes.at(0).closed);
 }
 
 BOOST_AUTO_TEST_CASE(documented_example_parses) {
@@ -737,7 +755,8 @@ BOOST_AUTO_TEST_SUITE_END()
 
 // ============================================================================================
 // bad_input: every file under data/bad/ (or the files given after "--") must be rejected with
-// an InputError whose message contains the one line of its sibling FILE.expected.
+// an InputError whose message contains the one line of its sibling FILE.expected. The reader is
+// chosen as a caller would (data/bad/README.md): CityJSON, GeoJSON, a scene (.json), a mesh.
 BOOST_AUTO_TEST_SUITE(bad_input)
 
 namespace {
@@ -758,10 +777,14 @@ void check_bad_file(const std::string& path) {
     BOOST_REQUIRE_MESSAGE(!expected.empty(), path << ".expected is empty");
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const bool city = io::is_cityjson(path), geo = io::is_geojson(path);
+    BOOST_CHECK_MESSAGE(!(city && geo), path << " is recognised as both CityJSON and GeoJSON");
     std::string msg;
     bool thrown = false;
     try {
-      if (ext == ".json") io::read_scene(path);
+      if (city) io::read_cityjson(path);
+      else if (geo) io::read_geojson(path);
+      else if (ext == ".json") io::read_scene(path);
       else io::read_mesh(path);
     } catch (const InputError& e) {
       thrown = true;
@@ -789,7 +812,7 @@ BOOST_AUTO_TEST_CASE(files) {
       paths.push_back(e.path().string());
     }
     std::sort(paths.begin(), paths.end());
-    BOOST_CHECK_GE(paths.size(), 14u);
+    BOOST_CHECK_GE(paths.size(), 50u);  // 24 mesh and scene files, 26 CityJSON and GeoJSON ones
   }
   for (const auto& p : paths) check_bad_file(p);
 }
