@@ -22,7 +22,9 @@ endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# CGAL ships a FindOpenMesh module that shadows OpenMesh's own config: ask for the config.
+# OpenMesh: no stage links it since closedness is decided once, in add_mesh (core/scene.cpp);
+# kept for the raster back end's vertex normals. CGAL ships a FindOpenMesh module that shadows
+# OpenMesh's own config: ask for the config.
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(nlohmann_json 3 REQUIRED)

@@ -520,3 +520,30 @@ BOOST_AUTO_TEST_CASE(the_generator_makes_what_it_says) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Big faces (issue: real city models): a face of 200,000 vertices is read and shadowed like any
+// other. A running sum of its Newell normal or area on lazy numbers built a 200,000-deep DAG
+// whose exact evaluation overflowed the stack (SIGSEGV); ear clipping took a minute.
+BOOST_AUTO_TEST_SUITE(shadows_big_faces)
+
+BOOST_AUTO_TEST_CASE(a_200000_vertex_face_under_a_square) {
+  const int n = 200000;
+  std::vector<Vec3d> circle;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;  // on the grid of 1/1024: not convex, many collinear runs
+    circle.push_back({std::round(10 * std::cos(a) * 1024) / 1024, std::round(10 * std::sin(a) * 1024) / 1024, 0});
+  }
+  Scene s;
+  add_mesh(s, polygons({circle}, "disc"));
+  add_mesh(s, polygons({{{-3, -3, 5}, {3, -3, 5}, {3, 3, 5}, {-3, 3, 5}}}, "roof"));
+  s.lights.push_back(sun_from_direction({0, 0, 1}));
+  BOOST_REQUIRE_EQUAL(s.faces.size(), 2u);
+  const OcclusionMap m = compute_shadows(s, 0);
+  const FaceOcclusion& disc = m.faces[0];
+  BOOST_CHECK(disc.hidden_area.planar == 36);  // the roof straight above, inside the disc
+  BOOST_CHECK(disc.exposed_area.planar == area(s.faces[0].polygon) - 36);
+  BOOST_CHECK(disc.area.planar == area(s.faces[0].polygon));
+  BOOST_CHECK(disc.state == FaceState::Facing && !s.faces[0].convex && s.faces[0].triangles.size() > 1000);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -51,7 +51,7 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
     const FaceOcclusion& fs = map.faces[i];
     const std::string at = where + ": face " + std::to_string(i) + " (id " + std::to_string(f.face_id) +
                            (f.part ? "." + std::to_string(f.part) : std::string()) + ")";
-    const FT fa = f.polygon.area();
+    const FT fa = area(f.polygon);
     if (!(fs.area == f.area())) fail(at + ": area differs from the face's");
     if (fs.exposed_area.planar + fs.hidden_area.planar != fa)
       fail(at + ": lit_area + shadow_area = " + rational_string(fs.exposed_area.planar + fs.hidden_area.planar) +
@@ -64,7 +64,7 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
         fail(at + ": area scale differs from the face's");
     for (const auto* region : {&fs.exposed, &fs.hidden})
       for (const auto& piece : *region)
-        if (!CGAL::is_positive(area(piece)) || !CGAL::is_positive(piece.outer_boundary().area()))
+        if (!CGAL::is_positive(area(piece)) || !CGAL::is_positive(area(piece.outer_boundary())))
           fail(at + ": a piece with non-positive area or a clockwise outer boundary");
     if (fs.state != FaceState::Facing && !fs.exposed.empty()) fail(at + ": not lit but has lit pieces");
     // lit ∪ shadow == face, lit ∩ shadow of zero area (exact Booleans unless trivially so).

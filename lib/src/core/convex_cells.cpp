@@ -12,6 +12,7 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <deque>
 #include <utility>
@@ -23,7 +24,7 @@ namespace {
 struct FaceInfo {
   int nesting = -1;  // number of constraints crossed from the infinite face; -1: not reached
 };
-using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;  // index in the input loop
 using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
@@ -52,6 +53,27 @@ void mark_nesting(Cdt& cdt) {
 }
 
 }  // namespace
+
+bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<int, 3>>& tris) {
+  const std::size_t n = loop.size();
+  if (n < 3) return false;
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    vh[k] = cdt.insert(loop[k]);
+    vh[k]->info() = static_cast<int>(k);
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (vh[k] != vh[(k + 1) % n]) cdt.insert_constraint(vh[k], vh[(k + 1) % n]);
+  if (cdt.number_of_vertices() != n) return false;  // repeated points: not a simple loop
+  mark_nesting(cdt);
+  std::vector<std::array<int, 3>> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info().nesting % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  if (out.size() != n - 2) return false;  // crossing constraints added points or faces
+  tris = std::move(out);
+  return true;
+}
 
 void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out) {
   if (p.number_of_holes() == 0) {

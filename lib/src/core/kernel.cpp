@@ -50,16 +50,45 @@ std::string ExactArea::exact_string() const {
   return rational_string(planar) + "*sqrt(" + rational_string(scale_sq) + ")";
 }
 
+FT pairwise_sum(std::vector<FT> terms) {
+  if (terms.empty()) return FT(0);
+  // Pairs, then pairs of pairs: the lazy DAG is ceil(log2 n) deep (a running sum is n deep, and
+  // its first exact evaluation recurses n times: a stack overflow at 200,000 terms).
+  while (terms.size() > 1) {
+    std::vector<FT> next;
+    next.reserve((terms.size() + 1) / 2);
+    for (std::size_t i = 0; i + 1 < terms.size(); i += 2) next.push_back(terms[i] + terms[i + 1]);
+    if (terms.size() % 2 == 1) next.push_back(terms.back());
+    terms.swap(next);
+  }
+  return terms[0];
+}
+
+FT area(const Polygon2& p) {
+  const std::size_t n = p.size();
+  if (n < 3) return FT(0);
+  std::vector<FT> terms;
+  terms.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = p[i];
+    const Point2& b = p[(i + 1) % n];
+    terms.push_back(a.x() * b.y() - b.x() * a.y());
+  }
+  return pairwise_sum(std::move(terms)) / 2;
+}
+
 FT area(const PolygonWithHoles2& p) {
-  FT a = p.outer_boundary().area();
-  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a += h->area();  // holes are clockwise
-  return a;
+  if (!p.has_holes()) return area(p.outer_boundary());
+  std::vector<FT> terms{area(p.outer_boundary())};
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) terms.push_back(area(*h));  // holes are clockwise
+  return pairwise_sum(std::move(terms));
 }
 
 FT area(const std::vector<PolygonWithHoles2>& ps) {
-  FT a = 0;
-  for (const auto& p : ps) a += area(p);
-  return a;
+  std::vector<FT> terms;
+  terms.reserve(ps.size());
+  for (const auto& p : ps) terms.push_back(area(p));
+  return pairwise_sum(std::move(terms));
 }
 
 double nearest_double(const FT& x) {

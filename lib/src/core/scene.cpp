@@ -1,5 +1,7 @@
 #include "sciagraph/core/scene.h"
 
+#include "sciagraph/core/convex_cells.h"
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -16,17 +18,21 @@ std::string where(const RawMesh& raw, int f) {
   return s.str();
 }
 
+// The exact Newell normal, its terms summed pairwise (kernel.h): a face of 200,000 vertices
+// summed term by term built a 200,000-deep lazy DAG whose exact evaluation overflowed the stack.
 Vector3 newell(const std::vector<Point3>& v) {
-  FT x = 0, y = 0, z = 0;
   const std::size_t n = v.size();
+  std::vector<FT> x, y, z;
+  x.reserve(n), y.reserve(n), z.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Point3& a = v[i];
     const Point3& b = v[(i + 1) % n];
-    x += (a.y() - b.y()) * (a.z() + b.z());
-    y += (a.z() - b.z()) * (a.x() + b.x());
-    z += (a.x() - b.x()) * (a.y() + b.y());
+    x.push_back((a.y() - b.y()) * (a.z() + b.z()));
+    y.push_back((a.z() - b.z()) * (a.x() + b.x()));
+    z.push_back((a.x() - b.x()) * (a.y() + b.y()));
   }
-  return Vector3(FT(CGAL::exact(x)), FT(CGAL::exact(y)), FT(CGAL::exact(z)));
+  const FT nx = pairwise_sum(std::move(x)), ny = pairwise_sum(std::move(y)), nz = pairwise_sum(std::move(z));
+  return Vector3(FT(CGAL::exact(nx)), FT(CGAL::exact(ny)), FT(CGAL::exact(nz)));
 }
 
 int dominant_axis(const Vector3& n) {
@@ -49,7 +55,11 @@ void chart_axes(const Vector3& n, int k, int& ua, int& ub) {
 
 Point2 to_chart(const Point3& p, int ua, int ub) { return Point2(p.cartesian(ua), p.cartesian(ub)); }
 
-// Exact ear clipping of a simple counter-clockwise polygon; returns index triples.
+// Exact ear clipping of a simple counter-clockwise polygon; returns index triples. O(n²) and
+// more: beyond kEarClipMax vertices the constrained triangulation (core/convex_cells.h) is used
+// instead (a face of 200,000 vertices took 56 s, nearly all here). Small faces keep ear clipping,
+// so the triangles of the bundled and degenerate scenes stay as they were.
+constexpr std::size_t kEarClipMax = 256;
 bool ear_clip(const std::vector<Point2>& pts, std::vector<std::array<int, 3>>& tris) {
   std::vector<int> idx(pts.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
@@ -100,7 +110,10 @@ bool make_face(Face& f) {
   f.polygon = Polygon2(c.begin(), c.end());
   f.convex = f.polygon.is_convex();
   bbox_of(f);
-  if (!f.convex && f.polygon.is_simple()) ear_clip(c, f.triangles);
+  if (!f.convex && f.polygon.is_simple()) {
+    if (c.size() <= kEarClipMax) ear_clip(c, f.triangles);
+    else detail::triangulate_simple(c, f.triangles);
+  }
   return true;
 }
 
@@ -191,7 +204,7 @@ Point3 Face::lift(const Point2& p) const {
 
 Point2 Face::chart(const Point3& p) const { return to_chart(p, ua, ub); }
 
-ExactArea Face::area() const { return ExactArea{polygon.area(), area_scale_sq()}; }
+ExactArea Face::area() const { return ExactArea{sciagraph::area(polygon), area_scale_sq()}; }
 
 namespace {
 
@@ -260,7 +273,8 @@ void triangulate_non_planar(const InputFace& in, const Face& f, Scene& scene, st
   for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
   std::vector<std::array<int, 3>> tris;
   Polygon2 proj(c.begin(), c.end());
-  if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE || !ear_clip(c, tris))
+  if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE ||
+      !(c.size() <= kEarClipMax ? ear_clip(c, tris) : detail::triangulate_simple(c, tris)))
     throw InputError(in.raw.source, in.where_in_source(),
                      "non-planar face whose projection is not simple (cannot triangulate)");
   scene.triangulated_faces++;

@@ -34,7 +34,7 @@ double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const Face& f, co
     ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
   }
   polys->InsertNextCell(ids);
-  return ExactArea{CGAL::abs(ring.area()), f.area_scale_sq()}.value();
+  return ExactArea{CGAL::abs(area(ring)), f.area_scale_sq()}.value();
 }
 
 FaceArrays::FaceArrays() {

@@ -6,6 +6,7 @@
 
 #include "sciagraph/core/kernel.h"
 
+#include <array>
 #include <vector>
 
 namespace sciagraph::detail {
@@ -14,5 +15,10 @@ namespace sciagraph::detail {
 /// outer boundary itself when p has no hole (not necessarily convex), else the triangles of p's
 /// constrained triangulation (convex).
 void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out);
+
+/// Triangles (indices into `loop`, counter-clockwise) of a simple counter-clockwise loop, from
+/// the same constrained triangulation: O(n log n), for faces with thousands of vertices. False
+/// (tris untouched) when the loop is not simple (repeated points, crossing edges).
+bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<int, 3>>& tris);
 
 }  // namespace sciagraph::detail

@@ -56,6 +56,12 @@ struct ExactArea {
   bool operator==(const ExactArea& o) const { return planar == o.planar && scale_sq == o.scale_sq; }
 };
 
+/// Exact sum of the terms, added pairwise: the lazy construction DAG is ceil(log2 n) deep, so that
+/// sums over the vertices of a face with 10^5–10^6 vertices never recurse deeply when evaluated.
+FT pairwise_sum(std::vector<FT> terms);
+
+/// Exact signed area of a polygon (shoelace terms summed pairwise; same value as Polygon_2::area).
+FT area(const Polygon2& p);
 /// Exact signed area of a polygon with holes (outer minus holes).
 FT area(const PolygonWithHoles2& p);
 /// Exact sum of the areas of a set of polygons with holes.

@@ -129,8 +129,8 @@ struct CityMeshes {
   std::vector<std::vector<CityMeshFace>> faces;  ///< faces[m][f] describes meshes[m].faces[f]
 };
 
-/// Meshes of the model's surfaces: only the vertices used, re-indexed; `closed` is false (the
-/// caller may test it). Apply local_to_real(...).transform in add_mesh for real coordinates, or
+/// Meshes of the model's surfaces: only the vertices used, re-indexed; `closed` is left false
+/// (add_mesh decides closedness). Apply local_to_real(...).transform in add_mesh for real coordinates, or
 /// stay in the local frame (small numbers, fast) — a shadow direction then maps by diag(1/scale).
 CityMeshes to_meshes(const CityModel& model, const CityMeshOptions& opt = {});
 
