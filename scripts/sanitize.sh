@@ -8,6 +8,8 @@
 # line; exit status 0 when every test passed.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+# ccache: paths relative to the checkout, so that another clone of the same sources hits the cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
 build=${1:-$here/build-asan}
 sanitizers=${SCIAGRAPH_SANITIZE:-address,undefined}
 jobs=${JOBS:-$(nproc)}

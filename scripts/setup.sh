@@ -5,6 +5,8 @@
 # e.g. clang for scripts/fuzz.sh) and stops: the checked builds reuse this list.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+# ccache: paths relative to the checkout, so that another clone of the same sources hits the cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
 packages_only=0
 extra=()
 if [[ ${1:-} == --packages-only ]]; then packages_only=1; shift; extra=("$@"); set --; fi
