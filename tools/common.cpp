@@ -52,7 +52,10 @@ void add_city_model(const std::string& path, Scene& scene) {
   const io::CityModel model = io::read_cityjson(path);
   const io::FrameMap frame = io::local_to_real(model, io::real_origin(model));
   const io::CityMeshes cm = io::to_meshes(model);
-  for (const RawMesh& raw : cm.meshes) add_mesh(scene, raw, Material{}, frame.transform);
+  for (RawMesh raw : cm.meshes) {
+    raw.lenient = true;  // real data: a self-intersecting ring is dropped and reported
+    add_mesh(scene, raw, Material{}, frame.transform);
+  }
   scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
 }
 
@@ -61,7 +64,10 @@ void add_footprints(const std::string& path, Scene& scene) {
   io::GeoReadOptions opt;
   opt.ground_plane = true;
   const io::GeoModel model = io::read_geojson(path, opt);
-  for (const RawMesh& raw : model.meshes) add_mesh(scene, raw);
+  for (RawMesh raw : model.meshes) {
+    raw.lenient = true;
+    add_mesh(scene, raw);
+  }
   scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
 }
 

@@ -43,6 +43,23 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scene)
 
+BOOST_AUTO_TEST_CASE(a_lenient_mesh_drops_a_self_intersecting_face) {
+  // Real city data (RawMesh::lenient): one bad ring is dropped and reported, the rest kept;
+  // without it the same face is an InputError naming it.
+  RawMesh m = polygons({{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 4, 0}},   // edges 2 and 4 cross
+                        {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}}, "city");
+  Scene strict;
+  BOOST_CHECK_THROW(add_mesh(strict, m), InputError);
+  m.lenient = true;
+  Scene s;
+  add_mesh(s, m);
+  BOOST_CHECK_EQUAL(s.faces.size(), 1u);
+  BOOST_CHECK_EQUAL(s.faces[0].face_id, 1);
+  BOOST_CHECK_EQUAL(s.dropped_faces, 1);
+  BOOST_REQUIRE_EQUAL(s.diagnostics.size(), 1u);
+  BOOST_CHECK_EQUAL(s.diagnostics[0].what, "self-intersecting face dropped");
+}
+
 BOOST_AUTO_TEST_CASE(charts_are_counter_clockwise_and_lift_exactly) {
   Scene s;
   add_mesh(s, make_box(0, 0, 0, 1, 2, 3));

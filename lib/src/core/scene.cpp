@@ -324,7 +324,12 @@ void add_input_face(const InputFace& in, const std::vector<Point3>& vertices, Sc
   for (const auto& p : f.vertices)
     if (f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) { planar = false; break; }
   if (!planar) return triangulate_non_planar(in, f, scene, faces);
-  if (!f.polygon.is_simple()) throw InputError(in.raw.source, in.where_in_source(), "self-intersecting face");
+  if (!f.polygon.is_simple()) {
+    if (!in.raw.lenient) throw InputError(in.raw.source, in.where_in_source(), "self-intersecting face");
+    scene.dropped_faces++;
+    scene.diagnostics.push_back({in.at, "self-intersecting face dropped"});
+    return;
+  }
   faces.push_back(std::move(f));
 }
 

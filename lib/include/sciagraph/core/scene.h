@@ -50,6 +50,10 @@ struct RawMesh {
   std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from the front
   std::vector<int> face_lines;          ///< optional: the source line of each face, for messages
   bool closed = false;                  ///< not read: add_mesh decides Mesh::closed itself.
+  /// Real-world data (CityJSON, GeoJSON): a self-intersecting face is dropped with a Diagnostic
+  /// instead of an InputError, so that one bad ring does not reject a city model. (A stopgap:
+  /// self-touching rings should be split at the repeated point, holes kept.)
+  bool lenient = false;
                                         ///< Readers leave it false; only core/generate.cpp and
                                         ///< two tests still set it (to be removed with them)
 };
