@@ -12,16 +12,9 @@ using namespace sciagraph::test;
 
 namespace {
 
-// Polygon equality up to the cyclic start (same orientation).
+// Polygon equality up to the cyclic start (same orientation): check/invariants.h's same_cycle.
 bool same_cycle(const Polygon2& a, const std::vector<Point2>& b) {
-  if (a.size() != b.size()) return false;
-  const std::size_t n = b.size();
-  for (std::size_t s = 0; s < n; ++s) {
-    bool ok = true;
-    for (std::size_t k = 0; k < n && ok; ++k) ok = a[(s + k) % n] == b[k];
-    if (ok) return true;
-  }
-  return false;
+  return sciagraph::same_cycle(a, Polygon2(b.begin(), b.end()));
 }
 
 FT q(long p, long r = 1) { return FT(p) / FT(r); }
