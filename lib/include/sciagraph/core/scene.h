@@ -49,6 +49,14 @@ struct RawMesh {
   std::vector<Vec3d> vertices;
   std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from the front
   std::vector<int> face_lines;          ///< optional: the source line of each face, for messages
+  /// Optional, per face: its inner rings (holes), vertex indices, each ring counter-clockwise or
+  /// clockwise (add_mesh orients them). holes[f] may be missing (shorter vector) or empty.
+  std::vector<std::vector<std::vector<int>>> holes;
+  /// Optional, per face: the semantic surface type ("RoofSurface", "WallSurface", …), "" = none.
+  std::vector<std::string> semantics;
+  /// City models: the object's type ("Building", "BuildingPart", …) and parent object ids.
+  std::string object_type;
+  std::vector<std::string> parents;
   bool closed = false;                  ///< not read: add_mesh decides Mesh::closed itself.
   /// Real-world data (CityJSON, GeoJSON): a self-intersecting face is dropped with a Diagnostic
   /// instead of an InputError, so that one bad ring does not reject a city model. (A stopgap:
@@ -76,6 +84,12 @@ struct Face {
   bool convex = false;
   std::vector<std::array<int, 3>> triangles;  ///< exact triangulation (indices into `vertices`)
                                               ///< when the face is not convex, else empty
+  /// Inner rings (holes), planar in the face's plane, each clockwise seen from the front; the
+  /// face is `vertices` minus the holes' interiors. Empty for most faces.
+  std::vector<std::vector<Point3>> holes;
+  std::vector<std::vector<int>> hole_vidx;  ///< indices of holes' vertices in Mesh::vertices
+  std::vector<Polygon2> hole_polygons;      ///< the holes in the chart, clockwise
+  int semantic = -1;  ///< index in Scene::semantics ("RoofSurface", …), -1 = none
   int face_id = 0;   ///< index of the input face across the scene, in input order, 0-based
   int part = 0;      ///< triangle index when a non-planar input face was triangulated, else 0
   int mesh_id = 0;
@@ -109,6 +123,8 @@ struct Mesh {
   int first_face = 0, face_count = 0;  ///< range in Scene::faces
   int first_face_id = 0, input_face_count = 0;  ///< range of input face ids
   std::vector<Point3> vertices;  ///< exact, transformed (used for hulls)
+  std::string object_type;             ///< city models: CityObject type, else ""
+  std::vector<std::string> parents;    ///< city models: parent CityObject ids
 };
 
 struct Light {
@@ -153,6 +169,11 @@ struct Scene {
   int input_faces = 0;        ///< input faces seen, across meshes
   int dropped_faces = 0;      ///< zero-area faces dropped
   int triangulated_faces = 0; ///< non-planar faces triangulated
+  std::vector<std::string> semantics;  ///< semantic surface types named by Face::semantic
+  /// Real coordinates = scene coordinates + origin (city models read relative to an exact local
+  /// origin, io/cityjson.h); written to the outputs so that results map back. 0 for plain meshes.
+  Vec3d origin{0, 0, 0};
+  std::string crs;  ///< coordinate reference system as read ("" = unknown)
 };
 
 /// Convert `raw` exactly, apply `xf`, and append it to `scene` (see the contract above).
