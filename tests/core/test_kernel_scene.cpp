@@ -43,21 +43,32 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scene)
 
-BOOST_AUTO_TEST_CASE(a_lenient_mesh_drops_a_self_intersecting_face) {
-  // Real city data (RawMesh::lenient): one bad ring is dropped and reported, the rest kept;
-  // without it the same face is an InputError naming it.
-  RawMesh m = polygons({{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 4, 0}},   // edges 2 and 4 cross
+BOOST_AUTO_TEST_CASE(a_lenient_mesh_takes_a_self_intersecting_face_as_its_even_odd_region) {
+  // Real city data (RawMesh::lenient): a ring whose edges cross is taken as its even-odd region
+  // (exact crossing point) and reported, the rest kept; without it the same face is an
+  // InputError naming it. Ring (0,0) (4,0) (0,4) (1,4): edges 2 and 4 cross at (4/5, 16/5); the
+  // region is the triangles (0,0) (4,0) X, area 32/5, and X (0,4) (1,4), area 2/5.
+  RawMesh m = polygons({{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 4, 0}},
                         {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}}, "city");
   Scene strict;
   BOOST_CHECK_THROW(add_mesh(strict, m), InputError);
   m.lenient = true;
   Scene s;
   add_mesh(s, m);
-  BOOST_CHECK_EQUAL(s.faces.size(), 1u);
-  BOOST_CHECK_EQUAL(s.faces[0].face_id, 1);
-  BOOST_CHECK_EQUAL(s.dropped_faces, 1);
+  FT a = 0;
+  int parts = 0;
+  for (const auto& f : s.faces)
+    if (f.face_id == 0) {
+      a += f.area().planar;
+      ++parts;
+      BOOST_CHECK(f.polygon.is_simple());
+    }
+  BOOST_CHECK(parts >= 2);
+  BOOST_CHECK(a == FT(34) / FT(5));
+  BOOST_CHECK_EQUAL(s.faces.back().face_id, 1);
+  BOOST_CHECK_EQUAL(s.dropped_faces, 0);
   BOOST_REQUIRE_EQUAL(s.diagnostics.size(), 1u);
-  BOOST_CHECK_EQUAL(s.diagnostics[0].what, "self-intersecting face dropped");
+  BOOST_CHECK(s.diagnostics[0].what.find("self-intersecting face: taken as its even-odd region") == 0);
 }
 
 BOOST_AUTO_TEST_CASE(charts_are_counter_clockwise_and_lift_exactly) {

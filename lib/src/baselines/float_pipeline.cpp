@@ -308,6 +308,8 @@ void FloatPipeline<K>::receive(int i, bool back, const std::vector<int>& cand, c
   r.nP = {sg * R.n[0], sg * R.n[1], sg * R.n[2]};
   r.dP = sg * R.d;
   r.P = Plane(r.nP[0], r.nP[1], r.nP[2], r.dP);
+  // Receivers with holes are beyond this baseline (its Boolean step takes simple receivers).
+  if (R.holes) throw std::runtime_error("a face with holes (not handled by the float pipeline)");
   Poly rpoly;
   for (const auto& v : R.v) rpoly.push_back(P2(v[R.ua], v[R.ub]));
   r.box = rpoly.bbox();
@@ -395,7 +397,8 @@ std::vector<int> FloatPipeline<K>::facing(const FloatScene& fs, std::vector<CGAL
     } else {
       receivers.push_back(i);
     }
-    const std::size_t n = f.v.size();
+    const std::size_t n = static_cast<std::size_t>(f.ring);
+    convex[i] = convex[i] && !f.holes;
     for (std::size_t k = 0; k < n && convex[i]; ++k) {
       const Vec3d &a = f.v[k], &b = f.v[(k + 1) % n], &c = f.v[(k + 2) % n];
       convex[i] = CGAL::orientation(P2(a[f.ua], a[f.ub]), P2(b[f.ua], b[f.ub]), P2(c[f.ua], c[f.ub])) != CGAL::RIGHT_TURN;

@@ -16,18 +16,22 @@ FloatScene to_float(const Scene& scene) {
   for (const Face& f : scene.faces) {
     FloatFace g;
     g.v = to_doubles(f.vertices);
+    g.ring = static_cast<int>(g.v.size());
+    g.holes = f.has_holes();
+    for (const auto& h : f.holes)
+      for (const Vec3d& p : to_doubles(h)) g.v.push_back(p);
     const Vec3d n{to_double(f.normal.x()), to_double(f.normal.y()), to_double(f.normal.z())};
     const double len = norm(n);
     g.n = {n[0] / len, n[1] / len, n[2] / len};
     // The plane through the vertices' mean (the rounded vertices are not exactly coplanar).
     Vec3d c{0, 0, 0};
-    for (const Vec3d& p : g.v) c = detail::add(c, p);
-    c = detail::scale(c, 1.0 / g.v.size());
+    for (int k = 0; k < g.ring; ++k) c = detail::add(c, g.v[k]);
+    c = detail::scale(c, 1.0 / g.ring);
     g.d = -detail::dot(g.n, c);
     g.area = f.area().value();
     g.axis = f.axis, g.ua = f.ua, g.ub = f.ub;
     if (f.convex || f.triangles.empty())
-      for (int k = 1; k + 1 < static_cast<int>(g.v.size()); ++k) g.tris.push_back({0, k, k + 1});
+      for (int k = 1; k + 1 < g.ring; ++k) g.tris.push_back({0, k, k + 1});
     else
       g.tris = f.triangles;
     g.two_sided = scene.meshes[f.mesh_id].material.two_sided;

@@ -51,7 +51,7 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
     const FaceOcclusion& fs = map.faces[i];
     const std::string at = where + ": face " + std::to_string(i) + " (id " + std::to_string(f.face_id) +
                            (f.part ? "." + std::to_string(f.part) : std::string()) + ")";
-    const FT fa = area(f.polygon);
+    const FT fa = f.area().planar;
     if (!(fs.area == f.area())) fail(at + ": area differs from the face's");
     if (fs.exposed_area.planar + fs.hidden_area.planar != fa)
       fail(at + ": lit_area + shadow_area = " + rational_string(fs.exposed_area.planar + fs.hidden_area.planar) +
@@ -68,7 +68,7 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
           fail(at + ": a piece with non-positive area or a clockwise outer boundary");
     if (fs.state != FaceState::Facing && !fs.exposed.empty()) fail(at + ": not lit but has lit pieces");
     // lit ∪ shadow == face, lit ∩ shadow of zero area (exact Booleans unless trivially so).
-    const Region face{PolygonWithHoles2(f.polygon)};
+    const Region face{f.region()};
     if (fs.exposed.empty() || fs.hidden.empty()) {
       const Region& r = fs.exposed.empty() ? fs.hidden : fs.exposed;
       if (!is_whole_face(r, f.polygon) && !CGAL::is_zero(symmetric_difference_area(r, face)))

@@ -234,8 +234,10 @@ Built build_variant(const json& root, const Variant& v, const Scene* base) {
             std::vector<std::array<int, 3>> tris = f.triangles;
             if (tris.empty())
               for (int k = 1; k + 1 < static_cast<int>(f.vidx.size()); ++k) tris.push_back({0, k, k + 1});
+            std::vector<int> corners = f.vidx;  // Face::triangles index the corners: holes too
+            for (const auto& h : f.hole_vidx) corners.insert(corners.end(), h.begin(), h.end());
             for (const auto& t : tris) {
-              faces.push_back({f.vidx[t[0]], f.vidx[t[1]], f.vidx[t[2]]});
+              faces.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
               out.origin[m].push_back({-1, -1, b});
             }
           }

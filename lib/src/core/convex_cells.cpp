@@ -75,6 +75,57 @@ bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<
   return true;
 }
 
+bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::vector<std::array<int, 3>>& tris) {
+  if (rings.empty()) return false;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    if (rings[r].size() < 3) return false;
+    const Polygon2 ring(rings[r].begin(), rings[r].end());
+    if (!ring.is_simple() || ring.orientation() != (r == 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE)) return false;
+  }
+  Cdt cdt;
+  std::vector<std::vector<Cdt::Vertex_handle>> vh(rings.size());
+  int index = 0;
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (const auto& p : rings[r]) {
+      const std::size_t before = cdt.number_of_vertices();
+      vh[r].push_back(cdt.insert(p));
+      if (cdt.number_of_vertices() > before) vh[r].back()->info() = index;  // the first corner at a point
+      ++index;
+    }
+  const std::size_t distinct = cdt.number_of_vertices();
+  for (const auto& ring : vh)
+    for (std::size_t k = 0; k < ring.size(); ++k) cdt.insert_constraint(ring[k], ring[(k + 1) % ring.size()]);
+  if (cdt.number_of_vertices() != distinct) return false;  // constraints crossed
+  mark_nesting(cdt);
+  std::vector<std::array<int, 3>> out;
+  std::vector<FT> inside;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().nesting % 2 != 1) continue;
+    out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    inside.push_back(CGAL::area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+  }
+  std::vector<FT> expected;
+  for (const auto& ring : rings) expected.push_back(area(Polygon2(ring.begin(), ring.end())));
+  if (pairwise_sum(std::move(inside)) != pairwise_sum(std::move(expected))) return false;  // nested, outside, shared edges
+  tris = std::move(out);
+  return true;
+}
+
+std::vector<Polygon2> even_odd_triangles(const std::vector<std::vector<Point2>>& loops) {
+  Cdt cdt;
+  for (const auto& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      if (loop[k] != loop[(k + 1) % loop.size()]) cdt.insert_constraint(loop[k], loop[(k + 1) % loop.size()]);
+  mark_nesting(cdt);
+  std::vector<Polygon2> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().nesting % 2 != 1) continue;
+    const Point2 tri[3] = {f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()};
+    out.emplace_back(tri, tri + 3);
+  }
+  return out;
+}
+
 void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out) {
   if (p.number_of_holes() == 0) {
     out.push_back(p.outer_boundary());

@@ -221,9 +221,9 @@ std::vector<Point2> sample_face(const Face& f, int count, std::mt19937& rng) {
   for (int c = 0; c < count; ++c) {
     const auto& t = tris[pick(rng)];
     const FT a = w(rng), b = w(rng), d = w(rng);
-    const Point2& p = f.polygon[t[0]];
-    const Point2& q = f.polygon[t[1]];
-    const Point2& r = f.polygon[t[2]];
+    const Point2& p = f.chart_corner(t[0]);
+    const Point2& q = f.chart_corner(t[1]);
+    const Point2& r = f.chart_corner(t[2]);
     const FT s = a + b + d;
     out.emplace_back((a * p.x() + b * q.x() + d * r.x()) / s, (a * p.y() + b * q.y() + d * r.y()) / s);
   }

@@ -34,6 +34,12 @@ FT intersection_area(const Region& a, const Region& b) {
   return set_area(s);
 }
 
+Region union_region(const Region& r) {
+  Region out;
+  make_set(r).polygons_with_holes(std::back_inserter(out));
+  return out;
+}
+
 Region intersection(const Region& a, const Region& b) {
   if (a.empty() || b.empty()) return {};
   PolygonSet s = make_set(a);

@@ -1,10 +1,13 @@
 #include "sciagraph/core/scene.h"
 
 #include "sciagraph/core/convex_cells.h"
+#include "sciagraph/core/polygons.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace sciagraph {
 
@@ -97,16 +100,22 @@ void bbox_of(Face& f) {
   f.bbox = {b.xmin(), b.ymin(), b.zmin(), b.xmax(), b.ymax(), b.zmax()};
 }
 
-// Build a planar face from exact vertices; returns false when its area is zero.
+std::vector<Point2> chart_ring(const std::vector<Point3>& ring, int ua, int ub) {
+  std::vector<Point2> c;
+  c.reserve(ring.size());
+  for (const auto& p : ring) c.push_back(to_chart(p, ua, ub));
+  return c;
+}
+
+// Build a planar face from exact vertices (the outer ring; holes are attached later by
+// attach_holes); returns false when its area is zero.
 bool make_face(Face& f) {
   f.normal = newell(f.vertices);
   if (f.normal == CGAL::NULL_VECTOR) return false;
   f.axis = dominant_axis(f.normal);
   chart_axes(f.normal, f.axis, f.ua, f.ub);
   f.plane = Plane3(f.vertices[0], f.normal);
-  std::vector<Point2> c;
-  c.reserve(f.vertices.size());
-  for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
+  const std::vector<Point2> c = chart_ring(f.vertices, f.ua, f.ub);
   f.polygon = Polygon2(c.begin(), c.end());
   f.convex = f.polygon.is_convex();
   bbox_of(f);
@@ -115,6 +124,13 @@ bool make_face(Face& f) {
     else detail::triangulate_simple(c, f.triangles);
   }
   return true;
+}
+
+// The rings of face f in its chart: the outer polygon, then the hole polygons.
+std::vector<std::vector<Point2>> chart_rings(const Face& f) {
+  std::vector<std::vector<Point2>> rings{std::vector<Point2>(f.polygon.vertices_begin(), f.polygon.vertices_end())};
+  for (const auto& h : f.hole_polygons) rings.emplace_back(h.vertices_begin(), h.vertices_end());
+  return rings;
 }
 
 // Closedness from the faces' index lists: every directed edge used once and its reverse used
@@ -136,9 +152,13 @@ bool make_face(Face& f) {
 // also tests their back faces, and no result changes.
 void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
   std::map<std::pair<int, int>, int> directed;
-  for (const auto& f : faces)
-    for (std::size_t k = 0; k < f.vidx.size(); ++k)
-      directed[{f.vidx[k], f.vidx[(k + 1) % f.vidx.size()]}]++;
+  auto add_loop = [&](const std::vector<int>& loop) {
+    for (std::size_t k = 0; k < loop.size(); ++k) directed[{loop[k], loop[(k + 1) % loop.size()]}]++;
+  };
+  for (const auto& f : faces) {
+    add_loop(f.vidx);
+    for (const auto& h : f.hole_vidx) add_loop(h);  // holes run clockwise: their own boundary
+  }
   std::map<int, int> next;  // boundary edge a -> b, keyed by a
   bool manifold = true;
   for (const auto& [e, n] : directed) {
@@ -204,7 +224,43 @@ Point3 Face::lift(const Point2& p) const {
 
 Point2 Face::chart(const Point3& p) const { return to_chart(p, ua, ub); }
 
-ExactArea Face::area() const { return ExactArea{sciagraph::area(polygon), area_scale_sq()}; }
+ExactArea Face::area() const {
+  if (hole_polygons.empty()) return ExactArea{sciagraph::area(polygon), area_scale_sq()};
+  return ExactArea{sciagraph::area(region()), area_scale_sq()};
+}
+
+const Point3& Face::corner(int k) const {
+  std::size_t i = static_cast<std::size_t>(k);
+  if (i < vertices.size()) return vertices[i];
+  i -= vertices.size();
+  for (const auto& h : holes) {
+    if (i < h.size()) return h[i];
+    i -= h.size();
+  }
+  throw std::out_of_range("Face::corner: index " + std::to_string(k));
+}
+
+const Point2& Face::chart_corner(int k) const {
+  std::size_t i = static_cast<std::size_t>(k);
+  if (i < polygon.size()) return polygon[static_cast<int>(i)];
+  i -= polygon.size();
+  for (const auto& h : hole_polygons) {
+    if (i < h.size()) return h[static_cast<int>(i)];
+    i -= h.size();
+  }
+  throw std::out_of_range("Face::chart_corner: index " + std::to_string(k));
+}
+
+bool Face::contains(const Point2& q) const {
+  if (polygon.bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  for (const auto& h : hole_polygons)
+    if (h.bounded_side(q) == CGAL::ON_BOUNDED_SIDE) return false;
+  return true;
+}
+
+PolygonWithHoles2 Face::region() const {
+  return PolygonWithHoles2(polygon, hole_polygons.begin(), hole_polygons.end());
+}
 
 namespace {
 
@@ -252,11 +308,11 @@ struct InputFace {
   std::string where_in_source() const { return where(raw, index); }
 };
 
-// The face's vertex indices with repeated consecutive vertices (equal exact points, also last =
+// A ring's vertex indices with repeated consecutive vertices (equal exact points, also last =
 // first) removed. \throws InputError on an index out of range.
-std::vector<int> distinct_corners(const InputFace& in, const std::vector<Point3>& vertices) {
+std::vector<int> distinct_ring(const InputFace& in, const std::vector<int>& ring, const std::vector<Point3>& vertices) {
   std::vector<int> ids;
-  for (int v : in.raw.faces[in.index]) {
+  for (int v : ring) {
     if (v < 0 || v >= static_cast<int>(vertices.size()))
       throw InputError(in.raw.source, in.where_in_source(), "vertex index " + std::to_string(v) + " out of range");
     if (ids.empty() || vertices[ids.back()] != vertices[v]) ids.push_back(v);
@@ -265,31 +321,100 @@ std::vector<int> distinct_corners(const InputFace& in, const std::vector<Point3>
   return ids;
 }
 
-// A non-planar face f as exact triangles (ear clipping in its chart, the projection along the
-// Newell normal's dominant axis), appended to `faces` with parts 0, 1, …; zero-area triangles
-// are dropped with a Diagnostic. \throws InputError when the projection is not simple.
-void triangulate_non_planar(const InputFace& in, const Face& f, Scene& scene, std::vector<Face>& faces) {
-  std::vector<Point2> c;
-  for (const auto& p : f.vertices) c.push_back(to_chart(p, f.ua, f.ub));
+// The corners' vertex indices (index space of Face::triangles): vidx, then the holes' hole_vidx.
+std::vector<int> corner_vidx(const Face& f) {
+  std::vector<int> out = f.vidx;
+  for (const auto& h : f.hole_vidx) out.insert(out.end(), h.begin(), h.end());
+  return out;
+}
+
+// The input face's holes (RawMesh::holes) into f.holes / f.hole_vidx, repeats removed; a hole
+// with fewer than 3 distinct vertices is dropped with a Diagnostic.
+void read_holes(const InputFace& in, const std::vector<Point3>& vertices, Face& f, Scene& scene) {
+  if (static_cast<std::size_t>(in.index) >= in.raw.holes.size()) return;
+  const auto& rings = in.raw.holes[static_cast<std::size_t>(in.index)];
+  for (std::size_t h = 0; h < rings.size(); ++h) {
+    const std::vector<int> ids = distinct_ring(in, rings[h], vertices);
+    if (ids.size() < rings[h].size()) scene.diagnostics.push_back({in.at, "hole " + std::to_string(h) + ": repeated vertices removed"});
+    if (ids.size() < 3) {
+      scene.diagnostics.push_back({in.at, "hole " + std::to_string(h) + ": fewer than 3 distinct vertices, dropped"});
+      continue;
+    }
+    f.hole_vidx.push_back(ids);
+    f.holes.emplace_back();
+    for (int v : ids) f.holes.back().push_back(vertices[v]);
+  }
+}
+
+// The holes in f's chart (Face::hole_polygons), each made clockwise: a hole with zero area is
+// dropped, one oriented like the exterior reversed (each with a Diagnostic).
+void chart_holes(const InputFace& in, Face& f, Scene& scene) {
+  std::vector<std::vector<Point3>> holes;
+  std::vector<std::vector<int>> hole_vidx;
+  f.hole_polygons.clear();
+  for (std::size_t h = 0; h < f.holes.size(); ++h) {
+    std::vector<Point2> c = chart_ring(f.holes[h], f.ua, f.ub);
+    const FT a = area(Polygon2(c.begin(), c.end()));
+    if (CGAL::is_zero(a)) {
+      scene.diagnostics.push_back({in.at, "hole " + std::to_string(h) + ": zero area, dropped"});
+      continue;
+    }
+    holes.push_back(f.holes[h]);
+    hole_vidx.push_back(f.hole_vidx[h]);
+    if (CGAL::is_positive(a)) {
+      scene.diagnostics.push_back({in.at, "hole " + std::to_string(h) + ": oriented like the exterior, reversed"});
+      std::reverse(c.begin(), c.end());
+      std::reverse(holes.back().begin(), holes.back().end());
+      std::reverse(hole_vidx.back().begin(), hole_vidx.back().end());
+    }
+    f.hole_polygons.emplace_back(c.begin(), c.end());
+  }
+  f.holes = std::move(holes);
+  f.hole_vidx = std::move(hole_vidx);
+}
+
+// A face piece from exact 3D corners that are vertices of the mesh (indices `ids`).
+bool make_part(const InputFace& in, const std::vector<int>& ids, const std::vector<Point3>& vertices, int part, Face& t3) {
+  t3.face_id = in.face_id;
+  t3.mesh_id = in.mesh_id;
+  t3.part = part;
+  for (int k : ids) {
+    t3.vertices.push_back(vertices[k]);
+    t3.vidx.push_back(k);
+  }
+  return make_face(t3);
+}
+
+// A non-planar face f (holes included) as exact triangles (in its chart, the projection along
+// the Newell normal's dominant axis: ear clipping, or the constrained triangulation when it has
+// holes or many vertices), appended to `faces` with parts 0, 1, …; zero-area triangles are
+// dropped with a Diagnostic. \throws InputError when the projection is not simple (a lenient
+// mesh drops the face with a Diagnostic instead).
+void triangulate_non_planar(const InputFace& in, Face& f, const std::vector<Point3>& vertices, Scene& scene,
+                            std::vector<Face>& faces) {
+  chart_holes(in, f, scene);
+  const std::vector<std::vector<Point2>> rings = chart_rings(f);
+  const std::vector<Point2>& c = rings.front();
   std::vector<std::array<int, 3>> tris;
-  Polygon2 proj(c.begin(), c.end());
-  if (!proj.is_simple() || proj.orientation() != CGAL::COUNTERCLOCKWISE ||
-      !(c.size() <= kEarClipMax ? ear_clip(c, tris) : detail::triangulate_simple(c, tris)))
-    throw InputError(in.raw.source, in.where_in_source(),
-                     "non-planar face whose projection is not simple (cannot triangulate)");
+  const bool ok = f.polygon.is_simple() && f.polygon.orientation() == CGAL::COUNTERCLOCKWISE &&
+                  (f.has_holes() ? detail::triangulate_with_holes(rings, tris)
+                                 : c.size() <= kEarClipMax ? ear_clip(c, tris) : detail::triangulate_simple(c, tris));
+  if (!ok) {
+    const std::string why = f.has_holes() ? "non-planar face whose projection (with its holes) is not a valid polygon"
+                                          : "non-planar face whose projection is not simple";
+    if (!in.raw.lenient) throw InputError(in.raw.source, in.where_in_source(), why + " (cannot triangulate)");
+    scene.dropped_faces++;
+    scene.diagnostics.push_back({in.at, why + ": dropped"});
+    return;
+  }
   scene.triangulated_faces++;
-  scene.diagnostics.push_back({in.at, "non-planar face triangulated into " + std::to_string(tris.size()) + " triangles"});
+  scene.diagnostics.push_back({in.at, std::string("non-planar face") + (f.has_holes() ? " with holes" : "") +
+                                          " triangulated into " + std::to_string(tris.size()) + " triangles"});
+  const std::vector<int> corners = corner_vidx(f);
   int part = 0;
   for (const auto& tri : tris) {
     Face t3;
-    t3.face_id = in.face_id;
-    t3.mesh_id = in.mesh_id;
-    t3.part = part;
-    for (int k : tri) {
-      t3.vertices.push_back(f.vertices[k]);
-      t3.vidx.push_back(f.vidx[k]);
-    }
-    if (!make_face(t3)) {
+    if (!make_part(in, {corners[tri[0]], corners[tri[1]], corners[tri[2]]}, vertices, part, t3)) {
       scene.diagnostics.push_back({in.at, "zero-area triangle of a non-planar face dropped"});
       continue;
     }
@@ -298,12 +423,135 @@ void triangulate_non_planar(const InputFace& in, const Face& f, Scene& scene, st
   }
 }
 
+// Exact chart polygons as face parts of input face `in` (each lifted onto f's plane; corners
+// that are not vertices of the mesh yet, such as crossing points, are appended to `vertices`).
+// A polygon with holes that is valid stays one part with holes; otherwise its triangles.
+class PartWriter {
+ public:
+  PartWriter(const InputFace& in, const Face& f, std::vector<Point3>& vertices) : in_(in), f_(f), vertices_(vertices) {
+    const std::vector<int> corners = corner_vidx(f);
+    for (std::size_t k = 0; k < corners.size(); ++k) index_[f.chart_corner(static_cast<int>(k))] = corners[k];
+  }
+  void add(const PolygonWithHoles2& piece, std::vector<Face>& faces) {
+    Face part;
+    if (!make_part(in_, ids(piece.outer_boundary()), vertices_, part_, part)) return;
+    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) {
+      part.hole_vidx.push_back(ids(*h));
+      part.holes.emplace_back();
+      for (int v : part.hole_vidx.back()) part.holes.back().push_back(vertices_[v]);
+      part.hole_polygons.push_back(*h);
+    }
+    if (part.has_holes()) {
+      part.convex = false;
+      part.triangles.clear();
+      if (!part.polygon.is_simple() || !detail::triangulate_with_holes(chart_rings(part), part.triangles)) {
+        std::vector<Polygon2> cells;
+        detail::hole_free_cells(piece, cells);
+        for (const auto& c : cells) add(PolygonWithHoles2(c), faces);
+        return;
+      }
+    } else if (!part.polygon.is_simple()) {  // weakly simple Boolean output: its triangles
+      for (const auto& c : detail::even_odd_triangles({std::vector<Point2>(part.polygon.vertices_begin(), part.polygon.vertices_end())}))
+        add(PolygonWithHoles2(c), faces);
+      return;
+    }
+    ++part_;
+    faces.push_back(std::move(part));
+  }
+  int parts() const { return part_; }
+
+ private:
+  std::vector<int> ids(const Polygon2& ring) {
+    std::vector<int> out;
+    for (const auto& p : ring.container()) {
+      auto it = index_.find(p);
+      if (it == index_.end()) {
+        it = index_.emplace(p, static_cast<int>(vertices_.size())).first;
+        vertices_.push_back(f_.lift(p));
+      }
+      out.push_back(it->second);
+    }
+    return out;
+  }
+  const InputFace& in_;
+  const Face& f_;
+  std::vector<Point3>& vertices_;
+  std::map<Point2, int> index_;
+  int part_ = 0;
+};
+
+// The loops of a ring that visits a point more than once, split at the repeated points (each
+// loop visits every point once). Chart points, positions into `c`.
+std::vector<std::vector<int>> split_at_repeats(const std::vector<Point2>& c) {
+  std::vector<std::vector<int>> loops;
+  std::vector<int> stack;
+  std::map<Point2, std::size_t> at;  // point -> position in stack
+  for (int k = 0; k < static_cast<int>(c.size()); ++k) {
+    auto it = at.find(c[k]);
+    if (it != at.end()) {  // close the loop from the earlier visit to here
+      const std::size_t from = it->second;
+      loops.emplace_back(stack.begin() + static_cast<long>(from), stack.end());
+      for (std::size_t i = from + 1; i < stack.size(); ++i) at.erase(c[stack[i]]);
+      stack.resize(from + 1);
+      continue;
+    }
+    at[c[k]] = stack.size();
+    stack.push_back(k);
+  }
+  loops.push_back(stack);
+  return loops;
+}
+
+// A planar face whose rings are no valid polygon with holes (a self-touching or self-crossing
+// exterior, holes outside it or overlapping): the exterior split at repeated points into loops,
+// the region (∪ counter-clockwise loops − ∪ clockwise loops − ∪ holes) as face parts, exactly.
+// A loop that crosses itself: an InputError, or for a lenient mesh the even-odd region of all
+// rings. Returns the parts added; each case has a Diagnostic.
+void add_region_parts(const InputFace& in, const Face& f, std::vector<Point3>& vertices, Scene& scene,
+                      std::vector<Face>& faces) {
+  const std::vector<Point2> c(f.polygon.vertices_begin(), f.polygon.vertices_end());
+  Region outer, inner;
+  bool crossing = false;
+  for (const auto& loop : split_at_repeats(c)) {
+    if (loop.size() < 3) continue;
+    std::vector<Point2> pts;
+    for (int k : loop) pts.push_back(c[k]);
+    Polygon2 p(pts.begin(), pts.end());
+    if (!p.is_simple()) { crossing = true; break; }
+    const FT a = area(p);
+    if (CGAL::is_zero(a)) continue;
+    if (CGAL::is_negative(a)) p.reverse_orientation();
+    (CGAL::is_positive(a) ? outer : inner).emplace_back(std::move(p));
+  }
+  std::string what;
+  Region region;
+  if (crossing) {
+    if (!in.raw.lenient) throw InputError(in.raw.source, in.where_in_source(), "self-intersecting face");
+    std::vector<std::vector<Point2>> loops = chart_rings(f);
+    for (const auto& t : detail::even_odd_triangles(loops)) region.emplace_back(t);
+    what = "self-intersecting face: taken as its even-odd region";
+  } else {
+    for (const auto& h : f.hole_polygons) {
+      Polygon2 p = h;
+      p.reverse_orientation();
+      inner.emplace_back(std::move(p));
+    }
+    region = outer.size() == 1 ? Region{outer.front()} : union_region(outer);
+    if (!inner.empty()) region = difference(region, union_region(inner));
+    what = f.polygon.is_simple() ? "holes not inside the exterior or overlapping: face taken as the exterior minus the holes"
+                                 : "self-touching face split at its repeated vertices";
+  }
+  PartWriter parts(in, f, vertices);
+  for (const auto& piece : region) parts.add(piece, faces);
+  scene.diagnostics.push_back({in.at, what + " (" + std::to_string(parts.parts()) + " parts)"});
+  if (parts.parts() == 0) scene.dropped_faces++;
+}
+
 // One input face into `faces` (see scene.h): repeats removed, a zero-area face dropped and a
-// non-planar one triangulated (each with a Diagnostic). \throws InputError on a bad index, a
-// self-intersecting face or a non-planar face that cannot be triangulated.
-void add_input_face(const InputFace& in, const std::vector<Point3>& vertices, Scene& scene,
-                    std::vector<Face>& faces) {
-  const std::vector<int> ids = distinct_corners(in, vertices);
+// non-planar one triangulated (each with a Diagnostic), holes attached. \throws InputError on a
+// bad index, a self-intersecting face or a non-planar face that cannot be triangulated.
+void add_input_face(const InputFace& in, std::vector<Point3>& vertices, Scene& scene, std::vector<Face>& faces) {
+  const std::vector<int> ids = distinct_ring(in, in.raw.faces[in.index], vertices);
   if (ids.size() < in.raw.faces[in.index].size()) scene.diagnostics.push_back({in.at, "repeated vertices removed"});
   if (ids.size() < 3) {
     scene.dropped_faces++;
@@ -320,17 +568,25 @@ void add_input_face(const InputFace& in, const std::vector<Point3>& vertices, Sc
     scene.diagnostics.push_back({in.at, "zero-area face dropped"});
     return;
   }
+  read_holes(in, vertices, f, scene);
   bool planar = true;
   for (const auto& p : f.vertices)
     if (f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) { planar = false; break; }
-  if (!planar) return triangulate_non_planar(in, f, scene, faces);
-  if (!f.polygon.is_simple()) {
-    if (!in.raw.lenient) throw InputError(in.raw.source, in.where_in_source(), "self-intersecting face");
-    scene.dropped_faces++;
-    scene.diagnostics.push_back({in.at, "self-intersecting face dropped"});
-    return;
+  for (const auto& h : f.holes)
+    for (const auto& p : h)
+      if (planar && f.plane.oriented_side(p) != CGAL::ON_ORIENTED_BOUNDARY) planar = false;
+  if (!planar) return triangulate_non_planar(in, f, vertices, scene, faces);
+  chart_holes(in, f, scene);
+  if (f.polygon.is_simple()) {
+    if (!f.has_holes()) return faces.push_back(std::move(f));
+    std::vector<std::array<int, 3>> tris;
+    if (detail::triangulate_with_holes(chart_rings(f), tris)) {
+      f.convex = false;
+      f.triangles = std::move(tris);
+      return faces.push_back(std::move(f));
+    }
   }
-  faces.push_back(std::move(f));
+  add_region_parts(in, f, vertices, scene, faces);
 }
 
 // Convexity (exact) of a closed or capped mesh: every vertex on or behind every face's plane, and

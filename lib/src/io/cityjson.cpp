@@ -595,6 +595,8 @@ void append_surfaces(const CityModel& m, int first, int count, RawMesh& mesh,
       for (int v : cs.rings[r]) f.holes.back().push_back(idx(v));
     }
     mesh.faces.push_back(std::move(outer));
+    mesh.holes.resize(mesh.faces.size());
+    mesh.holes.back() = f.holes;  // add_mesh keeps them as holes
     faces.push_back(std::move(f));
   }
 }

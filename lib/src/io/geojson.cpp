@@ -310,8 +310,12 @@ void GeoReader::add_prism(const Footprint& fp, RawMesh& mesh, std::vector<GeoFac
       t.holes.push_back(top[r]);
     }
     mesh.faces.emplace_back(bottom[0].rbegin(), bottom[0].rend());  // seen from below: reversed
+    mesh.holes.resize(mesh.faces.size());
+    mesh.holes.back() = b.holes;  // add_mesh keeps them as holes
     faces.push_back(std::move(b));
     mesh.faces.push_back(top[0]);
+    mesh.holes.resize(mesh.faces.size());
+    mesh.holes.back() = t.holes;
     faces.push_back(std::move(t));
     for (std::size_t r = 0; r < p.rings.size(); ++r) {
       const std::size_t n = bottom[r].size();

@@ -296,11 +296,15 @@ inline void hidden_edges_layer(std::ostringstream& o, const Scene& scene, const 
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
     const ChartWindow w = chart_window(f, frustum);
-    const std::vector<Point2> r = clip_ring(ring_points(f.polygon), w);
-    if (r.size() < 3 || !to_pixels(camera, f, r, px)) continue;
     std::ostringstream d;
-    const bool clipped = r.size() != f.polygon.size();
-    edges_d(d, px, [&](std::size_t k) { return !clipped || !on_window_border(w, r[k], r[(k + 1) % r.size()]); });
+    auto ring = [&](const Polygon2& loop) {
+      const std::vector<Point2> r = clip_ring(ring_points(loop), w);
+      if (r.size() < 3 || !to_pixels(camera, f, r, px)) return;
+      const bool clipped = r.size() != loop.size();
+      edges_d(d, px, [&](std::size_t k) { return !clipped || !on_window_border(w, r[k], r[(k + 1) % r.size()]); });
+    };
+    ring(f.polygon);
+    for (const auto& h : f.hole_polygons) ring(h);
     if (d.tellp() == 0) continue;
     o << "<path id=\"hidden-edge-" << i << "\" class=\"hidden-edge\" data-face-id=\"" << f.face_id << "\" d=\""
       << d.str() << "\"/>\n";

@@ -57,11 +57,22 @@ std::vector<char> base_flags(const std::vector<OcclusionMap>& shadows, int i) {
 // The cells of a piece by the lights that reach its face (`base`): lit / shadow of each, cut
 // exactly from the maps; `whole`: the piece is the whole face, so the first light's pieces are its
 // cells without a Boolean.
-std::vector<Cell> piece_cells(const DepthPiece& piece, const std::vector<OcclusionMap>& shadows,
-                              const std::vector<char>& base, bool whole) {
+// The region a piece paints: its chart polygon, minus its face's holes.
+Region piece_region(const DepthPiece& piece, const Face& f) {
   Polygon2 ccw = piece.chart;
   if (ccw.orientation() == CGAL::CLOCKWISE) ccw.reverse_orientation();
-  std::vector<Cell> cells{{Region{PolygonWithHoles2(ccw)}, base}};
+  if (!f.has_holes()) return Region{PolygonWithHoles2(ccw)};
+  Region holes;
+  for (Polygon2 h : f.hole_polygons) {
+    h.reverse_orientation();
+    holes.emplace_back(std::move(h));
+  }
+  return difference(Region{PolygonWithHoles2(ccw)}, holes);
+}
+
+std::vector<Cell> piece_cells(const DepthPiece& piece, const Face& f, const std::vector<OcclusionMap>& shadows,
+                              const std::vector<char>& base, bool whole) {
+  std::vector<Cell> cells{{piece_region(piece, f), base}};
   bool first = true;
   for (std::size_t l = 0; l < shadows.size(); ++l) {
     const FaceOcclusion& fs = shadows[l].faces[piece.face];
@@ -145,14 +156,26 @@ bool piece_group(std::ostringstream& o, const Picture& pic, std::size_t rank) {
   const shading::FaceShade shade = shading::face_shade(pic.scene, f, pic.lights, opt.ambient, opt.d0);
   const std::vector<char> base = base_flags(pic.shadows, i);
   std::ostringstream fill_d;
-  ring_d(fill_d, px);
+  if (!f.has_holes()) {
+    ring_d(fill_d, px);
+  } else {  // the piece minus the face's holes (evenodd): what lies behind a hole shows
+    auto ring = [&](const Polygon2& r) {
+      const std::vector<Point2> q = clip_ring(ring_points(r), pf.w);
+      std::vector<std::array<double, 2>> qp;
+      if (q.size() >= 3 && to_pixels(camera, f, q, qp)) ring_d(fill_d, qp);
+    };
+    for (const auto& pwh : piece_region(piece, f)) {
+      ring(pwh.outer_boundary());
+      for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) ring(*h);
+    }
+  }
   o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
     << "\" data-face-index=\"" << i << "\" data-face-id=\"" << pf.fid << "\" data-part=\"" << f.part
     << "\" data-mesh-id=\"" << pf.mid << "\" data-split=\"" << (whole ? 0 : 1) << "\">\n";
   o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
     << pf.fid << "\" data-mesh-id=\"" << pf.mid << "\" data-lit=\"" << flags_string(base)
     << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";
-  cell_paths(o, pf, v, piece_cells(piece, pic.shadows, base, whole), base, shade);
+  cell_paths(o, pf, v, piece_cells(piece, f, pic.shadows, base, whole), base, shade);
   if (opt.edges) {  // the outline where it runs along the face's boundary
     std::ostringstream d;
     const std::size_t n = outline.size();

@@ -131,16 +131,20 @@ struct PagePaths {
     for (const auto& p : r) piece(d, p);
     return d.str();
   }
-  // The face's outline from its exact 3D vertices.
+  // The face's outline from its exact 3D vertices, then its holes (drawn even-odd).
   std::string outline() const {
     std::ostringstream d;
-    bool first = true;
-    for (const auto& p : f.vertices) {
-      const auto q = drawing::project(page.proj, to_double(p.x()), to_double(p.y()), to_double(p.z()));
-      d << (first ? "M" : " L") << num(page.ft.x(q[0])) << ' ' << num(page.ft.y(q[1]));
-      first = false;
-    }
-    d << " Z";
+    auto loop = [&](const std::vector<Point3>& ring) {
+      bool first = true;
+      for (const auto& p : ring) {
+        const auto q = drawing::project(page.proj, to_double(p.x()), to_double(p.y()), to_double(p.z()));
+        d << (first ? (d.tellp() > 0 ? " M" : "M") : " L") << num(page.ft.x(q[0])) << ' ' << num(page.ft.y(q[1]));
+        first = false;
+      }
+      d << " Z";
+    };
+    loop(f.vertices);
+    for (const auto& h : f.holes) loop(h);
     return d.str();
   }
 };
@@ -223,7 +227,7 @@ void face_group(std::ostringstream& o, const Page& page, const Scene& scene, con
   const shading::FaceShade shade =
       shading::face_shade(scene, f, svg_common::light_indices(maps), opt.ambient, opt.d0);
   if (maps.empty())
-    o << "<path class=\"face-fill\" d=\"" << paths.outline() << "\" fill=\"" << hex(shade.rgb({}))
+    o << "<path class=\"face-fill\"" << (f.has_holes() ? " fill-rule=\"evenodd\"" : "") << " d=\"" << paths.outline() << "\" fill=\"" << hex(shade.rgb({}))
       << "\" data-face-id=\"" << fid << "\" data-mesh-id=\"" << mid << "\"/>\n";
   std::vector<Cell> cells, painted;
   for (int l = 0; l < static_cast<int>(maps.size()); ++l) {

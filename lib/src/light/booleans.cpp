@@ -165,19 +165,20 @@ bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>&
   return true;
 }
 
-void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
+void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
                      bool fast) {
+  const Polygon2& R = region.outer_boundary();
   validate(R, "receiver");
   for (const auto& c : casts) {
     validate(c, "cast");
     if (contains_convex(c, R)) {  // one cast covers the receiver: wholly in shadow
-      shadow.emplace_back(R);
+      shadow.push_back(region);
       return;
     }
   }
   PolygonSet S;
-  if (fast && R.is_convex()) {
+  if (fast && !region.has_holes() && R.is_convex()) {
     // Clip every cast to the receiver first (exact, no arrangement): then shadow = their union
     // and lit = receiver − shadow, one Boolean each (none for the union of a single cast).
     std::vector<Polygon2> clipped;
@@ -205,10 +206,10 @@ void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
     }
   } else {
     S.join(casts.begin(), casts.end());
-    S.intersection(R);
+    S.intersection(region);
     S.polygons_with_holes(std::back_inserter(shadow));
   }
-  PolygonSet Lit(R);
+  PolygonSet Lit(region);
   Lit.difference(S);
   Lit.polygons_with_holes(std::back_inserter(lit));
 }

@@ -84,7 +84,7 @@ Receiver::Receiver(const Face& face, const Light& light, bool back)
     convex_parts_.push_back(face.polygon);
   } else {
     for (const auto& t : face.triangles) {
-      Point2 p[3] = {face.polygon[t[0]], face.polygon[t[1]], face.polygon[t[2]]};
+      Point2 p[3] = {face.chart_corner(t[0]), face.chart_corner(t[1]), face.chart_corner(t[2])};
       convex_parts_.emplace_back(p, p + 3);
     }
   }
@@ -219,7 +219,7 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
     cast_piece(F.vertices, any_neg, q_nonpos, casts, any);
   } else {
     for (const auto& t : F.triangles)
-      cast_piece({F.vertices[t[0]], F.vertices[t[1]], F.vertices[t[2]]}, any_neg, q_nonpos, casts, any);
+      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, any_neg, q_nonpos, casts, any);
   }
   if (any) occ.push_back(j);
 }

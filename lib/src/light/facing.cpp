@@ -30,7 +30,7 @@ std::vector<int> classify_faces(const Scene& scene, const Light& light, const Oc
       out.exposed_area = out.hidden_area = ExactArea{0, out.area.scale_sq};
     } else if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) {
       out.state = s == CGAL::ZERO ? FaceState::EdgeOn : FaceState::TurnedAway;
-      out.hidden.emplace_back(f.polygon);
+      out.hidden.push_back(f.region());
       out.hidden_area = out.area;
       out.exposed_area = ExactArea{0, out.area.scale_sq};
       map.stats.attached++;

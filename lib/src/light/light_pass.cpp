@@ -98,12 +98,12 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   ReceiverCounts c;
   c.hulls = cast_candidates(in, i, rec, cand, casts, occ);
   if (casts.empty()) {
-    out.exposed.emplace_back(R.polygon);
+    out.exposed.push_back(R.region());
     out.exposed_area = out.area;
     out.hidden_area = ExactArea{0, out.area.scale_sq};
     c.no_candidates = 1;
   } else {
-    detail::shadow_booleans(R.polygon, casts, out.exposed, out.hidden, in.opt.fast_booleans);
+    detail::shadow_booleans(R.region(), casts, out.exposed, out.hidden, in.opt.fast_booleans);
     out.hidden_area = ExactArea{area(out.hidden), out.area.scale_sq};
     out.exposed_area = ExactArea{area(out.exposed), out.area.scale_sq};
     c.booleans = 1;

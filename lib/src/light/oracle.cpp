@@ -18,25 +18,31 @@ bool meets(const Face& F, const Point3& X, const Vector3& v, bool ray) {
     // overlaps an edge along a piece, or lies wholly inside.
     const Point2 a = F.chart(X);
     const Point2 b = F.chart(X + v);
-    const std::size_t n = F.polygon.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Segment2 e(F.polygon[i], F.polygon[(i + 1) % n]);
-      const auto hit = ray ? CGAL::intersection(Kernel::Ray_2(a, b), e)
-                           : CGAL::intersection(Segment2(a, b), e);
-      if (!hit) continue;
-      if (const Point2* q = boost::get<Point2>(&*hit)) {
-        if (*q != a && (ray || *q != b)) return true;
-      } else {
-        return true;  // an overlap of positive length contains points of the open set
+    auto crosses = [&](const Polygon2& ring) {
+      const std::size_t n = ring.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Segment2 e(ring[i], ring[(i + 1) % n]);
+        const auto hit = ray ? CGAL::intersection(Kernel::Ray_2(a, b), e) : CGAL::intersection(Segment2(a, b), e);
+        if (!hit) continue;
+        if (const Point2* q = boost::get<Point2>(&*hit)) {
+          if (*q != a && (ray || *q != b)) return true;
+        } else {
+          return true;  // an overlap of positive length contains points of the open set
+        }
       }
-    }
-    return F.polygon.bounded_side(CGAL::midpoint(a, b)) != CGAL::ON_UNBOUNDED_SIDE;
+      return false;
+    };
+    if (crosses(F.polygon)) return true;
+    for (const auto& h : F.hole_polygons)
+      if (crosses(h)) return true;
+    // No ring met: the open segment lies wholly in the face, in a hole or outside.
+    return F.contains(CGAL::midpoint(a, b));
   }
   const FT t = -hx / nv;
   if (!CGAL::is_positive(t)) return false;
   if (!ray && !(t < 1)) return false;
   const Point3 Y = X + t * v;
-  return F.polygon.bounded_side(F.chart(Y)) != CGAL::ON_UNBOUNDED_SIDE;
+  return F.contains(F.chart(Y));
 }
 
 }  // namespace

@@ -76,10 +76,11 @@ class Receiver {
   mutable std::vector<Plane3> pyramid_;
 };
 
-/// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate.
+/// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate;
+/// R may have holes (a face with holes: then always the generic path).
 /// `fast`: clip casts to a convex receiver and build R − S directly for a single cast; false:
 /// always the generic join / intersection / difference (the reference the tests compare with).
-void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& casts,
+void shadow_booleans(const PolygonWithHoles2& R, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
                      bool fast = true);
 

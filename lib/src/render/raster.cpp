@@ -147,14 +147,21 @@ struct FacePixels {
     }
     return r;
   }
-  Ring outline() const {
-    Ring r;
-    r.reserve(f.vertices.size());
-    for (const auto& v : f.vertices) {
-      const auto q = drawing::project(proj, v);
-      r.push_back({ft.x(q[0]), ft.y(q[1])});
-    }
-    return r;
+  /// The face's rings (outline, then its holes), for an even-odd fill.
+  std::vector<Ring> outline() const {
+    std::vector<Ring> rings;
+    auto add = [&](const std::vector<Point3>& loop) {
+      Ring r;
+      r.reserve(loop.size());
+      for (const auto& v : loop) {
+        const auto q = drawing::project(proj, v);
+        r.push_back({ft.x(q[0]), ft.y(q[1])});
+      }
+      rings.push_back(std::move(r));
+    };
+    add(f.vertices);
+    for (const auto& h : f.holes) add(h);
+    return rings;
   }
 };
 
@@ -232,7 +239,7 @@ Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& map
     const FacePixels px{proj, ft, f};
     lit_runs_of_face(scene, maps, fi, px, opt.d0, W, H, lit_runs);
     face_runs.clear();
-    fill_even_odd(std::vector<Ring>{px.outline()}, W, H,
+    fill_even_odd(px.outline(), W, H,
                   [&](int row, int c0, int c1) { face_runs.push_back({row, c0, c1}); });
     shade_face(img, scene.meshes.at(f.mesh_id).material, opt.ambient, face_runs, lit_runs, acc);
   }

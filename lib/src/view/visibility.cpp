@@ -76,7 +76,8 @@ using Parts = std::vector<std::pair<Region, std::vector<char>>>;  // region, lit
 
 // The visible part of face i split by every light's exposed / hidden parts.
 Parts split_by_lights(const Face& f, int i, const Region& vis, const std::vector<OcclusionMap>& shadows) {
-  const bool whole_face = vis.size() == 1 && !vis[0].has_holes() && vis[0].outer_boundary() == f.polygon;
+  const bool whole_face =
+      !f.has_holes() && vis.size() == 1 && !vis[0].has_holes() && vis[0].outer_boundary() == f.polygon;
   Parts parts{{vis, {}}};
   for (std::size_t l = 0; l < shadows.size(); ++l) {
     const FaceOcclusion& fs = shadows[l].faces[i];
@@ -185,7 +186,7 @@ int oracle_first_face(const Scene& scene, const Camera& camera, const Point2& p)
     if (ray && !CGAL::is_positive(t)) continue;
     if (best >= 0 && !(t < best_t)) continue;
     const Point3 Y = X0 + t * d;
-    if (f.polygon.bounded_side(f.chart(Y)) == CGAL::ON_UNBOUNDED_SIDE) continue;
+    if (!f.contains(f.chart(Y))) continue;
     best = static_cast<int>(j);
     best_t = t;
   }

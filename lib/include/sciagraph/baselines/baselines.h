@@ -34,7 +34,10 @@ namespace sciagraph::baselines {
 
 /// A face as doubles. `tris` index `v` (a fan for a convex face, the exact triangulation else).
 struct FloatFace {
-  std::vector<Vec3d> v;               ///< vertices, counter-clockwise seen from the front
+  std::vector<Vec3d> v;               ///< corners: the outer ring (counter-clockwise seen from the
+                                      ///< front), then the holes' vertices (Face::corner)
+  int ring = 0;                       ///< the outer ring's vertex count (v[0 .. ring))
+  bool holes = false;                 ///< the face has holes
   Vec3d n{0, 0, 1};                   ///< unit normal (front side)
   double d = 0;                       ///< plane: n·x + d = 0
   double area = 0;                    ///< 3D area

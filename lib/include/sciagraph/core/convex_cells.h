@@ -21,4 +21,18 @@ void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out);
 /// (tris untouched) when the loop is not simple (repeated points, crossing edges).
 bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<int, 3>>& tris);
 
+/// Triangles of a polygon with holes, from the same constrained triangulation: rings[0] is the
+/// outer boundary (counter-clockwise), the others holes (clockwise); indices run over the rings'
+/// vertices concatenated. Rings may touch each other at vertices. False (tris untouched) when
+/// the rings do not bound a valid polygon with holes: a ring not simple, two rings crossing or
+/// sharing an edge, a hole not inside the outer boundary, holes nested or overlapping — decided
+/// exactly: no constraint may cross another (no new vertex), and the triangles inside must have
+/// exactly the area of the outer boundary minus the holes.
+bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::vector<std::array<int, 3>>& tris);
+
+/// The even-odd region of any closed loops (they may cross and touch: crossing points are
+/// constructed exactly) as counter-clockwise triangles whose union is the region, interiors
+/// disjoint. For rings that are no valid polygon with holes.
+std::vector<Polygon2> even_odd_triangles(const std::vector<std::vector<Point2>>& loops);
+
 }  // namespace sciagraph::detail

@@ -18,6 +18,8 @@ using Region = std::vector<PolygonWithHoles2>;
 FT union_area(const std::vector<Region>& regions);
 /// Exact area of the intersection of two regions.
 FT intersection_area(const Region& a, const Region& b);
+/// The union of the polygons of a region (overlapping allowed), exactly.
+Region union_region(const Region& r);
 /// a ∩ b, exactly.
 Region intersection(const Region& a, const Region& b);
 /// a − b, exactly.

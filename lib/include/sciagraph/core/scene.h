@@ -1,15 +1,24 @@
 // scene.h — the exact scene: faces, meshes, materials, lights and the camera.
 //
-// Inputs: meshes as raw polygons in doubles (from io/mesh.h or io/scene_json.h), an affine
-// transform per mesh, a material per mesh, lights. `add_mesh` converts every coordinate once,
-// exactly, into Epeck (a NaN or infinite coordinate is an InputError naming file and vertex), then
-// per input face: removes repeated consecutive vertices, computes the exact Newell normal, drops a
-// zero-area face (Diagnostic), triangulates a non-planar face exactly (Diagnostic; every triangle
-// keeps the input face id), and rejects a self-intersecting face (InputError); then per mesh,
-// from the kept faces' vertex indices, decides closed, capped and convex (Mesh) — the one place
-// that does, for every mesh source (readers leave RawMesh::closed false).
-// Outputs: `Scene::faces`, each planar, simple, with non-zero area, its exact plane and its 2D
-// chart (the normal's dominant axis dropped, counter-clockwise). Faces are one-sided: the front is
+// Inputs: meshes as raw polygons in doubles (from io/mesh.h or io/scene_json.h), optionally with
+// holes (inner rings, RawMesh::holes), an affine transform per mesh, a material per mesh, lights.
+// `add_mesh` converts every coordinate once, exactly, into Epeck (a NaN or infinite coordinate is
+// an InputError naming file and vertex), then per input face: removes repeated consecutive
+// vertices (of every ring), computes the exact Newell normal of the exterior, drops a zero-area
+// face (Diagnostic); orients each hole clockwise (a hole oriented like the exterior is reversed,
+// a zero-area hole dropped: Diagnostics); triangulates a non-planar face exactly, holes kept out
+// of the triangles (Diagnostic; every triangle keeps the input face id); keeps a valid planar face
+// with holes as one Face with holes. Rings that are no valid polygon with holes are turned into
+// exact face parts (Diagnostic each): a self-touching exterior (a ring visiting a point twice) is
+// split at its repeated points into loops, counter-clockwise loops the face and clockwise ones
+// holes; holes not inside the exterior or overlapping are subtracted (exterior − ∪ holes); a
+// self-crossing exterior is an InputError, or, for a lenient mesh (city models), its even-odd
+// region. Then per mesh, from the kept faces' vertex indices (holes' rings included), decides
+// closed, capped and convex (Mesh) — the one place that does, for every mesh source (readers
+// leave RawMesh::closed false).
+// Outputs: `Scene::faces`, each planar, simple (its holes strictly inside, disjoint, touching at
+// most at vertices), with non-zero area, its exact plane and its 2D chart (the normal's dominant
+// axis dropped, counter-clockwise; holes clockwise). Faces are one-sided: the front is
 // the side the normal (right-hand rule on the vertex order) points to, unless the material is
 // two-sided. Everything geometric here is exact; materials, light intensities and the camera are
 // doubles (they feed shading only). A sun given by azimuth/altitude is rounded once to a double
@@ -58,12 +67,10 @@ struct RawMesh {
   std::string object_type;
   std::vector<std::string> parents;
   bool closed = false;                  ///< not read: add_mesh decides Mesh::closed itself.
-  /// Real-world data (CityJSON, GeoJSON): a self-intersecting face is dropped with a Diagnostic
-  /// instead of an InputError, so that one bad ring does not reject a city model. (A stopgap:
-  /// self-touching rings should be split at the repeated point, holes kept.)
+  /// Real-world data (CityJSON, GeoJSON): a self-crossing face is taken as its even-odd region
+  /// (Diagnostic) instead of an InputError, and a non-planar face that cannot be triangulated is
+  /// dropped (Diagnostic), so that one bad ring does not reject a city model.
   bool lenient = false;
-                                        ///< Readers leave it false; only core/generate.cpp and
-                                        ///< two tests still set it (to be removed with them)
 };
 
 /// Affine map x -> A x + t, applied exactly (entries are the doubles given, as rationals).
@@ -82,8 +89,9 @@ struct Face {
   std::vector<int> vidx;         ///< indices of `vertices` in Mesh::vertices
   Polygon2 polygon;              ///< the face in its chart, counter-clockwise
   bool convex = false;
-  std::vector<std::array<int, 3>> triangles;  ///< exact triangulation (indices into `vertices`)
-                                              ///< when the face is not convex, else empty
+  std::vector<std::array<int, 3>> triangles;  ///< exact triangulation when the face is not convex
+                                              ///< (or has holes), else empty: indices of corners
+                                              ///< (`corner`: `vertices`, then the holes' vertices)
   /// Inner rings (holes), planar in the face's plane, each clockwise seen from the front; the
   /// face is `vertices` minus the holes' interiors. Empty for most faces.
   std::vector<std::vector<Point3>> holes;
@@ -95,13 +103,23 @@ struct Face {
   int mesh_id = 0;
   std::array<double, 6> bbox{};  ///< xmin ymin zmin xmax ymax zmax (enclosing, outward-rounded)
 
+  bool has_holes() const { return !holes.empty(); }
+  /// Corner k of the face: vertices[k] for k < vertices.size(), then the holes' vertices in order
+  /// (the index space of `triangles`); `chart_corner` is the same corner in the chart.
+  const Point3& corner(int k) const;
+  const Point2& chart_corner(int k) const;
+  /// The face in its chart: `polygon` with `hole_polygons` as holes.
+  PolygonWithHoles2 region() const;
+  /// Is chart point q on the closed face (inside or on its boundary, not strictly in a hole)?
+  bool contains(const Point2& q) const;
+
   /// |n|² / n_axis²: the factor between chart area² and 3D area².
   FT area_scale_sq() const;
   /// 3D point of the face's plane above chart point p (exact).
   Point3 lift(const Point2& p) const;
   /// Chart coordinates of a 3D point (exact; drops `axis`).
   Point2 chart(const Point3& p) const;
-  /// Exact 3D area of the face.
+  /// Exact 3D area of the face (holes subtracted).
   ExactArea area() const;
 };
 

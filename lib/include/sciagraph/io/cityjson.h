@@ -113,10 +113,9 @@ struct CityMeshOptions {
   bool one_mesh = false;  ///< one RawMesh for all objects, else one per object with surfaces
 };
 
-/// Per RawMesh face: where it came from. The exact scene does not take holes yet (Face has
-/// none; a later step extends it): the RawMesh face is the exterior ring only and its holes are
-/// here, as indices into the same RawMesh's vertices (the outline is therefore too big until
-/// then — nothing is triangulated).
+/// Per RawMesh face: where it came from. The RawMesh face is the exterior ring and its holes are
+/// in RawMesh::holes (add_mesh keeps them as holes) and here, as indices into the same RawMesh's
+/// vertices.
 struct CityMeshFace {
   int object = 0;    ///< index in CityModel::objects
   int surface = 0;   ///< index in CityModel::surfaces

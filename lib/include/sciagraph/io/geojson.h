@@ -18,8 +18,8 @@
 // or not polygonal, unclosed rings (closed implicitly), repeated consecutive positions (removed),
 // rings with fewer than 3 distinct positions or exactly zero area (dropped; a dropped exterior
 // drops its polygon), coordinates that look like longitude/latitude. Holes: the RawMesh top and
-// bottom faces are the exterior rings only; their holes are in the face records until the exact
-// scene takes holes (a later step). Malformed files (not JSON, not a FeatureCollection, a
+// bottom faces are the exterior rings with their holes in RawMesh::holes (kept as holes by
+// add_mesh; also in the face records). Malformed files (not JSON, not a FeatureCollection, a
 // missing or mistyped member, a position with fewer than 2 numbers, a number outside the double
 // range, an unknown geometry type) throw InputError(file, JSON path, reason), e.g.
 // `features[2].geometry.coordinates[0][3]`. No CGAL code here (as in io/cityjson.h).
