@@ -6,6 +6,8 @@
 // the script is quoted in data/cityjson/README.md), and cross-checked with the shared
 // SUMMARY.json (surfaces per LoD, holes, semantic labels). Exactness of the frame is checked on
 // every vertex of every sample with GMP rationals.
+#include "support.h"
+
 #include "sciagraph/io/cityjson.h"
 #include "sciagraph/io/geojson.h"
 
@@ -321,6 +323,38 @@ BOOST_AUTO_TEST_CASE(hole_multisurface_null_semantics_repeats) {
   BOOST_CHECK(f.exact);
   BOOST_CHECK(!io::local_to_real(m).exact);  // 1000 · 0.001 + 85000.25 is not a double
   BOOST_CHECK(f.transform.A == (std::array<double, 9>{0.001, 0, 0, 0, 0.001, 0, 0, 0, 0.001}));
+}
+
+BOOST_AUTO_TEST_CASE(holes_reach_the_exact_scene) {
+  // The roof's hole (4..8 × 5..9 m) stays a hole of the exact face: area 10 × 10 − 4 × 4 in the
+  // local frame (mm); surface 4 fills it (a "window", the other way round). Overhead sun: the
+  // ground below gets the roof's ring and the window as shadow, nothing through.
+  const io::CityModel m = read("edge_hole_semantics.city.json");
+  const io::CityMeshes cm = io::to_meshes(m);
+  BOOST_REQUIRE_EQUAL(cm.meshes[0].holes.size(), cm.meshes[0].faces.size());
+  BOOST_CHECK_EQUAL(cm.meshes[0].holes[0].size(), 1u);
+  Scene s;
+  add_mesh(s, test::ground(-5000, -5000, 25000, 25000, -1000));
+  RawMesh roofs = cm.meshes[0];
+  roofs.lenient = true;
+  add_mesh(s, roofs);
+  const Face& roof = s.faces[1];
+  BOOST_REQUIRE(roof.has_holes());
+  BOOST_CHECK(roof.area().planar == FT(10000) * 10000 - FT(4000) * 4000);
+  BOOST_CHECK(!roof.contains(Point2(5000, 5000)));  // inside the hole (local 3000..7000 × 3000..7000)
+  s.lights.push_back(sun_from_direction({0, 0, 1}));
+  s.lights.push_back(sun_from_direction({1, 1, 2}));
+  const auto maps = test::check_scene(s, 10);
+  BOOST_CHECK(maps[0].faces[0].hidden_area.planar == FT(10000) * 10000);  // ring + window
+  // Without the window the hole lets the overhead sun through.
+  roofs.faces.pop_back();
+  roofs.holes.pop_back();
+  Scene t;
+  add_mesh(t, test::ground(-5000, -5000, 25000, 25000, -1000));
+  add_mesh(t, roofs);
+  t.lights.push_back(sun_from_direction({0, 0, 1}));
+  const auto m2 = test::check_scene(t, 10);
+  BOOST_CHECK(m2[0].faces[0].hidden_area.planar == FT(10000) * 10000 - FT(4000) * 4000);
 }
 
 BOOST_AUTO_TEST_CASE(composite_solid_parents_instances) {
