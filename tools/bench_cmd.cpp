@@ -46,6 +46,7 @@ struct BenchArgs {
   bool own_bvh = false;
   bool robustness = false, robustness_only = false, quick = false;
   int points = 16;
+  int oracle_points = 400;
   double timeout = 300;
   double bias = 1.0, slope_bias = 1.0;
   std::string out = "out/bench";
@@ -198,6 +199,7 @@ int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
                             a.quick ? std::vector<int>{4, 16} : a.grids);
   AccuracyOptions ao;
   ao.points_per_face = a.points;
+  ao.oracle_points = a.oracle_points;
   int problems = 0;
   print_header(std::cout);
   for (const auto& ns : scenes) {
@@ -373,6 +375,10 @@ std::function<int()> add_bench_command(CLI::App& app) {
   sub->add_flag("--bvh", a->own_bvh, "also run ray-sampled shadows on the project's own BVH (when Embree is the default)");
   sub->add_option("--points", a->points, "sample points per face for the misclassified fraction")
       ->check(CLI::Range(1, 100000));
+  sub->add_option("--oracle-points", a->oracle_points,
+                  "sample points the exact oracle re-decides for the exact row (each scene and light)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1 << 30));
   sub->add_option("--bias", a->bias, "shadow-map constant depth bias, in texels");
   sub->add_option("--slope-bias", a->slope_bias, "shadow-map slope-scaled depth bias");
   sub->add_option("--timeout", a->timeout, "seconds per measurement before it counts as a timeout")

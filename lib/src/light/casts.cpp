@@ -112,19 +112,26 @@ std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> Receiver::project_
 }
 
 bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const {
+  // The cast is the hull of the projections of the points on the light's side and of the points
+  // where edges cross P (on P: their projection is their chart point). A crossing point lies on
+  // the chart segment between its edge's ends, so when some point is behind P the charts of all
+  // points bound the crossings. (The charts of the points behind P alone do not: the end on the
+  // light's side enters by its chart, not by its projection — found on a real city model, where
+  // this filter dropped a wall 7.5 cm from the receiver.)
+  const bool any_behind = std::find(side.begin(), side.end(), CGAL::ON_NEGATIVE_SIDE) != side.end();
   double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    CGAL::Interval_nt<false> u, v;
-    if (side[k] == CGAL::ON_NEGATIVE_SIDE) {
-      u = CGAL::to_interval(pts[k].cartesian(R_.ua));
-      v = CGAL::to_interval(pts[k].cartesian(R_.ub));
-    } else {
-      std::tie(u, v) = project_interval(pts[k]);
-    }
+  auto add = [&](const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) {
     lo0 = std::min(lo0, u.inf());
     hi0 = std::max(hi0, u.sup());
     lo1 = std::min(lo1, v.inf());
     hi1 = std::max(hi1, v.sup());
+  };
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (side[k] != CGAL::ON_NEGATIVE_SIDE) {
+      const auto [u, v] = project_interval(pts[k]);
+      add(u, v);
+    }
+    if (any_behind) add(CGAL::to_interval(pts[k].cartesian(R_.ua)), CGAL::to_interval(pts[k].cartesian(R_.ub)));
   }
   if (!(lo0 <= hi0 && lo1 <= hi1)) return false;  // NaN or unbounded: no decision
   return hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1;

@@ -40,8 +40,9 @@ class Receiver {
   Point2 project(const Point3& q) const;
   /// Interval enclosure of project(q) (no exact construction). \pre q strictly below the light.
   std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> project_interval(const Point3& q) const;
-  /// Filter: is the cast of these points (projections of those on or beyond P, charts of those
-  /// behind it, which bound the crossing points) certainly apart from the receiver's box?
+  /// Filter: is the cast of these points (projections of those on or beyond P; when some are
+  /// behind P, the charts of all, which bound the crossing points) certainly apart from the
+  /// receiver's box?
   bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
   bool overlaps(const Polygon2& convex_cast) const;
   void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
