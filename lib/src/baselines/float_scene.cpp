@@ -18,8 +18,11 @@ FloatScene to_float(const Scene& scene) {
     g.v = to_doubles(f.vertices);
     g.ring = static_cast<int>(g.v.size());
     g.holes = f.has_holes();
-    for (const auto& h : f.holes)
+    g.ring_ends.push_back(g.ring);
+    for (const auto& h : f.holes) {
       for (const Vec3d& p : to_doubles(h)) g.v.push_back(p);
+      g.ring_ends.push_back(static_cast<int>(g.v.size()));
+    }
     const Vec3d n{to_double(f.normal.x()), to_double(f.normal.y()), to_double(f.normal.z())};
     const double len = norm(n);
     g.n = {n[0] / len, n[1] / len, n[2] / len};

@@ -124,6 +124,18 @@ class RaySampled final : public Method {
       for (int k = 0; k < 16; ++k) {
         const std::size_t i = s + k;
         valid[k] = 0;
+        // Every lane holds a well-formed ray, masked-off ones too: Debian's Embree is built with
+        // assertions, and on an AVX2 machine (8-wide packets) it asserted ray.valid() on the
+        // unset lanes of a partly filled 16-wide packet (SIGABRT in baselines_sampled).
+        rays.org_x[k] = rays.org_y[k] = rays.org_z[k] = 0;
+        rays.dir_x[k] = rays.dir_y[k] = 0;
+        rays.dir_z[k] = 1;
+        rays.tnear[k] = 0;
+        rays.tfar[k] = 0;
+        rays.time[k] = 0;
+        rays.mask[k] = 0;
+        rays.id[k] = 0;
+        rays.flags[k] = 0;
         if (i >= pts.size()) continue;
         const Ray r = ray_from(pts[i]);
         if (!(r.tnear < r.tfar)) continue;

@@ -50,10 +50,20 @@ Vec3d representative_point(const FloatFace& f);
 /// Calls fn(p) for the centre p (lifted to the plane) of every cell of a gu × gv grid over face
 /// f's chart bounding box that lies strictly inside the face's chart polygon (in doubles: a
 /// centre on an edge, or on the horizontal line through a vertex and on the boundary, is left
-/// out). Rows are scanned with their crossings of the polygon's edges. Returns the count.
+/// out). Rows are scanned with their crossings of the polygon's edges (every ring's: a face
+/// with holes is its even-odd region). Returns the count.
 template <class Fn>
 long long for_grid_points(const FloatFace& f, int gu, int gv, Fn&& fn) {
   const std::size_t n = f.v.size();
+  // Edges (j, i) of every ring: the outer ring, then the holes.
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  edges.reserve(n);
+  std::size_t start = 0;
+  for (int end : f.ring_ends.empty() ? std::vector<int>{static_cast<int>(n)} : f.ring_ends) {
+    for (std::size_t i = start; i < static_cast<std::size_t>(end); ++i)
+      edges.emplace_back(i == start ? static_cast<std::size_t>(end) - 1 : i - 1, i);
+    start = static_cast<std::size_t>(end);
+  }
   std::vector<double> cu(n), cv(n);
   double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
@@ -66,7 +76,7 @@ long long for_grid_points(const FloatFace& f, int gu, int gv, Fn&& fn) {
   // Strictly inside: off every edge, and an odd number of edges crossed to the right (+u).
   auto inside = [&](double u, double v) {
     bool odd = false;
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    for (const auto& [j, i] : edges) {
       const double ex = cu[i] - cu[j], ey = cv[i] - cv[j];
       const double o = ex * (v - cv[j]) - ey * (u - cu[j]);
       if (o == 0 && u >= std::min(cu[i], cu[j]) && u <= std::max(cu[i], cu[j]) &&
@@ -82,7 +92,7 @@ long long for_grid_points(const FloatFace& f, int gu, int gv, Fn&& fn) {
     const double v = v0 + (r + 0.5) * hv;
     bool vertex_row = false;
     xs.clear();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    for (const auto& [j, i] : edges) {
       if (cv[i] == v) vertex_row = true;
       if ((cv[i] > v) != (cv[j] > v)) xs.push_back(cu[j] + (v - cv[j]) * (cu[i] - cu[j]) / (cv[i] - cv[j]));
     }

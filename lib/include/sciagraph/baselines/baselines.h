@@ -37,6 +37,7 @@ struct FloatFace {
   std::vector<Vec3d> v;               ///< corners: the outer ring (counter-clockwise seen from the
                                       ///< front), then the holes' vertices (Face::corner)
   int ring = 0;                       ///< the outer ring's vertex count (v[0 .. ring))
+  std::vector<int> ring_ends;         ///< end of each ring in v (outer first, then the holes)
   bool holes = false;                 ///< the face has holes
   Vec3d n{0, 0, 1};                   ///< unit normal (front side)
   double d = 0;                       ///< plane: n·x + d = 0
