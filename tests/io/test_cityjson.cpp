@@ -357,6 +357,28 @@ BOOST_AUTO_TEST_CASE(holes_reach_the_exact_scene) {
   BOOST_CHECK(m2[0].faces[0].hidden_area.planar == FT(10000) * 10000 - FT(4000) * 4000);
 }
 
+BOOST_AUTO_TEST_CASE(plateau_solids_are_turned_outward_and_the_map_is_right) {
+  // Every PLATEAU solid is inside out (rings clockwise seen from outside: negative volume). As
+  // given, the map disagreed with the oracle at 138 of 633 points under a sun (roofs facing down,
+  // ground surfaces up); turned outward, 0 — under a sun and a point light 30 m above the roofs.
+  const io::CityModel m = read("plateau_tokyo_minato_2bldg.city.json");
+  const io::FrameMap f = io::local_to_real(m, io::real_origin(m));
+  Scene s;
+  int reversed = 0;
+  for (RawMesh raw : io::to_meshes(m).meshes) {
+    raw.lenient = true;
+    add_mesh(s, raw, Material{}, f.transform);
+  }
+  for (const auto& d : s.diagnostics) reversed += d.what.find("inside out: negative volume") != std::string::npos;
+  BOOST_CHECK_EQUAL(reversed, 4);  // the two Buildings' LoD2 solids and closed parts of both BuildingInstallations
+  CGAL::Bbox_3 b;
+  for (const auto& face : s.faces)
+    for (const auto& p : face.vertices) b += p.bbox();
+  s.lights.push_back(sun_from_direction({0.4, -0.7, 0.6}));
+  s.lights.push_back(point_light({(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, b.zmax() + 30}));
+  test::check_scene(s, 3);
+}
+
 BOOST_AUTO_TEST_CASE(composite_solid_parents_instances) {
   const io::CityModel m = read("edge_composite_solid.city.json");
   check_counts(m, {3, 1, 16, 0, 0, 60, {{"Building", 1}, {"BuildingPart", 1}, {"CityFurniture", 1}},

@@ -81,7 +81,61 @@ RawMesh courtyard_building() {
   return m;
 }
 
+
+// A box with every face reversed (rings clockwise seen from outside), as the PLATEAU solids are.
+RawMesh inside_out_box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  RawMesh b = box(x0, y0, z0, x1, y1, z1, "inside-out");
+  for (auto& f : b.faces) std::reverse(f.begin(), f.end());
+  return b;
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_SUITE(real_orientation)
+
+BOOST_AUTO_TEST_CASE(a_city_solid_given_inside_out_is_turned_outward) {
+  RawMesh b = inside_out_box(0, 0, 0, 2, 2, 2);
+  b.lenient = true;
+  Scene s;
+  add_mesh(s, ground(-6, -6, 6, 6));
+  add_mesh(s, b);
+  BOOST_CHECK(has_diagnostic(s, "6 of 6 faces reversed (1 closed part inside out: negative volume)"));
+  BOOST_CHECK(s.meshes[1].closed);
+  for (int j = 1; j <= 6; ++j) {  // every normal points away from the box's centre (1,1,1)
+    const Face& f = s.faces[static_cast<std::size_t>(j)];
+    BOOST_CHECK(CGAL::is_positive(f.normal * (f.vertices[0] - Point3(1, 1, 1))));
+  }
+  s.lights.push_back(sun_from_direction({1, 2, 4}));
+  s.lights.push_back(point_light({1, 1, 5}));
+  const auto maps = check_scene(s, 8);
+  // Sun (1,2,4): the 2×2 footprint swept by (−1/2, −1): 4 + 2·1 + 2·(1/2) = 7 on the ground.
+  BOOST_CHECK(maps[0].faces[0].hidden_area.planar == 7);
+}
+
+BOOST_AUTO_TEST_CASE(one_face_the_wrong_way_is_turned_like_its_neighbours) {
+  RawMesh b = box(0, 0, 0, 2, 2, 2, "one-off");
+  std::reverse(b.faces[1].begin(), b.faces[1].end());  // the top, facing down
+  b.lenient = true;
+  Scene s;
+  add_mesh(s, b);
+  BOOST_CHECK(has_diagnostic(s, "1 of 6 faces reversed (oriented like their neighbours)"));
+  BOOST_CHECK(CGAL::is_positive(s.faces[1].normal.z()));
+  BOOST_CHECK(s.meshes[0].closed);
+}
+
+BOOST_AUTO_TEST_CASE(a_mesh_file_keeps_its_orientation) {
+  // Not a city model: an inside-out box is a room; a lamp inside lights its floor.
+  Scene s;
+  add_mesh(s, inside_out_box(0, 0, 0, 4, 4, 4));
+  BOOST_CHECK(!has_diagnostic(s, "reversed"));
+  BOOST_CHECK(CGAL::is_positive(s.faces[0].normal.z()));  // the floor faces up, into the room
+  s.lights.push_back(point_light({2, 2, 3}));
+  const auto maps = check_scene(s, 8);
+  BOOST_CHECK(maps[0].faces[0].state == FaceState::Facing);
+  BOOST_CHECK(maps[0].faces[0].hidden_area.planar == 0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(shadows_holes)
 

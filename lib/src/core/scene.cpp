@@ -606,6 +606,133 @@ bool is_convex_solid(const Mesh& mesh, const std::vector<Face>& faces) {
   return true;
 }
 
+
+// ---------------------------------------------------------------------------- orientation
+
+// Face f turned over: every ring reversed, the plane, chart and triangles rebuilt (exact).
+void reverse_face(Face& f) {
+  std::reverse(f.vertices.begin(), f.vertices.end());
+  std::reverse(f.vidx.begin(), f.vidx.end());
+  for (auto& h : f.holes) std::reverse(h.begin(), h.end());
+  for (auto& h : f.hole_vidx) std::reverse(h.begin(), h.end());
+  f.triangles.clear();
+  make_face(f);
+  f.hole_polygons.clear();
+  for (const auto& h : f.holes) {
+    const std::vector<Point2> c = chart_ring(h, f.ua, f.ub);
+    f.hole_polygons.emplace_back(c.begin(), c.end());
+  }
+  if (f.has_holes()) {
+    f.convex = false;
+    detail::triangulate_with_holes(chart_rings(f), f.triangles);
+  }
+}
+
+// Six times the exact signed volume enclosed by faces (outward = positive): Σ p·N over every
+// ring (N its Newell vector; holes, clockwise, subtract).
+FT signed_volume6(const std::vector<Face>& faces, const std::vector<int>& which) {
+  std::vector<FT> terms;
+  for (int i : which) {
+    const Face& f = faces[static_cast<std::size_t>(i)];
+    terms.push_back(f.normal * (f.vertices[0] - CGAL::ORIGIN));
+    for (const auto& h : f.holes) terms.push_back(newell(h) * (h[0] - CGAL::ORIGIN));
+  }
+  return pairwise_sum(std::move(terms));
+}
+
+// Real models carry faces given the wrong way round (the PLATEAU solids are all inside out: every
+// ring clockwise seen from outside, so their walls faced inward). Faces that share an edge with
+// exactly one other face must run along it in opposite directions; a connected set of faces is
+// oriented consistently (the orientation of the larger part kept), and when it closes (every edge
+// shared by exactly two faces) it is turned outward: a negative enclosed volume reverses it all.
+// Done for city models only (RawMesh::lenient: buildings are solids seen from outside); a mesh
+// file's orientation is the user's (an inside-out box is a room lit from within) and is kept,
+// unchecked. Two-sided materials are left alone. Exact: the volume is summed on
+// exact numbers.
+void orient_faces(const RawMesh& raw, const Material& material, std::vector<Face>& faces, Scene& scene) {
+  if (!raw.lenient || material.two_sided || faces.size() < 2) return;
+  std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;  // (a<b) -> (face, runs a->b)
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    auto loop = [&](const std::vector<int>& r) {
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const int a = r[k], b = r[(k + 1) % r.size()];
+        edges[{std::min(a, b), std::max(a, b)}].push_back({static_cast<int>(i), a < b});
+      }
+    };
+    loop(faces[i].vidx);
+    for (const auto& h : faces[i].hole_vidx) loop(h);
+  }
+  std::vector<std::vector<std::pair<int, bool>>> adj(faces.size());  // (neighbour, must differ in flip)
+  auto corners = [&](int i) {
+    std::vector<int> c = corner_vidx(faces[static_cast<std::size_t>(i)]);
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  for (const auto& [e, users] : edges)
+    // A face listed twice (the same corners) is a duplicate, not a neighbour to orient by.
+    if (users.size() == 2 && users[0].first != users[1].first && corners(users[0].first) != corners(users[1].first)) {
+      const bool same_direction = users[0].second == users[1].second;
+      adj[static_cast<std::size_t>(users[0].first)].push_back({users[1].first, same_direction});
+      adj[static_cast<std::size_t>(users[1].first)].push_back({users[0].first, same_direction});
+    }
+  std::vector<int> flip(faces.size(), -1);
+  int reversed = 0, inside_out = 0;
+  for (std::size_t s = 0; s < faces.size(); ++s) {
+    if (flip[s] >= 0) continue;
+    std::vector<int> part{static_cast<int>(s)};
+    flip[s] = 0;
+    bool consistent = true;
+    for (std::size_t q = 0; q < part.size(); ++q)
+      for (const auto& [n, differ] : adj[static_cast<std::size_t>(part[q])]) {
+        const int want = flip[static_cast<std::size_t>(part[q])] ^ static_cast<int>(differ);
+        if (flip[static_cast<std::size_t>(n)] < 0) {
+          flip[static_cast<std::size_t>(n)] = want;
+          part.push_back(n);
+        } else if (flip[static_cast<std::size_t>(n)] != want) {
+          consistent = false;  // not orientable (a Möbius-like soup): leave this part as given
+        }
+      }
+    if (!consistent || part.size() < 2) {
+      for (int i : part) flip[static_cast<std::size_t>(i)] = 0;
+      continue;
+    }
+    int ones = 0;
+    for (int i : part) ones += flip[static_cast<std::size_t>(i)];
+    bool invert = 2 * ones > static_cast<int>(part.size());  // keep the larger part's orientation
+    bool closed = true;
+    for (int i : part) {
+      auto check = [&](const std::vector<int>& r) {
+        for (std::size_t k = 0; k < r.size() && closed; ++k) {
+          const int a = r[k], b = r[(k + 1) % r.size()];
+          closed = edges[{std::min(a, b), std::max(a, b)}].size() == 2;
+        }
+      };
+      check(faces[static_cast<std::size_t>(i)].vidx);
+      for (const auto& h : faces[static_cast<std::size_t>(i)].hole_vidx) check(h);
+    }
+    if (closed) {
+      // Orient as the flips say, then outward by the volume's sign.
+      std::vector<int> as_is, turned;
+      for (int i : part) (flip[static_cast<std::size_t>(i)] ? turned : as_is).push_back(i);
+      const FT v = signed_volume6(faces, as_is) - signed_volume6(faces, turned);
+      invert = CGAL::is_negative(v);
+      if (invert) inside_out++;
+    }
+    for (int i : part) {
+      const bool turn = (flip[static_cast<std::size_t>(i)] != 0) != invert;
+      if (!turn) continue;
+      reverse_face(faces[static_cast<std::size_t>(i)]);
+      ++reversed;
+    }
+  }
+  if (reversed == 0) return;
+  std::string what = std::to_string(reversed) + " of " + std::to_string(faces.size()) + " faces reversed";
+  what += inside_out ? " (" + std::to_string(inside_out) + " closed part" + (inside_out > 1 ? "s" : "") +
+                           " inside out: negative volume)"
+                     : " (oriented like their neighbours)";
+  scene.diagnostics.push_back({raw.source + ": mesh '" + raw.name + "'", what});
+}
+
 }  // namespace
 
 int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const Transform& xf) {
@@ -630,6 +757,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
 
   mesh.face_count = static_cast<int>(faces.size());
+  orient_faces(raw, material, faces, scene);
   analyse_topology(mesh, faces);
   mesh.convex = is_convex_solid(mesh, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
