@@ -38,7 +38,9 @@ namespace fs = std::filesystem;
 using baselines::Method;
 
 struct BenchArgs {
-  std::vector<std::string> scenes;
+  std::vector<std::string> inputs, scenes;
+  InputArgs in;
+  LightArgs lights;  ///< added to every input file's scene (not to generated cities)
   std::vector<int> cities;
   std::vector<int> resolutions{256, 512, 1024, 2048, 4096, 8192};
   std::vector<int> grids{2, 4, 8, 16, 32, 64};
@@ -141,7 +143,8 @@ struct NamedScene {
 
 std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
   std::vector<NamedScene> out;
-  std::vector<std::string> files = a.scenes;
+  std::vector<std::string> files = a.inputs;
+  files.insert(files.end(), a.scenes.begin(), a.scenes.end());
   std::vector<int> cities = a.cities;
   if (a.default_scenes && files.empty() && cities.empty()) {
     const std::string d = default_data_dir() + "/scenes/";
@@ -154,9 +157,17 @@ std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
     }
   }
   for (const auto& f : files) {
-    io::SceneFile sf = load_input(f);
-    if (sf.scene.lights.empty()) throw InputError(f, "lights", "the scene has no light to benchmark");
-    out.push_back({fs::path(f).stem().string(), std::move(sf.scene)});
+    io::SceneFile sf = load_input(f, a.in);
+    add_lights(sf.scene, a.lights);
+    if (sf.scene.lights.empty())
+      throw InputError(f, "lights", "the scene has no light to benchmark: give --sun X,Y,Z, --sun-angles AZ,ALT or "
+                                    "--point X,Y,Z, or lights in the scene file");
+    if (!sf.scene.diagnostics.empty())
+      std::cerr << "bench: " << f << ": " << sf.scene.diagnostics.size() << " diagnostics (first: "
+                << sf.scene.diagnostics[0].where << ": " << sf.scene.diagnostics[0].what << ")\n";
+    std::string name = fs::path(f).stem().string();
+    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".city") == 0) name.resize(name.size() - 5);
+    out.push_back({name, std::move(sf.scene)});
   }
   for (int n : cities) {
     Scene s = generate_city(n, 1);
@@ -364,7 +375,12 @@ std::function<int()> add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand(
       "bench", "Run time against error: the exact light pass and floating-point baselines (docs/benchmarks.md)");
-  sub->add_option("--scene", a->scenes, "scene or mesh file (repeatable; default: the bundled scenes and two cities)");
+  sub->add_option("inputs", a->inputs, "scene, mesh, CityJSON or GeoJSON files (as --scene)");
+  sub->add_option("--scene", a->scenes,
+                  "scene, mesh, CityJSON or GeoJSON file (repeatable; default: the bundled scenes and two cities)")
+      ->allow_extra_args(false);
+  add_input_options(sub, a->in);
+  add_light_options(sub, a->lights);
   sub->add_option("--city", a->cities, "generated city of N boxes, with a sun and a point light (repeatable)")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--resolutions", a->resolutions, "shadow-map resolutions R")->delimiter(',')->check(CLI::Range(16, 16384));

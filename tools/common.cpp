@@ -1,9 +1,8 @@
 #include "common.h"
 
 #include "sciagraph/core/error.h"
-#include "sciagraph/io/cityjson.h"
-#include "sciagraph/io/geojson.h"
-#include "sciagraph/io/mesh.h"
+#include "sciagraph/core/select.h"
+#include "sciagraph/io/load.h"
 
 #include <algorithm>
 #include <cctype>
@@ -32,65 +31,44 @@ Vec3d parse_triple(const std::string& s, const std::string& opt) {
   return v;
 }
 
-bool is_mesh_file(const std::string& p) {
-  std::string ext = std::filesystem::path(p).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
-}
-
 void make_output_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, "", "cannot create the output directory (" + ec.message() + ")");
 }
 
-namespace {
-
-// A CityJSON model as a scene: one mesh per CityObject with surfaces, in metres relative to the
-// model's real origin (real = scene + origin, exactly: io/cityjson.h, local_to_real).
-void add_city_model(const std::string& path, Scene& scene) {
-  const io::CityModel model = io::read_cityjson(path);
-  const io::FrameMap frame = io::local_to_real(model, io::real_origin(model));
-  const io::CityMeshes cm = io::to_meshes(model);
-  for (RawMesh raw : cm.meshes) {
-    raw.lenient = true;  // real data: a self-intersecting ring is dropped and reported
-    add_mesh(scene, raw, Material{}, frame.transform);
-  }
-  scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
+void add_input_options(CLI::App* sub, InputArgs& a) {
+  sub->add_option("--lod", a.lod, "CityJSON: read geometries of this LoD (default: each object's highest)");
+  sub->add_option("--types", a.types, "CityJSON: read only the geometry of these CityObject types (comma-separated)")
+      ->delimiter(',');
+  sub->add_option("--height-attribute", a.height, "GeoJSON: the feature property holding the height")
+      ->capture_default_str();
+  sub->add_option("--ground-attribute", a.ground, "GeoJSON: the feature property holding the ground level (default 0)");
 }
 
-// GeoJSON footprints extruded to prisms on a ground plane, relative to the model's origin.
-void add_footprints(const std::string& path, Scene& scene) {
-  io::GeoReadOptions opt;
-  opt.ground_plane = true;
-  const io::GeoModel model = io::read_geojson(path, opt);
-  for (RawMesh raw : model.meshes) {
-    raw.lenient = true;
-    add_mesh(scene, raw);
-  }
-  scene.diagnostics.insert(scene.diagnostics.begin(), model.diagnostics.begin(), model.diagnostics.end());
+io::SceneFile load_input(const std::string& path, const InputArgs& a) {
+  io::LoadOptions opt;
+  opt.lod = a.lod;
+  opt.types = a.types;
+  opt.height = a.height;
+  opt.ground = a.ground;
+  return io::load_input(path, opt);
 }
 
-}  // namespace
+void add_receiver_options(CLI::App* sub, std::vector<std::string>& selectors) {
+  sub->add_option("--receivers", selectors,
+                  "compute only these faces (repeatable, comma-separated): id:ID (a CityObject and its parts), "
+                  "type:TYPE, semantic:NAME (e.g. RoofSurface), box:XMIN,YMIN,XMAX,YMAX (scene coordinates); "
+                  "kinds combine with AND, the same kind with OR")
+      ->allow_extra_args(false);
+}
 
-io::SceneFile load_input(const std::string& path) {
-  io::SceneFile sf;
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (is_mesh_file(path)) {
-    RawMesh raw = io::read_mesh(path);
-    add_mesh(sf.scene, raw);
-  } else if (io::is_cityjson(path)) {
-    add_city_model(path, sf.scene);
-  } else if (io::is_geojson(path)) {
-    add_footprints(path, sf.scene);
-  } else if (ext == ".json") {
-    sf = io::read_scene(path);
-  } else {
-    throw InputError(path, "", "unknown input extension '" + ext +
-                                   "' (a scene .json, CityJSON .city.json, GeoJSON .geojson, or a mesh .obj .off .ply .stl)");
-  }
-  return sf;
+std::vector<char> receiver_mask(const Scene& scene, const std::vector<std::string>& selectors) {
+  if (selectors.empty()) return {};
+  std::vector<FaceSelector> sel;
+  for (const auto& s : selectors)
+    for (FaceSelector& f : parse_face_selectors(s, "--receivers")) sel.push_back(std::move(f));
+  return select_faces(scene, sel, "--receivers");
 }
 
 void add_light_options(CLI::App* sub, LightArgs& a) {

@@ -15,11 +15,22 @@ namespace sciagraph::tools {
 /// Three comma-separated numbers. \throws InputError naming `opt` and the argument.
 Vec3d parse_triple(const std::string& s, const std::string& opt);
 
-/// .obj .off .ply .stl (case-insensitive).
-bool is_mesh_file(const std::string& path);
+/// --lod, --types (CityJSON), --height-attribute, --ground-attribute (GeoJSON): the options of
+/// city inputs (io/load.h), also the defaults of a scene file's city entries.
+struct InputArgs {
+  std::string lod;
+  std::vector<std::string> types;
+  std::string height = "height", ground;
+};
+void add_input_options(CLI::App* sub, InputArgs& args);
 
-/// A scene file (.json), or a mesh file as a one-mesh scene with default options.
-io::SceneFile load_input(const std::string& path);
+/// Any input (io/load.h load_input): a scene file, a mesh, a CityJSON or GeoJSON file.
+io::SceneFile load_input(const std::string& path, const InputArgs& args = {});
+
+/// --receivers SELECTOR (repeatable, comma-separated): core/select.h. Empty when none given.
+/// \throws InputError on an unknown selector or one that matches no face.
+std::vector<char> receiver_mask(const Scene& scene, const std::vector<std::string>& selectors);
+void add_receiver_options(CLI::App* sub, std::vector<std::string>& selectors);
 
 /// --sun, --sun-angles, --point (repeatable).
 struct LightArgs {

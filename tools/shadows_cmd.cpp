@@ -10,6 +10,7 @@
 #include "sciagraph/render/raster.h"
 #include "sciagraph/light/occlusion.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -21,7 +22,9 @@ namespace {
 
 struct ShadowsArgs {
   std::string input;
+  InputArgs in;
   LightArgs lights;
+  std::vector<std::string> receivers;
   std::string out = "out";
   std::string view;
   double scale = 0;
@@ -31,7 +34,7 @@ struct ShadowsArgs {
 
 int run(const ShadowsArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::SceneFile sf = load_input(a.input);
+  io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
   if (scene.lights.empty())
@@ -41,6 +44,7 @@ int run(const ShadowsArgs& a) {
 
   OcclusionOptions opt;
   opt.parallel = !a.serial;
+  opt.receivers = receiver_mask(scene, a.receivers);  // empty: every face
   std::vector<OcclusionMap> maps;
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     if (!a.quiet && scene.faces.size() > 2000) {
@@ -74,13 +78,18 @@ int run(const ShadowsArgs& a) {
 
   long long pairs = 0, shadowed = 0;
   double light_pass = 0;
+  const long long chosen =
+      opt.receivers.empty() ? static_cast<long long>(scene.faces.size())
+                            : static_cast<long long>(std::count(opt.receivers.begin(), opt.receivers.end(), 1));
   for (const auto& m : maps) {
     pairs += m.stats.exact_pairs;
     light_pass += m.stats.seconds_total;
     for (const auto& f : m.faces) shadowed += !f.hidden.empty();
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "
+  std::cout << "shadows: " << scene.faces.size() << " faces"
+            << (opt.receivers.empty() ? std::string() : " (" + std::to_string(chosen) + " receivers chosen)") << ", "
+            << scene.lights.size() << " light(s), "
             << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; light pass "
             << light_pass << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
             << ", " << json
@@ -93,8 +102,12 @@ int run(const ShadowsArgs& a) {
 std::function<int()> add_shadows_command(CLI::App& app) {
   auto args = std::make_shared<ShadowsArgs>();
   CLI::App* sub = app.add_subcommand("shadows", "exact shadow polygons of every face, per light");
-  sub->add_option("input", args->input, "scene file (.json) or mesh (.obj .off .ply .stl)")->required();
+  sub->add_option("input", args->input,
+                  "scene file (.json), mesh (.obj .off .ply .stl), CityJSON (.city.json) or GeoJSON (.geojson)")
+      ->required();
+  add_input_options(sub, args->in);
   add_light_options(sub, args->lights);
+  add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");
   sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");

@@ -25,6 +25,8 @@ namespace {
 
 struct ViewArgs {
   std::string input;
+  InputArgs in;
+  std::vector<std::string> receivers;
   std::string out = "out";
   std::string camera;  ///< preset name
   std::string eye, target, up, parallel;
@@ -74,7 +76,7 @@ CameraSpec resolve_camera(const ViewArgs& a, const Scene& scene) {
 
 int run(const ViewArgs& a) {
   const auto t0 = Clock::now();
-  io::SceneFile sf = load_input(a.input);
+  io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
   if (!a.quiet)
@@ -87,6 +89,7 @@ int run(const ViewArgs& a) {
 
   ViewOptions opt;
   opt.occlusion.parallel = !a.serial;
+  opt.occlusion.receivers = receiver_mask(scene, a.receivers);  // empty: every face
   if (!a.quiet && scene.faces.size() > 2000) {
     // The passes report in turn: the view pass from the eye, then one light pass per light.
     auto pass = std::make_shared<int>(0);
@@ -151,7 +154,11 @@ int run(const ViewArgs& a) {
 std::function<int()> add_view_command(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* sub = app.add_subcommand("view", "exact visible-face map and depth order from a camera");
-  sub->add_option("input", args->input, "scene file (.json) or mesh (.obj .off .ply .stl)")->required();
+  sub->add_option("input", args->input,
+                  "scene file (.json), mesh (.obj .off .ply .stl), CityJSON (.city.json) or GeoJSON (.geojson)")
+      ->required();
+  add_input_options(sub, args->in);
+  add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--camera", args->camera,
                   "preset camera fitted to the scene: plan front back left right isometric oblique perspective "

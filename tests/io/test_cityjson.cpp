@@ -117,19 +117,24 @@ void check_counts(const io::CityModel& m, const Expected& e) {
                           "diagnostics '" << k << "': " << count_diag(m.diagnostics, k));
     }
     for (int k = 0; k < 3; ++k) BOOST_CHECK_EQUAL(m.origin[k], e.origin[k]);
-    const io::CityMeshes per = io::to_meshes(m);
-    BOOST_CHECK_EQUAL(per.meshes.size(), static_cast<std::size_t>(e.meshes));
-    std::size_t verts = 0, faces = 0;
-    for (std::size_t i = 0; i < per.meshes.size(); ++i) {
-      verts += per.meshes[i].vertices.size();
-      faces += per.meshes[i].faces.size();
-      BOOST_CHECK_EQUAL(per.faces[i].size(), per.meshes[i].faces.size());
+    const std::vector<RawMesh> per = io::to_meshes(m);
+    BOOST_CHECK_EQUAL(per.size(), static_cast<std::size_t>(e.meshes));
+    std::size_t verts = 0, faces = 0, holes = 0;
+    for (const RawMesh& r : per) {
+      verts += r.vertices.size();
+      faces += r.faces.size();
+      BOOST_CHECK_EQUAL(r.holes.size(), r.faces.size());
+      BOOST_CHECK_EQUAL(r.semantics.size(), r.faces.size());
+      BOOST_CHECK_EQUAL(r.face_paths.size(), r.faces.size());
+      BOOST_CHECK(!r.object_type.empty());
+      for (const auto& h : r.holes) holes += h.size();
     }
     BOOST_CHECK_EQUAL(verts, static_cast<std::size_t>(e.mesh_vertices));
     BOOST_CHECK_EQUAL(faces, m.surfaces.size());
-    const io::CityMeshes one = io::to_meshes(m, {true});
-    BOOST_REQUIRE_EQUAL(one.meshes.size(), 1u);
-    BOOST_CHECK_EQUAL(one.meshes[0].vertices.size(), static_cast<std::size_t>(e.one_mesh_vertices));
+    BOOST_CHECK_EQUAL(holes, static_cast<std::size_t>(e.holes));
+    const std::vector<RawMesh> one = io::to_meshes(m, {true});
+    BOOST_REQUIRE_EQUAL(one.size(), 1u);
+    BOOST_CHECK_EQUAL(one[0].vertices.size(), static_cast<std::size_t>(e.one_mesh_vertices));
   }
 }
 
@@ -302,20 +307,23 @@ BOOST_AUTO_TEST_CASE(hole_multisurface_null_semantics_repeats) {
   // Local integers: vertex 0 is (1000, 2000, 5000) − origin.
   BOOST_CHECK(m.vertices[0] == (Vec3d{0, 0, 0}));
   BOOST_CHECK(m.vertices[6] == (Vec3d{7000, 7000, 0}));
-  // The mesh: exterior rings as faces, the hole in the side table, on the same coordinates.
-  const io::CityMeshes cm = io::to_meshes(m);
-  BOOST_REQUIRE_EQUAL(cm.meshes.size(), 1u);
-  const RawMesh& mesh = cm.meshes[0];
+  // The mesh: exterior rings as faces, the holes in RawMesh::holes, on the same coordinates;
+  // per face its semantic and its surface's JSON path.
+  const std::vector<RawMesh> cm = io::to_meshes(m);
+  BOOST_REQUIRE_EQUAL(cm.size(), 1u);
+  const RawMesh& mesh = cm[0];
   BOOST_CHECK_EQUAL(mesh.name, "roofs");
+  BOOST_CHECK_EQUAL(mesh.object_type, "Building");
   BOOST_REQUIRE_EQUAL(mesh.faces.size(), 3u);
-  BOOST_REQUIRE_EQUAL(cm.faces[0][0].holes.size(), 1u);
-  BOOST_CHECK(cm.faces[0][1].holes.empty());
-  const auto& hole = cm.faces[0][0].holes[0];
+  BOOST_REQUIRE_EQUAL(mesh.holes.size(), 3u);
+  BOOST_REQUIRE_EQUAL(mesh.holes[0].size(), 1u);
+  BOOST_CHECK(mesh.holes[1].empty());
+  const auto& hole = mesh.holes[0][0];
   BOOST_REQUIRE_EQUAL(hole.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) BOOST_CHECK(mesh.vertices[hole[k]] == m.vertices[s0.rings[1][k]]);
   for (std::size_t k = 0; k < 4; ++k) BOOST_CHECK(mesh.vertices[mesh.faces[0][k]] == m.vertices[s0.rings[0][k]]);
-  BOOST_CHECK_EQUAL(cm.faces[0][2].surface, 2);
-  BOOST_CHECK_EQUAL(cm.faces[0][2].semantic, "RoofSurface");
+  BOOST_CHECK(mesh.semantics == (std::vector<std::string>{"RoofSurface", "", "RoofSurface"}));
+  BOOST_CHECK_EQUAL(mesh.face_paths[2], b + "[4]");
   // The frame: real = local · 0.001 + (origin · 0.001 + translate), exact at the real origin.
   const io::FrameMap f = io::local_to_real(m, io::real_origin(m));
   BOOST_CHECK(f.exact);
@@ -437,14 +445,15 @@ bool inside_ring(const std::vector<std::array<double, 2>>& r, double x, double y
 }
 
 // The footprint (exterior minus holes) of a top face, in local x, y.
-bool inside_footprint(const RawMesh& m, const std::vector<int>& top, const io::GeoFace& rec, double x, double y) {
+bool inside_footprint(const RawMesh& m, std::size_t top_face, double x, double y) {
+  const std::vector<int>& top = m.faces[top_face];
   const auto ring = [&](const std::vector<int>& idx) {
     std::vector<std::array<double, 2>> r;
     for (int v : idx) r.push_back({m.vertices[v][0], m.vertices[v][1]});
     return r;
   };
   if (!inside_ring(ring(top), x, y)) return false;
-  for (const auto& h : rec.holes)
+  for (const auto& h : m.holes[top_face])
     if (inside_ring(ring(h), x, y)) return false;
   return true;
 }
@@ -472,8 +481,8 @@ void check_orientation(const io::GeoModel& g) {
         const Vec3d& b = m.vertices[m.faces[fi][1]];
         const double len = std::hypot(n[0], n[1]), cx = (a[0] + b[0]) / 2, cy = (a[1] + b[1]) / 2;
         const double ex = 1e-3 * n[0] / len, ey = 1e-3 * n[1] / len;
-        BOOST_CHECK(!inside_footprint(m, m.faces[t], g.faces[mi][t], cx + ex, cy + ey));
-        BOOST_CHECK(inside_footprint(m, m.faces[t], g.faces[mi][t], cx - ex, cy - ey));
+        BOOST_CHECK(!inside_footprint(m, t, cx + ex, cy + ey));
+        BOOST_CHECK(inside_footprint(m, t, cx - ex, cy - ey));
       }
     }
   }
@@ -521,8 +530,15 @@ BOOST_AUTO_TEST_CASE(footprints_default) {
     const auto& cf = g.faces[0];
     BOOST_REQUIRE_EQUAL(cf.size(), 10u);
     BOOST_CHECK(cf[0].part == io::PrismPart::Bottom && cf[1].part == io::PrismPart::Top);
-    BOOST_CHECK_EQUAL(cf[0].holes.size(), 1u);
-    BOOST_CHECK_EQUAL(cf[1].holes.size(), 1u);
+    BOOST_CHECK_EQUAL(g.meshes[0].holes[0].size(), 1u);
+    BOOST_CHECK_EQUAL(g.meshes[0].holes[1].size(), 1u);
+    BOOST_CHECK(g.meshes[0].holes[2].empty());
+    BOOST_CHECK_EQUAL(g.meshes[0].object_type, "Footprint");
+    BOOST_CHECK_EQUAL(g.meshes[0].semantics[0], "GroundSurface");
+    BOOST_CHECK_EQUAL(g.meshes[0].semantics[1], "RoofSurface");
+    BOOST_CHECK_EQUAL(g.meshes[0].semantics[2], "WallSurface");
+    BOOST_CHECK_EQUAL(g.meshes[0].face_paths[1], "features[0].geometry.coordinates[0] (top)");
+    BOOST_CHECK_EQUAL(g.meshes[0].face_paths[2], "features[0].geometry.coordinates[0] (wall of edge 0)");
     BOOST_CHECK_EQUAL(std::count_if(cf.begin(), cf.end(), [](auto& r) { return r.ring == 1; }), 4);
     for (const auto& r : cf) BOOST_CHECK_EQUAL(r.feature, 0);
     // z: bottom 0, top = height exactly; x, y local and exact (85000.5 − 85000 = 0.5).

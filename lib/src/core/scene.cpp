@@ -2,6 +2,7 @@
 
 #include "sciagraph/core/convex_cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@ namespace sciagraph {
 namespace {
 
 std::string where(const RawMesh& raw, int f) {
+  if (f < static_cast<int>(raw.face_paths.size()) && !raw.face_paths[f].empty()) return raw.face_paths[f];
   std::ostringstream s;
   s << "face " << f;
   if (f < static_cast<int>(raw.face_lines.size()) && raw.face_lines[f] > 0)
@@ -373,6 +375,17 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   scene.input_faces += static_cast<int>(raw.faces.size());
   if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
 
+  // City attributes: the object's type and parents; each face (every piece of a triangulated
+  // one too) keeps its input face's semantic, interned in Scene::semantics.
+  mesh.object_type = raw.object_type;
+  mesh.parents = raw.parents;
+  for (auto& f : faces) {
+    const std::size_t k = static_cast<std::size_t>(f.face_id - mesh.first_face_id);
+    if (k >= raw.semantics.size() || raw.semantics[k].empty()) continue;
+    auto it = std::find(scene.semantics.begin(), scene.semantics.end(), raw.semantics[k]);
+    f.semantic = static_cast<int>(it - scene.semantics.begin());
+    if (it == scene.semantics.end()) scene.semantics.push_back(raw.semantics[k]);
+  }
   mesh.face_count = static_cast<int>(faces.size());
   analyse_topology(mesh, faces);
   mesh.convex = is_convex_solid(mesh, faces);

@@ -575,8 +575,7 @@ Vec3d real_origin(const CityModel& model) {
 namespace {
 
 // Appends the surfaces [first, first + count) to `mesh`, re-indexing vertices through `local`.
-void append_surfaces(const CityModel& m, int first, int count, RawMesh& mesh,
-                     std::vector<CityMeshFace>& faces, std::unordered_map<int, int>& local) {
+void append_surfaces(const CityModel& m, int first, int count, RawMesh& mesh, std::unordered_map<int, int>& local) {
   const auto idx = [&](int v) {
     auto [it, fresh] = local.emplace(v, static_cast<int>(mesh.vertices.size()));
     if (fresh) mesh.vertices.push_back(m.vertices[v]);
@@ -586,30 +585,28 @@ void append_surfaces(const CityModel& m, int first, int count, RawMesh& mesh,
     const CitySurface& cs = m.surfaces[s];
     std::vector<int> outer;
     for (int v : cs.rings[0]) outer.push_back(idx(v));
-    CityMeshFace f;
-    f.object = cs.object;
-    f.surface = s;
-    f.semantic = cs.semantic;
+    std::vector<std::vector<int>> holes;
     for (std::size_t r = 1; r < cs.rings.size(); ++r) {
-      f.holes.emplace_back();
-      for (int v : cs.rings[r]) f.holes.back().push_back(idx(v));
+      holes.emplace_back();
+      for (int v : cs.rings[r]) holes.back().push_back(idx(v));
     }
     mesh.faces.push_back(std::move(outer));
-    faces.push_back(std::move(f));
+    mesh.holes.push_back(std::move(holes));
+    mesh.semantics.push_back(cs.semantic);
+    mesh.face_paths.push_back(cs.path);
   }
 }
 
 }  // namespace
 
-CityMeshes to_meshes(const CityModel& model, const CityMeshOptions& opt) {
-  CityMeshes out;
+std::vector<RawMesh> to_meshes(const CityModel& model, const CityMeshOptions& opt) {
+  std::vector<RawMesh> out;
   std::unordered_map<int, int> local;
   if (opt.one_mesh) {
-    out.meshes.emplace_back();
-    out.faces.emplace_back();
-    out.meshes[0].name = jsonr::stem_without(model.source, {".city.json", ".json"});
-    out.meshes[0].source = model.source;
-    append_surfaces(model, 0, static_cast<int>(model.surfaces.size()), out.meshes[0], out.faces[0], local);
+    out.emplace_back();
+    out[0].name = jsonr::stem_without(model.source, {".city.json", ".json"});
+    out[0].source = model.source;
+    append_surfaces(model, 0, static_cast<int>(model.surfaces.size()), out[0], local);
     return out;
   }
   for (const CityObjectInfo& o : model.objects) {
@@ -617,11 +614,11 @@ CityMeshes to_meshes(const CityModel& model, const CityMeshOptions& opt) {
     RawMesh mesh;
     mesh.name = o.id;
     mesh.source = model.source;
-    std::vector<CityMeshFace> faces;
+    mesh.object_type = o.type;
+    mesh.parents = o.parents;
     local.clear();
-    append_surfaces(model, o.first_surface, o.surface_count, mesh, faces, local);
-    out.meshes.push_back(std::move(mesh));
-    out.faces.push_back(std::move(faces));
+    append_surfaces(model, o.first_surface, o.surface_count, mesh, local);
+    out.push_back(std::move(mesh));
   }
   return out;
 }

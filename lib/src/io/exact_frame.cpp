@@ -100,4 +100,42 @@ V3 nearest_real(const V3& scale, const V3& origin, const V3& translate) {
   return r;
 }
 
+bool compose_affine(const std::array<double, 9>& A, const V3& u, const V3& scale, const V3& t,
+                    std::array<double, 9>& A_out, V3& t_out) {
+  bool exact = true;
+  for (int r = 0; r < 3; ++r) {
+    mpq_class tr = q(u[r]);
+    for (int c = 0; c < 3; ++c) {
+      const mpq_class a = q(A[3 * r + c]) * q(scale[c]);
+      A_out[3 * r + c] = nearest(a);
+      exact = exact && q(A_out[3 * r + c]) == a;
+      tr += q(A[3 * r + c]) * q(t[c]);
+    }
+    t_out[r] = nearest(tr);
+    exact = exact && q(t_out[r]) == tr;
+  }
+  return exact;
+}
+
+int determinant_sign(const std::array<double, 9>& a) {
+  const auto m = [&](int i) { return q(a[i]); };
+  const mpq_class d = m(0) * (m(4) * m(8) - m(5) * m(7)) - m(1) * (m(3) * m(8) - m(5) * m(6)) +
+                      m(2) * (m(3) * m(7) - m(4) * m(6));
+  return sgn(d);
+}
+
+std::string exact_decimal(double x) {
+  // x = n / 2^k (k >= 0) = n · 5^k / 10^k: the digits of n · 5^k with the point k places left.
+  const mpq_class v = q(x);
+  const mpz_class den = v.get_den();
+  const std::size_t k = mpz_sizeinbase(den.get_mpz_t(), 2) - 1;  // den is a power of two
+  mpz_class five;
+  mpz_ui_pow_ui(five.get_mpz_t(), 5, static_cast<unsigned long>(k));
+  const mpz_class n = abs(v.get_num()) * five;
+  std::string digits = n.get_str();
+  if (digits.size() <= k) digits.insert(0, k + 1 - digits.size(), '0');
+  if (k > 0) digits.insert(digits.size() - k, ".");
+  return (v < 0 ? "-" : "") + digits;
+}
+
 }  // namespace sciagraph::io::frame

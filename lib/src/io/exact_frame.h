@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace sciagraph::io::frame {
@@ -35,5 +36,17 @@ bool exact_translation(const V3& scale, const V3& origin, const V3& translate, c
 
 /// The doubles nearest origin · scale + translate (exact rationals rounded once, per axis).
 V3 nearest_real(const V3& scale, const V3& origin, const V3& translate);
+
+/// x -> A (diag(scale) x + t) + u written as x -> A' x + t' (row-major 3x3), every entry computed
+/// exactly and rounded once to the nearest double; true when nothing rounds.
+bool compose_affine(const std::array<double, 9>& A, const V3& u, const V3& scale, const V3& t,
+                    std::array<double, 9>& A_out, V3& t_out);
+
+/// Exact sign (-1, 0, +1) of the determinant of a row-major 3x3 matrix of doubles.
+int determinant_sign(const std::array<double, 9>& A);
+
+/// The exact decimal expansion of a finite double (a dyadic rational has a finite one), e.g.
+/// 0.1 -> "0.1000000000000000055511151231257827021181583404541015625", 85000 -> "85000".
+std::string exact_decimal(double x);
 
 }  // namespace sciagraph::io::frame

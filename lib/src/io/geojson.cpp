@@ -39,6 +39,13 @@ struct Footprint {
   int feature = 0;
   std::vector<Poly> polys;
   double bottom = 0, top = 0;
+  std::string coordinates;  // JSON path of the geometry's coordinates
+  bool multi = false;       // a MultiPolygon
+
+  // JSON path of ring r (file index) of polygon p.
+  std::string ring_path(const Poly& p, int r) const {
+    return index_path(multi ? index_path(coordinates, p.index) : coordinates, r);
+  }
 };
 
 class GeoReader {
@@ -160,7 +167,8 @@ void GeoReader::read_feature(const json& f, int fi, const std::string& path) {
     diag(gp, "no polygon left: feature skipped");
     return;
   }
-  Footprint fp{fi, std::move(polys), ground, ground + height};
+  Footprint fp{fi, std::move(polys), ground, ground + height, key_path(gp, "coordinates"),
+               gf.geometry_type == "MultiPolygon"};
   if (mpq_class(fp.top) != mpq_class(ground) + mpq_class(height)) ++rounded_tops_;
   GeoFeature& out = m_.features.back();
   out.extruded = true;
@@ -294,6 +302,14 @@ void GeoReader::choose_origin() {
 }
 
 void GeoReader::add_prism(const Footprint& fp, RawMesh& mesh, std::vector<GeoFace>& faces) {
+  const auto face = [&](std::vector<int> idx, std::vector<std::vector<int>> holes, const GeoFace& rec,
+                        const char* semantic, const std::string& path) {
+    mesh.faces.push_back(std::move(idx));
+    mesh.holes.push_back(std::move(holes));
+    mesh.semantics.push_back(semantic);
+    mesh.face_paths.push_back(path);
+    faces.push_back(rec);
+  };
   for (const Poly& p : fp.polys) {
     std::vector<std::vector<int>> bottom(p.rings.size()), top(p.rings.size());
     for (std::size_t r = 0; r < p.rings.size(); ++r) {
@@ -304,21 +320,25 @@ void GeoReader::add_prism(const Footprint& fp, RawMesh& mesh, std::vector<GeoFac
         mesh.vertices.push_back({q[0], q[1], fp.top});
       }
     }
-    GeoFace b{fp.feature, p.index, -1, -1, PrismPart::Bottom, {}}, t{fp.feature, p.index, -1, -1, PrismPart::Top, {}};
+    std::vector<std::vector<int>> bottom_holes, top_holes;
     for (std::size_t r = 1; r < p.rings.size(); ++r) {
-      b.holes.emplace_back(bottom[r].rbegin(), bottom[r].rend());
-      t.holes.push_back(top[r]);
+      bottom_holes.emplace_back(bottom[r].rbegin(), bottom[r].rend());
+      top_holes.push_back(top[r]);
     }
-    mesh.faces.emplace_back(bottom[0].rbegin(), bottom[0].rend());  // seen from below: reversed
-    faces.push_back(std::move(b));
-    mesh.faces.push_back(top[0]);
-    faces.push_back(std::move(t));
+    const std::string outer = fp.ring_path(p, p.rings[0].file_index);
+    // Seen from below, the bottom runs the other way.
+    face({bottom[0].rbegin(), bottom[0].rend()}, std::move(bottom_holes),
+         {fp.feature, p.index, -1, -1, PrismPart::Bottom}, "GroundSurface", outer + " (bottom)");
+    face(top[0], std::move(top_holes), {fp.feature, p.index, -1, -1, PrismPart::Top}, "RoofSurface",
+         outer + " (top)");
     for (std::size_t r = 0; r < p.rings.size(); ++r) {
       const std::size_t n = bottom[r].size();
+      const std::string ring = fp.ring_path(p, p.rings[r].file_index);
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t j = (i + 1) % n;
-        mesh.faces.push_back({bottom[r][i], bottom[r][j], top[r][j], top[r][i]});
-        faces.push_back({fp.feature, p.index, p.rings[r].file_index, static_cast<int>(i), PrismPart::Wall, {}});
+        face({bottom[r][i], bottom[r][j], top[r][j], top[r][i]}, {},
+             {fp.feature, p.index, p.rings[r].file_index, static_cast<int>(i), PrismPart::Wall}, "WallSurface",
+             ring + " (wall of edge " + std::to_string(i) + ")");
       }
     }
   }
@@ -338,21 +358,25 @@ void GeoReader::add_ground(RawMesh& mesh, std::vector<GeoFace>& faces) {
   const int v = static_cast<int>(mesh.vertices.size());
   for (const V2& c : {V2{x0, y0}, V2{x1, y0}, V2{x1, y1}, V2{x0, y1}}) mesh.vertices.push_back({c[0], c[1], z});
   mesh.faces.push_back({v, v + 1, v + 2, v + 3});  // counter-clockwise from above: normal up
-  faces.push_back({-1, 0, -1, -1, PrismPart::Ground, {}});
+  mesh.holes.emplace_back();
+  mesh.semantics.emplace_back();
+  mesh.face_paths.push_back("ground plane");
+  faces.push_back({-1, 0, -1, -1, PrismPart::Ground});
 }
 
 void GeoReader::build() {
-  const auto fresh = [&](const std::string& name) {
+  const auto fresh = [&](const std::string& name, const char* type) {
     m_.meshes.emplace_back();
     m_.meshes.back().name = name;
     m_.meshes.back().source = m_.source;
+    m_.meshes.back().object_type = type;
     m_.faces.emplace_back();
   };
-  if (opt_.one_mesh && !prints_.empty()) fresh(jsonr::stem_without(m_.source, {".geojson", ".json"}));
+  if (opt_.one_mesh && !prints_.empty()) fresh(jsonr::stem_without(m_.source, {".geojson", ".json"}), "");
   for (const Footprint& fp : prints_) {
     if (!opt_.one_mesh) {
       const GeoFeature& f = m_.features[fp.feature];
-      fresh(f.id.empty() ? "feature" + std::to_string(fp.feature) : f.id);
+      fresh(f.id.empty() ? "feature" + std::to_string(fp.feature) : f.id, "Footprint");
     }
     add_prism(fp, m_.meshes.back(), m_.faces.back());
   }
@@ -361,7 +385,7 @@ void GeoReader::build() {
     diag("", "no footprint extruded: no ground plane");
     return;
   }
-  if (!opt_.one_mesh) fresh("ground");
+  if (!opt_.one_mesh) fresh("ground", "Ground");
   add_ground(m_.meshes.back(), m_.faces.back());
 }
 

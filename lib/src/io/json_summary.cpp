@@ -5,6 +5,8 @@
 // every face's scale_sq is a perfect square, and as null with a "total_exact_note" otherwise.
 #include "sciagraph/io/json.h"
 
+#include "io/attributes.h"
+#include "io/exact_frame.h"
 #include "io/json_write.h"
 
 #include <gmpxx.h>
@@ -63,7 +65,18 @@ Json scene_json(const Scene& scene) {
           {"meshes", scene.meshes.size()},
           {"input_faces", scene.input_faces},
           {"dropped_faces", scene.dropped_faces},
-          {"triangulated_faces", scene.triangulated_faces}};
+          {"triangulated_faces", scene.triangulated_faces},
+          {"semantics", scene.semantics}};
+}
+
+// Where the scene came from and its frame, into `root`: real = scene + origin, exactly (the
+// origin's doubles and their exact decimal expansions), and the CRS as read.
+void frame_json(const Scene& scene, Json& root) {
+  root["sources"] = attrs::sources(scene);
+  root["origin"] = Json::array({scene.origin[0], scene.origin[1], scene.origin[2]});
+  root["origin_exact"] = Json::array({frame::exact_decimal(scene.origin[0]), frame::exact_decimal(scene.origin[1]),
+                                      frame::exact_decimal(scene.origin[2])});
+  root["crs"] = scene.crs.empty() ? Json(nullptr) : Json(scene.crs);
 }
 
 // The light of `map` (name, type, direction or position, double and exact) into `l`; nulls when
@@ -119,6 +132,12 @@ Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap
   jf["mesh_id"] = f.mesh_id;
   jf["mesh"] = f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size()) ? Json(scene.meshes[f.mesh_id].name)
                                                                                    : Json(nullptr);
+  const Mesh* obj = attrs::city_object(scene, f);
+  const std::string* sem = attrs::semantic(scene, f);
+  jf["object"] = obj ? Json(obj->name) : Json(nullptr);
+  jf["object_type"] = obj ? Json(obj->object_type) : Json(nullptr);
+  jf["parents"] = obj ? Json(obj->parents) : Json::array();
+  jf["semantic"] = sem ? Json(*sem) : Json(nullptr);
   Json per = Json::array();
   for (const OcclusionMap& map : maps) {
     const FaceOcclusion& fs = map.faces[i];
@@ -146,6 +165,7 @@ Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap
 void write_summary_json(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
   jsonw::check_map_sizes("write_summary_json", "shadow map", scene, maps);
   Json root;
+  frame_json(scene, root);
   root["scene"] = scene_json(scene);
   Json lights = Json::array();
   for (const OcclusionMap& map : maps) {

@@ -6,6 +6,9 @@
 // the last one) are errors too. Comments (// and /* */) are allowed in the text.
 #include "sciagraph/io/scene_json.h"
 
+#include "sciagraph/io/cityjson.h"
+#include "sciagraph/io/geojson.h"
+#include "sciagraph/io/load.h"
 #include "sciagraph/io/mesh.h"
 
 #include "io/file_text.h"
@@ -294,10 +297,46 @@ RawMesh parse_inline_mesh(const Checker& c, const json& j, const std::string& pa
   return raw;
 }
 
+// The keys of a city file's entry (CityJSON: lod, types; GeoJSON: the others) over `defaults`.
+// \throws InputError on such a key in another entry, or one for the other city format.
+LoadOptions parse_city_options(const Checker& c, const json& j, const std::string& path, const std::string& file_kind,
+                               LoadOptions o) {
+  static const char* cityjson_keys[] = {"lod", "types"};
+  static const char* geojson_keys[] = {"height", "ground", "ground_plane", "margin"};
+  const auto check = [&](const char* const* keys, std::size_t n, const char* kind) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (j.contains(keys[k]) && file_kind != kind)
+        c.fail(key_path(path, keys[k]), std::string("only for a ") + kind + " file" +
+                                            (file_kind.empty() ? "" : " (this entry names a " + file_kind + " file)"));
+  };
+  check(cityjson_keys, 2, "CityJSON");
+  check(geojson_keys, 4, "GeoJSON");
+  if (j.contains("lod")) {
+    const std::string p = key_path(path, "lod");
+    const json& v = j["lod"];
+    if (v.is_string()) o.lod = v.get<std::string>();
+    else if (v.is_number()) o.lod = jsonr::fmt(c.number(v, p));
+    else c.fail(p, std::string("expected a LoD (a string such as \"2.2\" or a number), got ") + type_name(v));
+  }
+  if (j.contains("types")) {
+    const std::string p = key_path(path, "types");
+    const json& a = c.array(j["types"], p);
+    o.types.clear();
+    for (std::size_t k = 0; k < a.size(); ++k) o.types.push_back(c.string(a[k], index_path(p, k)));
+  }
+  if (j.contains("height")) o.height = c.string(j["height"], key_path(path, "height"));
+  if (j.contains("ground")) o.ground = c.string(j["ground"], key_path(path, "ground"));
+  if (j.contains("ground_plane")) o.ground_plane = c.boolean(j["ground_plane"], key_path(path, "ground_plane"));
+  if (j.contains("margin")) o.margin = c.non_negative(j["margin"], key_path(path, "margin"));
+  return o;
+}
+
 void parse_mesh(const Checker& c, const json& j, const std::string& path, const std::string& base_dir,
-                const std::map<std::string, Material>& materials, std::size_t index, Scene& scene) {
+                const std::map<std::string, Material>& materials, std::size_t index, Scene& scene,
+                const LoadOptions& city_defaults) {
   c.object(j, path);
-  c.keys(j, path, {"comment", "name", "file", "vertices", "faces", "closed", "transform", "material"});
+  c.keys(j, path, {"comment", "name", "file", "vertices", "faces", "closed", "transform", "material", "lod", "types",
+                   "height", "ground", "ground_plane", "margin"});
   if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
   const bool has_file = j.contains("file"), has_inline = j.contains("vertices") || j.contains("faces");
   if (has_file && has_inline)
@@ -339,8 +378,18 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
     std::error_code ec;
     if (!fs::exists(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' not found");
     if (!fs::is_regular_file(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' is not a regular file");
+    const std::string kind = is_cityjson(mp.string()) ? "CityJSON" : is_geojson(mp.string()) ? "GeoJSON" : "";
+    const LoadOptions co = parse_city_options(c, j, path, kind, city_defaults);
+    if (!kind.empty()) {
+      // A city model: one mesh per object, named by its id; its errors name the city file.
+      if (j.contains("name"))
+        c.fail(key_path(path, "name"), "not for a " + kind + " file (its meshes are named by their object ids)");
+      add_city_file(scene, mp.string(), co, mat, xf);
+      return;
+    }
     raw = read_mesh(mp.string());  // its errors name the mesh file and line
   } else {
+    parse_city_options(c, j, path, "", city_defaults);  // city keys are errors here
     raw = parse_inline_mesh(c, j, path);
     raw.name = "mesh" + std::to_string(index);
   }
@@ -486,6 +535,11 @@ SceneOutput parse_output(const Checker& c, const json& j, const std::string& pat
 }  // namespace
 
 SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir) {
+  return parse_scene(text, origin, base_dir, LoadOptions{});
+}
+
+SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir,
+                      const LoadOptions& city_defaults) {
   const Checker c(origin);
   // Comments are allowed; duplicate keys are errors (nlohmann-json would keep the last one).
   const json root = jsonr::parse<json>(text, origin, "scene file", {/*comments=*/true, /*dotted=*/true});
@@ -527,13 +581,15 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
   const json& ms = c.array(root["meshes"], "meshes");
   if (ms.empty()) c.fail("meshes", "scene has no meshes (\"meshes\" is empty)");
   for (std::size_t i = 0; i < ms.size(); ++i)
-    parse_mesh(c, ms[i], index_path("meshes", i), base_dir, materials, i, out.scene);
+    parse_mesh(c, ms[i], index_path("meshes", i), base_dir, materials, i, out.scene, city_defaults);
   return out;
 }
 
-SceneFile read_scene(const std::string& path) {
+SceneFile read_scene(const std::string& path) { return read_scene(path, LoadOptions{}); }
+
+SceneFile read_scene(const std::string& path, const LoadOptions& city_defaults) {
   const std::string text = read_file_text(path, "scene file");
-  return parse_scene(text, path, fs::path(path).parent_path().string());
+  return parse_scene(text, path, fs::path(path).parent_path().string(), city_defaults);
 }
 
 }  // namespace sciagraph::io

@@ -15,9 +15,11 @@
 #include "sciagraph/core/scene.h"
 
 #include "sciagraph/render/shading.h"
+#include "io/attributes.h"
 #include "sciagraph/view/window.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -329,6 +331,33 @@ inline void split_region(const Region& cell, const Region& by, const Region& res
     in = intersection(cell, by);
     out = difference(cell, by);
   }
+}
+
+/// A class token from a name: characters other than letters, digits, '-' and '_' become '_'.
+inline std::string class_token(const std::string& s) {
+  std::string t = s;
+  for (char& c : t)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return t;
+}
+
+/// The city attributes of face f as classes to append (" semantic-RoofSurface
+/// type-BuildingPart"; nothing for a plain mesh's face without semantic).
+inline std::string face_classes(const Scene& scene, const Face& f) {
+  std::string s;
+  if (const std::string* sem = attrs::semantic(scene, f)) s += " semantic-" + class_token(*sem);
+  if (const Mesh* m = attrs::city_object(scene, f)) s += " type-" + class_token(m->object_type);
+  return s;
+}
+
+/// The city attributes of face f as attributes to append (` data-object="…" data-object-type="…"
+/// data-semantic="…"`, each only when known).
+inline std::string face_data(const Scene& scene, const Face& f) {
+  std::string s;
+  if (const Mesh* m = attrs::city_object(scene, f))
+    s += " data-object=\"" + xml_escape(m->name) + "\" data-object-type=\"" + xml_escape(m->object_type) + "\"";
+  if (const std::string* sem = attrs::semantic(scene, f)) s += " data-semantic=\"" + xml_escape(*sem) + "\"";
+  return s;
 }
 
 /// Light indices of the maps (VisibleRegion::lit[l] is for maps[l].light).

@@ -146,9 +146,10 @@ bool piece_group(std::ostringstream& o, const Picture& pic, std::size_t rank) {
   const std::vector<char> base = base_flags(pic.shadows, i);
   std::ostringstream fill_d;
   ring_d(fill_d, px);
-  o << "<g id=\"piece-" << v << "\" class=\"piece\" data-piece=\"" << v << "\" data-order=\"" << rank
-    << "\" data-face-index=\"" << i << "\" data-face-id=\"" << pf.fid << "\" data-part=\"" << f.part
-    << "\" data-mesh-id=\"" << pf.mid << "\" data-split=\"" << (whole ? 0 : 1) << "\">\n";
+  o << "<g id=\"piece-" << v << "\" class=\"piece" << face_classes(pic.scene, f) << "\" data-piece=\"" << v
+    << "\" data-order=\"" << rank << "\" data-face-index=\"" << i << "\" data-face-id=\"" << pf.fid
+    << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << pf.mid << "\" data-split=\"" << (whole ? 0 : 1) << "\""
+    << face_data(pic.scene, f) << ">\n";
   o << "<path id=\"piece-" << v << "-fill\" class=\"" << flag_classes("piece-fill", base) << "\" data-face-id=\""
     << pf.fid << "\" data-mesh-id=\"" << pf.mid << "\" data-lit=\"" << flags_string(base)
     << "\" fill-rule=\"evenodd\" d=\"" << fill_d.str() << "\" " << fill_attrs(hex(shade.rgb(base))) << "/>\n";

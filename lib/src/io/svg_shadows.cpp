@@ -217,9 +217,9 @@ void face_group(std::ostringstream& o, const Page& page, const Scene& scene, con
   const Face& f = scene.faces[i];
   const PagePaths paths{page, f};
   const std::string fid = std::to_string(f.face_id), mid = std::to_string(f.mesh_id);
-  o << "<g id=\"face-" << i << "\" class=\"face\" data-face-index=\"" << i << "\" data-face-id=\"" << fid
-    << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\" data-mesh=\""
-    << xml_escape(scene.meshes.at(f.mesh_id).name) << "\">\n";
+  o << "<g id=\"face-" << i << "\" class=\"face" << svg_common::face_classes(scene, f) << "\" data-face-index=\"" << i
+    << "\" data-face-id=\"" << fid << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\" data-mesh=\""
+    << xml_escape(scene.meshes.at(f.mesh_id).name) << "\"" << svg_common::face_data(scene, f) << ">\n";
   const shading::FaceShade shade =
       shading::face_shade(scene, f, svg_common::light_indices(maps), opt.ambient, opt.d0);
   if (maps.empty())

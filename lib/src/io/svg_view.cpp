@@ -39,8 +39,9 @@ void face_regions(std::ostringstream& o, const Scene& scene, const Camera& camer
   const Face& f = scene.faces[i];
   const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
   const std::string fid = std::to_string(f.face_id), mid = std::to_string(f.mesh_id);
-  o << "<g id=\"face-" << i << "\" class=\"face\" data-face-index=\"" << i << "\" data-face-id=\"" << fid
-    << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\">\n";
+  o << "<g id=\"face-" << i << "\" class=\"face" << face_classes(scene, f) << "\" data-face-index=\"" << i
+    << "\" data-face-id=\"" << fid << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\""
+    << face_data(scene, f) << ">\n";
   std::vector<std::array<double, 2>> px;
   for (const int k : regions) {
     const VisibleRegion& r = map.regions[k];

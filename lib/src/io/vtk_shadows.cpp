@@ -40,7 +40,7 @@ struct Cells {
   vtkNew<vtkIntArray> light_id, lit;
   vtkNew<vtkDoubleArray> area;
 
-  Cells() {
+  explicit Cells(const Scene& scene) : faces(scene) {
     points->SetDataTypeToDouble();
     light_id->SetName("light_id");
     lit->SetName("lit");
@@ -62,7 +62,7 @@ struct Cells {
 void write_shadows_vtp(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps) {
   detail::check_map_faces("write_shadows_vtp", scene, maps);
 
-  Cells c;
+  Cells c(scene);
   std::vector<Polygon2> parts;
   for (const OcclusionMap& map : maps) {
     for (std::size_t i = 0; i < scene.faces.size(); ++i) {
@@ -82,9 +82,7 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
   pd->SetPoints(c.points);
   pd->SetPolys(c.polys);
   vtkCellData* cd = pd->GetCellData();
-  cd->AddArray(c.faces.face_id);
-  cd->AddArray(c.faces.part);
-  cd->AddArray(c.faces.mesh_id);
+  c.faces.add_to(pd);
   cd->AddArray(c.light_id);
   cd->AddArray(c.lit);
   cd->AddArray(c.area);
@@ -94,6 +92,7 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
   names->SetName("light_names");
   for (const Light& l : scene.lights) names->InsertNextValue(l.name);
   pd->GetFieldData()->AddArray(names);
+  detail::add_attribute_tables(pd, scene);
 
   sciagraph::detail::write_vtp(path, pd);
 }

@@ -46,7 +46,7 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> polys;
-  detail::FaceArrays faces;
+  detail::FaceArrays faces(scene);
   vtkNew<vtkIntArray> lit;
   vtkNew<vtkDoubleArray> visible_area;
   lit->SetName("lit");
@@ -76,9 +76,7 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   pd->SetPoints(points);
   pd->SetPolys(polys);
   vtkCellData* cd = pd->GetCellData();
-  cd->AddArray(faces.face_id);
-  cd->AddArray(faces.part);
-  cd->AddArray(faces.mesh_id);
+  faces.add_to(pd);
   if (nl > 0) cd->AddArray(lit);
   for (auto& a : lit_l) cd->AddArray(a);
   cd->AddArray(visible_area);
@@ -91,6 +89,7 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
                                ? scene.lights[m.light].name
                                : "light " + std::to_string(m.light));
   pd->GetFieldData()->AddArray(names);
+  detail::add_attribute_tables(pd, scene);
 
   sciagraph::detail::write_vtp(path, pd);
 }

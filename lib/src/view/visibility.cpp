@@ -130,6 +130,8 @@ VisibleMap compute_visibility(const Scene& scene, const Camera& camera, const Vi
   vopt.early_cover = true;
   vopt.receivers = inside;
   vopt.occluders = inside;
+  if (!opt.occlusion.receivers.empty())  // the faces asked for: the others still hide, but are not drawn
+    for (std::size_t i = 0; i < nf; ++i) vopt.receivers[i] = vopt.receivers[i] && opt.occlusion.receivers[i];
   if (camera.type == CameraSpec::Type::Perspective) vopt.point_frame = {camera.forward, camera.right, camera.up};
   vm.from_eye = compute_occlusion(scene, camera.source(), vopt);
 

@@ -49,6 +49,9 @@ struct RawMesh {
   std::vector<Vec3d> vertices;
   std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from the front
   std::vector<int> face_lines;          ///< optional: the source line of each face, for messages
+  /// Optional, per face: where it is in the source (city models: the JSON path of the surface,
+  /// `CityObjects["id"].geometry[0].boundaries[0][3]`), used in messages instead of "face N".
+  std::vector<std::string> face_paths;
   /// Optional, per face: its inner rings (holes), vertex indices, each ring counter-clockwise or
   /// clockwise (add_mesh orients them). holes[f] may be missing (shorter vector) or empty.
   std::vector<std::vector<std::vector<int>>> holes;

@@ -113,25 +113,15 @@ struct CityMeshOptions {
   bool one_mesh = false;  ///< one RawMesh for all objects, else one per object with surfaces
 };
 
-/// Per RawMesh face: where it came from. The exact scene does not take holes yet (Face has
-/// none; a later step extends it): the RawMesh face is the exterior ring only and its holes are
-/// here, as indices into the same RawMesh's vertices (the outline is therefore too big until
-/// then — nothing is triangulated).
-struct CityMeshFace {
-  int object = 0;    ///< index in CityModel::objects
-  int surface = 0;   ///< index in CityModel::surfaces
-  std::string semantic;
-  std::vector<std::vector<int>> holes;
-};
-
-struct CityMeshes {
-  std::vector<RawMesh> meshes;  ///< vertices in the local frame; name = object id (or file stem)
-  std::vector<std::vector<CityMeshFace>> faces;  ///< faces[m][f] describes meshes[m].faces[f]
-};
-
-/// Meshes of the model's surfaces: only the vertices used, re-indexed; `closed` is left false
-/// (add_mesh decides closedness). Apply local_to_real(...).transform in add_mesh for real coordinates, or
-/// stay in the local frame (small numbers, fast) — a shadow direction then maps by diag(1/scale).
-CityMeshes to_meshes(const CityModel& model, const CityMeshOptions& opt = {});
+/// Meshes of the model's surfaces: only the vertices used, re-indexed, in the local frame; one
+/// per CityObject with surfaces (name = its id, object_type = its type, parents = its parents)
+/// or, with one_mesh, one for the file (name = file stem, no object type). Per face, parallel to
+/// RawMesh::faces: the exterior ring as the face, the other rings in RawMesh::holes (nothing is
+/// triangulated), the semantic surface type in RawMesh::semantics ("" = none) and the surface's
+/// JSON path in RawMesh::face_paths (so add_mesh's messages name the CityObject and surface).
+/// `closed` is left false (add_mesh decides closedness). Apply local_to_real(...).transform in
+/// add_mesh for real coordinates, or stay in the local frame (small numbers, fast) — a shadow
+/// direction then maps by diag(1/scale).
+std::vector<RawMesh> to_meshes(const CityModel& model, const CityMeshOptions& opt = {});
 
 }  // namespace sciagraph::io

@@ -7,7 +7,7 @@
 // per ring edge facing outward (all counter-clockwise seen from outside; the orientation comes
 // from each ring's exact signed area, since GeoJSON rings may run either way: exteriors are made
 // counter-clockwise, holes clockwise, seen from above) — with a record per face (feature,
-// polygon, ring, edge, holes) and, optionally, a ground quad under the extent grown by a
+// polygon, ring, edge, part) and, optionally, a ground quad under the extent grown by a
 // margin. Frame: x and y are local, real = local + origin, origin = floor(min) of the footprints'
 // x and y when every subtraction is exact (checked with rationals; an axis where it would round
 // keeps origin 0, with a diagnostic); z is real (origin z = 0): bottom = ground, top =
@@ -18,11 +18,13 @@
 // or not polygonal, unclosed rings (closed implicitly), repeated consecutive positions (removed),
 // rings with fewer than 3 distinct positions or exactly zero area (dropped; a dropped exterior
 // drops its polygon), coordinates that look like longitude/latitude. Holes: the RawMesh top and
-// bottom faces are the exterior rings only; their holes are in the face records until the exact
-// scene takes holes (a later step). Malformed files (not JSON, not a FeatureCollection, a
-// missing or mistyped member, a position with fewer than 2 numbers, a number outside the double
-// range, an unknown geometry type) throw InputError(file, JSON path, reason), e.g.
-// `features[2].geometry.coordinates[0][3]`. No CGAL code here (as in io/cityjson.h).
+// bottom faces are the exterior rings, their holes in RawMesh::holes. City attributes per mesh
+// and face: object_type "Footprint" (the ground quad: "Ground"), semantics "RoofSurface" (top),
+// "GroundSurface" (bottom), "WallSurface" (walls), "" (the ground quad), and face_paths naming
+// the ring in the file (`features[2].geometry.coordinates[0] (top)`). Malformed files (not
+// JSON, not a FeatureCollection, a missing or mistyped member, a position with fewer than 2
+// numbers, a number outside the double range, an unknown geometry type) throw
+// InputError(file, JSON path, reason), e.g. `features[2].geometry.coordinates[0][3]`. No CGAL code here (as in io/cityjson.h).
 #pragma once
 
 #include "sciagraph/io/cityjson.h"  // FrameMap
@@ -59,8 +61,6 @@ struct GeoFace {
   int ring = -1;        ///< Wall: the ring of the edge (0 = exterior, > 0 = hole, file order)
   int edge = -1;        ///< Wall: edge index in the cleaned, oriented ring
   PrismPart part = PrismPart::Top;
-  /// Top / Bottom: the holes, oriented opposite to the face, as vertex indices of the same mesh.
-  std::vector<std::vector<int>> holes;
 };
 
 struct GeoModel {

@@ -1,7 +1,9 @@
 // io/scene_json.h — the scene file (JSON, nlohmann-json); format in docs/formats.md.
 //
 // Input: a path. Output: a Scene (meshes converted exactly through add_mesh, lights, camera) and
-// the output options it names. Mesh paths are relative to the scene file. Every key is checked:
+// the output options it names. Mesh paths are relative to the scene file; a mesh entry may name
+// a CityJSON or GeoJSON file (io/load.h add_city_file: one mesh per object, its own keys `lod`,
+// `types`, `height`, `ground`, `ground_plane`, `margin`). Every key is checked:
 // an unknown key, a wrong type, a value out of range (m outside [1,200], kp outside [0,1], …), a
 // missing mesh file or a NaN throws InputError naming the file and the JSON path of the element
 // (e.g. "meshes[2].material.kz").
@@ -24,11 +26,18 @@ struct SceneFile {
   SceneOutput output;
 };
 
+struct LoadOptions;  // io/load.h
+
 /// Read and validate a scene file. \throws InputError.
 SceneFile read_scene(const std::string& path);
+/// The same; `city_defaults` are the options of `meshes` entries naming a city file (CityJSON
+/// lod and types, GeoJSON attributes) for the keys the entry does not give.
+SceneFile read_scene(const std::string& path, const LoadOptions& city_defaults);
 
 /// Parse a scene from JSON text; `origin` names it in messages and mesh paths are resolved
 /// against `base_dir`. \throws InputError.
 SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir);
+SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir,
+                      const LoadOptions& city_defaults);
 
 }  // namespace sciagraph::io

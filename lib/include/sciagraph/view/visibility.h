@@ -45,7 +45,9 @@ struct VisibleMap {
 };
 
 struct ViewOptions {
-  OcclusionOptions occlusion;  ///< options of both passes (the eye's and the lights')
+  /// Options of both passes (the eye's and the lights'). occlusion.receivers, if not empty:
+  /// only those faces get a visible part, regions and shadows (the others still hide them).
+  OcclusionOptions occlusion;
 };
 
 /// The view pass. \pre camera built by make_camera.

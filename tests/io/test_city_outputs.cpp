@@ -1,0 +1,320 @@
+// City models as scenes (io/load.h) and their attributes in every output: suite city_outputs.
+// On the real sample DH_01 (Den Haag, 4 Buildings + 8 BuildingParts, semantics on every solid):
+// the loaded scene keeps each face's CityObject, type, parents and semantic and the exact origin;
+// summary.json, shadows.vtp (read back with VTK's reader), view.vtp and shadows.svg carry them.
+// Scene files naming city files, their keys and errors; GeoJSON footprints' attributes.
+#include "sciagraph/core/select.h"
+#include "sciagraph/io/cityjson.h"
+#include "sciagraph/io/json.h"
+#include "sciagraph/io/load.h"
+#include "sciagraph/io/svg.h"
+#include "sciagraph/io/vtk.h"
+#include "sciagraph/light/occlusion.h"
+#include "sciagraph/view/camera.h"
+#include "sciagraph/view/visibility.h"
+
+#include "io/exact_frame.h"
+#include "io/writer_fixtures.h"
+#include "support.h"
+
+#include <boost/test/unit_test.hpp>
+#include <gmpxx.h>
+#include <nlohmann/json.hpp>
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkStringArray.h>
+
+#include <fstream>
+#include <map>
+#include <string>
+
+using namespace sciagraph;
+
+namespace {
+
+const std::string kDir = std::string(SCIAGRAPH_DATA_DIR) + "/cityjson/";
+const std::string kDH = kDir + "DH_01_subs.city.json";
+
+// The semantic name of a scene face ("" = none).
+std::string semantic_of(const Scene& s, const Face& f) { return f.semantic < 0 ? "" : s.semantics.at(f.semantic); }
+
+// A decimal string as an exact rational.
+mpq_class decimal(const std::string& d) {
+  const std::size_t dot = d.find('.');
+  if (dot == std::string::npos) return mpq_class(mpz_class(d, 10));
+  const std::string digits = d.substr(0, dot) + d.substr(dot + 1);
+  mpz_class den;
+  mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(d.size() - dot - 1));
+  mpq_class q(mpz_class(digits, 10), den);
+  q.canonicalize();
+  return q;
+}
+
+// Index of the first face with this semantic whose mesh has this type.
+int first_face(const Scene& s, const std::string& semantic, const std::string& type) {
+  for (std::size_t i = 0; i < s.faces.size(); ++i)
+    if (semantic_of(s, s.faces[i]) == semantic && s.meshes[s.faces[i].mesh_id].object_type == type)
+      return static_cast<int>(i);
+  return -1;
+}
+
+Scene dh_with_sun() {
+  Scene s = io::load_input(kDH).scene;
+  s.lights.push_back(sun_from_direction({0.4, -0.7, 0.6}));
+  return s;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(city_outputs)
+
+BOOST_AUTO_TEST_CASE(exact_decimals) {
+  BOOST_CHECK_EQUAL(io::frame::exact_decimal(85000), "85000");
+  BOOST_CHECK_EQUAL(io::frame::exact_decimal(-0.5), "-0.5");
+  BOOST_CHECK_EQUAL(io::frame::exact_decimal(0), "0");
+  BOOST_CHECK_EQUAL(io::frame::exact_decimal(0.1), "0.1000000000000000055511151231257827021181583404541015625");
+  BOOST_CHECK_EQUAL(io::frame::exact_decimal(0.001), "0.001000000000000000020816681711721685132943093776702880859375");
+  for (double x : {78612.16900000001, 457782.107, -3.451, 1e-300, 2.5e20})
+    BOOST_CHECK(decimal(io::frame::exact_decimal(x)) == mpq_class(x));
+}
+
+BOOST_AUTO_TEST_CASE(scene_keeps_objects_types_parents_semantics) {
+  const io::CityModel m = io::read_cityjson(kDH);
+  const Scene s = io::load_input(kDH).scene;
+  BOOST_CHECK(s.origin == io::real_origin(m));
+  BOOST_CHECK(s.origin[0] > 78000 && s.origin[1] > 457000);  // real coordinates, not 0
+  BOOST_CHECK_EQUAL(s.crs, "");  // DH_01 has no referenceSystem
+  BOOST_CHECK_EQUAL(s.meshes.size(), 9u);  // the 9 solids: 8 BuildingParts and one Building
+  std::map<std::string, int> by_semantic;
+  // Faces follow the model's surfaces in order: face_id = surface index (to_meshes, add_mesh).
+  for (const Face& f : s.faces) {
+    const io::CitySurface& cs = m.surfaces.at(f.face_id);
+    const io::CityObjectInfo& o = m.objects.at(cs.object);
+    const Mesh& mesh = s.meshes[f.mesh_id];
+    BOOST_TEST_CONTEXT("face_id " << f.face_id << " part " << f.part) {
+      BOOST_CHECK_EQUAL(mesh.name, o.id);
+      BOOST_CHECK_EQUAL(mesh.object_type, o.type);
+      BOOST_CHECK(mesh.parents == o.parents);
+      BOOST_CHECK_EQUAL(mesh.parents.size(), o.type == "BuildingPart" ? 1u : 0u);
+      BOOST_CHECK_EQUAL(semantic_of(s, f), cs.semantic);
+    }
+    if (f.part == 0) ++by_semantic[semantic_of(s, f)];
+  }
+  BOOST_CHECK(by_semantic.count("RoofSurface") && by_semantic.count("WallSurface") && by_semantic.count("GroundSurface"));
+  // The reader's diagnostics come first, then add_mesh's, which name the surface by its path.
+  for (const Diagnostic& d : s.diagnostics)
+    BOOST_CHECK_MESSAGE(d.where.rfind(kDH, 0) == 0 || d.where.find("appearance") != std::string::npos ||
+                            d.where.empty(),
+                        d.where);
+  for (const Diagnostic& d : s.diagnostics)
+    if (d.what.find("triangulated") != std::string::npos)
+      BOOST_CHECK_MESSAGE(d.where.find(": CityObjects[\"") != std::string::npos, d.where);
+}
+
+BOOST_AUTO_TEST_CASE(summary_vtp_svg_carry_the_attributes) {
+  const Scene s = dh_with_sun();
+  const std::vector<OcclusionMap> maps = compute_all_shadows(s);
+  test::TempDir tmp("city_outputs");
+  io::write_summary_json(tmp.file("summary.json"), s, maps);
+  io::write_shadows_vtp(tmp.file("shadows.vtp"), s, maps);
+  io::write_shadows_svg(tmp.file("shadows.svg"), s, maps);
+  const int roof = first_face(s, "RoofSurface", "BuildingPart");
+  BOOST_REQUIRE_GE(roof, 0);
+  const Mesh& roof_mesh = s.meshes[s.faces[roof].mesh_id];
+
+  // summary.json: the origin (doubles and exact decimals), the CRS, the source, and per face.
+  std::ifstream in(tmp.file("summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (int k = 0; k < 3; ++k) {
+    BOOST_CHECK_EQUAL(j["origin"][k].get<double>(), s.origin[k]);
+    BOOST_CHECK(decimal(j["origin_exact"][k].get<std::string>()) == mpq_class(s.origin[k]));
+  }
+  BOOST_CHECK(j["crs"].is_null());
+  BOOST_CHECK(j["sources"] == nlohmann::json::array({kDH}));
+  const nlohmann::json& jf = j["faces"][roof];
+  BOOST_CHECK_EQUAL(jf["face_id"].get<int>(), s.faces[roof].face_id);
+  BOOST_CHECK_EQUAL(jf["semantic"].get<std::string>(), "RoofSurface");
+  BOOST_CHECK_EQUAL(jf["object"].get<std::string>(), roof_mesh.name);
+  BOOST_CHECK_EQUAL(jf["object_type"].get<std::string>(), "BuildingPart");
+  BOOST_CHECK(jf["parents"] == nlohmann::json(roof_mesh.parents));
+  for (std::size_t i = 0; i < s.faces.size(); ++i)
+    BOOST_CHECK_EQUAL(j["faces"][i]["semantic"].is_null() ? "" : j["faces"][i]["semantic"].get<std::string>(),
+                      semantic_of(s, s.faces[i]));
+
+  // shadows.vtp, read back: per cell the object and semantic indices resolve, through the field
+  // data tables, to the cell's face's object id and semantic.
+  const auto pd = test::read_vtp(tmp.file("shadows.vtp"));
+  vtkCellData* cd = pd->GetCellData();
+  auto* face_id = vtkIntArray::SafeDownCast(cd->GetArray("face_id"));
+  auto* part = vtkIntArray::SafeDownCast(cd->GetArray("part"));
+  auto* object = vtkIntArray::SafeDownCast(cd->GetArray("object"));
+  auto* semantic = vtkIntArray::SafeDownCast(cd->GetArray("semantic"));
+  vtkFieldData* fd = pd->GetFieldData();
+  auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("object_ids"));
+  auto* types = vtkStringArray::SafeDownCast(fd->GetAbstractArray("object_types"));
+  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("semantic_names"));
+  auto* origin = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray("origin"));
+  auto* origin_exact = vtkStringArray::SafeDownCast(fd->GetAbstractArray("origin_exact"));
+  BOOST_REQUIRE(face_id && part && object && semantic && ids && types && names && origin && origin_exact);
+  BOOST_CHECK_EQUAL(ids->GetNumberOfValues(), 9);
+  BOOST_CHECK_EQUAL(names->GetNumberOfValues(), static_cast<vtkIdType>(s.semantics.size()));
+  for (int k = 0; k < 3; ++k) {
+    BOOST_CHECK_EQUAL(origin->GetValue(k), s.origin[k]);
+    BOOST_CHECK_EQUAL(origin_exact->GetValue(k), io::frame::exact_decimal(s.origin[k]));
+  }
+  std::map<std::pair<int, int>, int> face_of;
+  for (std::size_t i = 0; i < s.faces.size(); ++i) face_of[{s.faces[i].face_id, s.faces[i].part}] = static_cast<int>(i);
+  int roof_cells = 0;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c) {
+    const Face& f = s.faces.at(face_of.at({face_id->GetValue(c), part->GetValue(c)}));
+    const int o = object->GetValue(c), sem = semantic->GetValue(c);
+    BOOST_REQUIRE(o >= 0 && o < ids->GetNumberOfValues());
+    BOOST_CHECK_EQUAL(ids->GetValue(o), s.meshes[f.mesh_id].name);
+    BOOST_CHECK_EQUAL(types->GetValue(o), s.meshes[f.mesh_id].object_type);
+    BOOST_CHECK_EQUAL(sem < 0 ? std::string() : std::string(names->GetValue(sem)), semantic_of(s, f));
+    roof_cells += &f == &s.faces[roof];
+  }
+  BOOST_CHECK_GE(roof_cells, 1);
+
+  // shadows.svg: the roof face's group has the classes and data attributes.
+  const std::string svg = test::slurp(tmp.file("shadows.svg"));
+  const std::string g = test::element(svg, "face-" + std::to_string(roof));
+  BOOST_REQUIRE(!g.empty());
+  BOOST_CHECK_EQUAL(test::attr(g, "class"), "face semantic-RoofSurface type-BuildingPart");
+  BOOST_CHECK_EQUAL(test::attr(g, "data-object"), roof_mesh.name);
+  BOOST_CHECK_EQUAL(test::attr(g, "data-object-type"), "BuildingPart");
+  BOOST_CHECK_EQUAL(test::attr(g, "data-semantic"), "RoofSurface");
+}
+
+BOOST_AUTO_TEST_CASE(view_vtp_and_svg_carry_the_attributes) {
+  const Scene s = dh_with_sun();
+  const Camera cam = make_camera(camera_preset("plan", s, 400, 300), &s);
+  const VisibleMap vm = compute_visibility(s, cam);
+  test::TempDir tmp("city_view");
+  io::write_view_vtp(tmp.file("view.vtp"), s, vm);
+  io::write_view_svg(tmp.file("view.svg"), s, cam, vm);
+  const auto pd = test::read_vtp(tmp.file("view.vtp"));
+  auto* semantic = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("semantic"));
+  auto* names = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("semantic_names"));
+  BOOST_REQUIRE(semantic && names && pd->GetNumberOfCells() > 0);
+  int roofs = 0;  // seen from above, the visible cells are roofs (and a few walls edge-on: none)
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    roofs += semantic->GetValue(c) >= 0 && names->GetValue(semantic->GetValue(c)) == "RoofSurface";
+  BOOST_CHECK_GT(roofs, 0);
+  const std::string svg = test::slurp(tmp.file("view.svg"));
+  BOOST_CHECK(svg.find("class=\"face semantic-RoofSurface type-BuildingPart\"") != std::string::npos);
+  BOOST_CHECK(svg.find("data-semantic=\"RoofSurface\"") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(receivers_by_attributes_on_a_real_sample) {
+  Scene s = dh_with_sun();
+  const std::vector<char> roofs =
+      select_faces(s, parse_face_selectors("semantic:RoofSurface", "--receivers"), "--receivers");
+  OcclusionOptions opt;
+  opt.receivers = roofs;
+  const OcclusionMap part = compute_shadows(s, 0, opt);
+  const OcclusionMap full = compute_shadows(s, 0);
+  for (std::size_t i = 0; i < s.faces.size(); ++i) {
+    const bool roof = semantic_of(s, s.faces[i]) == "RoofSurface";
+    BOOST_CHECK_EQUAL(roofs[i] != 0, roof);
+    BOOST_CHECK_EQUAL(part.faces[i].state == FaceState::Skipped, !roof);
+    if (roof) BOOST_CHECK(part.faces[i].hidden_area == full.faces[i].hidden_area);
+  }
+  test::TempDir tmp("city_receivers");
+  io::write_summary_json(tmp.file("summary.json"), s, {part});
+  std::ifstream in(tmp.file("summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const int wall = first_face(s, "WallSurface", "BuildingPart");
+  BOOST_REQUIRE_GE(wall, 0);
+  BOOST_CHECK_EQUAL(j["faces"][wall]["per_light"][0]["state"].get<std::string>(), "skipped");
+}
+
+BOOST_AUTO_TEST_CASE(footprints_attributes_and_origin) {
+  const Scene s = io::load_input(kDir + "edge_footprints.geojson").scene;
+  BOOST_CHECK(s.origin == (Vec3d{85000, 446000, 0}));
+  BOOST_CHECK_EQUAL(s.crs, "urn:ogc:def:crs:EPSG::28992");
+  BOOST_REQUIRE_EQUAL(s.meshes.size(), 4u);  // court, 17, shed, ground
+  BOOST_CHECK_EQUAL(s.meshes[0].name, "court");
+  BOOST_CHECK_EQUAL(s.meshes[0].object_type, "Footprint");
+  BOOST_CHECK_EQUAL(s.meshes[3].name, "ground");
+  BOOST_CHECK_EQUAL(s.meshes[3].object_type, "Ground");
+  for (const Face& f : s.faces) {
+    const bool ground = f.mesh_id == 3;
+    const std::string sem = semantic_of(s, f);
+    if (ground) BOOST_CHECK_EQUAL(sem, "");
+    else if (CGAL::is_zero(f.normal.z())) BOOST_CHECK_EQUAL(sem, "WallSurface");
+    else BOOST_CHECK_EQUAL(sem, CGAL::is_positive(f.normal.z()) ? "RoofSurface" : "GroundSurface");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(scene_files_name_city_files) {
+  // A CityJSON and a GeoJSON file in one scene: the first sets the origin, the second is placed
+  // relative to it; a different CRS is reported.
+  const std::string text = R"({"meshes": [
+      {"file": "edge_hole_semantics.city.json", "lod": "2", "material": {"kr": 0.5}},
+      {"file": "edge_footprints.geojson", "height": "height", "ground_plane": false}]})";
+  const io::SceneFile sf = io::parse_scene(text, "s.json", kDir);
+  const io::CityModel m = io::read_cityjson(kDir + "edge_hole_semantics.city.json");
+  BOOST_CHECK(sf.scene.origin == io::real_origin(m));
+  BOOST_CHECK_EQUAL(sf.scene.crs, m.crs);
+  BOOST_CHECK_EQUAL(sf.scene.meshes[0].material.kr, 0.5);
+  BOOST_CHECK_EQUAL(sf.scene.meshes.size(), 4u);  // roofs + 3 footprints, no ground
+  bool crs_note = false;
+  for (const Diagnostic& d : sf.scene.diagnostics) crs_note |= d.what.find("differs from the scene's") != std::string::npos;
+  BOOST_CHECK(crs_note);
+  // The footprints: real = scene + origin. A footprint corner (85000.5, 446000.25) of "court".
+  const Mesh& court = sf.scene.meshes[1];
+  bool found = false;
+  for (const Point3& p : court.vertices)
+    found |= p.x() + FT(sf.scene.origin[0]) == exact(85000.5) && p.y() + FT(sf.scene.origin[1]) == exact(446000.25);
+  BOOST_CHECK(found);
+
+  // A quarter turn composes exactly: every vertex is the turned one.
+  const io::SceneFile turned = io::parse_scene(
+      R"({"meshes": [{"file": "edge_hole_semantics.city.json", "transform": {"rotate_z_deg": 90}}]})", "t.json", kDir);
+  const io::SceneFile plain = io::parse_scene(R"({"meshes": [{"file": "edge_hole_semantics.city.json"}]})", "p.json", kDir);
+  const auto& a = plain.scene.meshes[0].vertices;
+  const auto& b = turned.scene.meshes[0].vertices;
+  BOOST_REQUIRE_EQUAL(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) BOOST_CHECK(b[k] == Point3(-a[k].y(), a[k].x(), a[k].z()));
+
+  const auto error = [&](const std::string& t) -> std::string {
+    try {
+      io::parse_scene(t, "e.json", kDir);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"file": "cube.json", "height": "h"}]})"),
+                    "e.json: meshes[0].height: only for a GeoJSON file (this entry names a CityJSON file)");
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]], "lod": 2}]})"),
+                    "e.json: meshes[0].lod: only for a CityJSON file");
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"file": "cube.json", "name": "x"}]})"),
+                    "e.json: meshes[0].name: not for a CityJSON file (its meshes are named by their object ids)");
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"file": "cube.json", "lodd": 2}]})").find("meshes[0].lodd: unknown key"), 8u);
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"file": "cube.json", "lod": "3"}]})"),
+                    kDir + "cube.json: no surface to add to the scene: no CityObject has a surface geometry with LoD 3 "
+                           "(option lod)");
+  BOOST_CHECK_EQUAL(error(R"({"meshes": [{"file": "cube.json", "lod": "x"}]})"),
+                    kDir + "cube.json: option lod: LoD \"x\" is not a number");
+}
+
+BOOST_AUTO_TEST_CASE(lod_option_picks_the_geometry) {
+  // Helsinki: LoD 1 and LoD 2 solids per building; the default is the highest.
+  const std::string h = kDir + "helsinki_88bldg_lod1_lod2.city.json";
+  io::LoadOptions one;
+  one.lod = "1";
+  const Scene s1 = io::load_input(h, one).scene;
+  const Scene s2 = io::load_input(h).scene;
+  BOOST_CHECK_EQUAL(s1.meshes.size(), 87u);  // one building's lower LoD is 1.2, not 1
+  BOOST_CHECK_EQUAL(s2.meshes.size(), 88u);
+  BOOST_CHECK_LT(s1.input_faces, s2.input_faces);
+  BOOST_CHECK(s1.semantics.empty());  // the LoD1 solids have no semantics
+  BOOST_CHECK(!s2.semantics.empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
