@@ -1,6 +1,9 @@
 // io/json.h — summary.json of a light pass (nlohmann-json).
 //
-// Per face (face_id, part, mesh_id) and light: state, area, exposed_area, hidden_area as doubles and
+// Top level: the input files (sources), the origin (real = scene + origin: doubles and their exact
+// decimals) and the CRS. Per face (face_id, part, mesh_id, mesh; the city attributes object,
+// object_type, parents, semantic, null or empty for plain meshes) and light: state, area,
+// exposed_area, hidden_area as doubles and
 // as exact strings ("p/q", or "p/q*sqrt(r/s)" where the 3D area is irrational), the occluders
 // (face ids), per light totals (exact and double), the statistics (candidate pairs, skipped faces,
 // Booleans, timings) and the scene's diagnostics (dropped or triangulated faces).

@@ -5,10 +5,12 @@
 // drawing projection (SvgOptions::view: plan, front, back, left, right or oblique — the 2D
 // projections of render/drawing.h, with its culling, back-to-front order and fit, shared with
 // shadows.png). Output: an SVG file. Structure: <g id="faces"> holds one <g id="face-N"
-// class="face" data-face-id data-part data-mesh-id> per drawn face (N = index in Scene::faces),
-// in drawing order; inside it, one <g id="face-N-light-L" class="light light-L" data-light-id
-// data-state> per map, holding one <path> per piece (id face-N-light-L-lit-K / -shadow-K, class
-// "piece lit lit-L" or "piece shadow shadow-L", data-face-id / data-mesh-id / data-light-id,
+// class="face semantic-S type-T" data-face-id data-part data-mesh-id data-mesh data-object
+// data-object-type data-semantic> per drawn face (N = index in Scene::faces; the city classes and
+// attributes only where known), in drawing order; inside it, one <g id="face-N-light-L"
+// class="light light-L" data-light-id data-state> per map, holding one <path> per piece (id
+// face-N-light-L-lit-K / -shadow-K, class "piece lit lit-L" or "piece shadow shadow-L",
+// data-face-id / data-mesh-id / data-light-id,
 // fill-rule="evenodd", d = outer ring then hole rings), then the face outline. Grouping per face
 // (not per light) keeps the painter's order right; the per-light layers are selectable through
 // the classes. Colours are shadows.png's, region by region: render/shading.h's flat formula
@@ -32,7 +34,8 @@
 // The observer's pass:
 // - `write_view_svg`: the visible-face map in pixel coordinates (viewBox = camera width ×
 //   height; Camera::to_pixel of every exact vertex of VisibleRegion::image). Layers per mesh
-//   (<g id="mesh-M">), inside them one <g id="face-N"> per face (N = index in Scene::faces) with
+//   (<g id="mesh-M">), inside them one <g id="face-N"> per face (N = index in Scene::faces; city
+//   classes and data-object / data-object-type / data-semantic as for shadows.svg) with
 //   one <path class="region …"> per region (fill-rule evenodd; data-face-id, data-part,
 //   data-mesh-id, data-lit = "1,0,…" per light; classes lit-L / shadow-L per light, and "lit"
 //   when lit by some light, else "shadow"), flat-shaded by render/shading.h's formula (ambient

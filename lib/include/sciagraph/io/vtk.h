@@ -3,15 +3,19 @@
 // Every lit and every shadow piece of every face and light becomes polygon cells in 3D (lifted
 // exactly onto the face's plane, then converted to double). A piece with holes is split into
 // hole-free convex cells (exact vertical decomposition) since VTK polygons have no holes. Cell
-// data: face_id (input face, 0-based across the scene), mesh_id, light_id, lit (1 lit, 0
-// shadow), area (of the cell, double). Field data: light names.
+// data: face_id (input face, 0-based across the scene), part, mesh_id, object (index into the
+// field data object_ids, -1 for a mesh that is no city object), semantic (index into the field
+// data semantic_names = Scene::semantics, -1 = none), light_id, lit (1 lit, 0 shadow), area (of
+// the cell, double). Field data: light_names; the city tables object_ids, object_types,
+// object_parents (ids joined by ","), semantic_names; origin (3 doubles: real = point + origin),
+// origin_exact (their exact decimals), crs.
 //
 // The observer's pass:
 // - `write_view_vtp`: every region as polygon cells in 3D (VisibleRegion::chart lifted exactly by
 //   Face::lift; a region with holes split into convex hole-free cells). Cell data: face_id, part,
-//   mesh_id, lit_L (1/0) per light L and `lit` (= lit_0, only when there are lights),
-//   visible_area (3D area of the cell, double; summed per face it is FaceVisibility::visible_area).
-//   Field data: light_names.
+//   mesh_id, object, semantic (as above), lit_L (1/0) per light L and `lit` (= lit_0, only when
+//   there are lights), visible_area (3D area of the cell, double; summed per face it is
+//   FaceVisibility::visible_area). Field data: light_names and the city tables above.
 // Exactness: geometry is exact up to the writers, which convert to double at the end (pixels,
 // VTK points); colours are doubles. Every writer throws InputError(path, "", "cannot write") on
 // an unwritable path and std::invalid_argument when its inputs do not match the scene.
