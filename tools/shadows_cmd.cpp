@@ -22,7 +22,9 @@ namespace {
 
 struct ShadowsArgs {
   std::string input;
+  InputArgs in;
   LightArgs lights;
+  std::vector<std::string> receivers;
   std::string out = "out";
   std::string view;
   double scale = 0;
@@ -33,7 +35,7 @@ struct ShadowsArgs {
 
 int run(const ShadowsArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::SceneFile sf = load_input(a.input);
+  io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
   if (scene.lights.empty())
@@ -44,6 +46,7 @@ int run(const ShadowsArgs& a) {
   OcclusionOptions opt;
   opt.parallel = !a.serial;
   opt.jobs = a.serial ? 1 : a.jobs;
+  opt.receivers = receiver_mask(scene, a.receivers);  // empty: every face
   std::vector<OcclusionMap> maps;
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     if (!a.quiet && scene.faces.size() > 2000) {
@@ -78,6 +81,9 @@ int run(const ShadowsArgs& a) {
   long long pairs = 0, shadowed = 0;
   double light_pass = 0;
   int jobs = 1;
+  const long long chosen =
+      opt.receivers.empty() ? static_cast<long long>(scene.faces.size())
+                            : static_cast<long long>(std::count(opt.receivers.begin(), opt.receivers.end(), 1));
   for (const auto& m : maps) {
     jobs = std::max(jobs, m.stats.jobs);
     pairs += m.stats.exact_pairs;
@@ -85,7 +91,9 @@ int run(const ShadowsArgs& a) {
     for (const auto& f : m.faces) shadowed += !f.hidden.empty();
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "
+  std::cout << "shadows: " << scene.faces.size() << " faces"
+            << (opt.receivers.empty() ? std::string() : " (" + std::to_string(chosen) + " receivers chosen)") << ", "
+            << scene.lights.size() << " light(s), "
             << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; light pass "
             << light_pass << " s (" << jobs << (jobs == 1 ? " process" : " processes") << "), total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
             << ", " << json
@@ -98,8 +106,12 @@ int run(const ShadowsArgs& a) {
 std::function<int()> add_shadows_command(CLI::App& app) {
   auto args = std::make_shared<ShadowsArgs>();
   CLI::App* sub = app.add_subcommand("shadows", "exact shadow polygons of every face, per light");
-  sub->add_option("input", args->input, "scene file (.json) or mesh (.obj .off .ply .stl)")->required();
+  sub->add_option("input", args->input,
+                  "scene file (.json), mesh (.obj .off .ply .stl), CityJSON (.city.json) or GeoJSON (.geojson)")
+      ->required();
+  add_input_options(sub, args->in);
   add_light_options(sub, args->lights);
+  add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");
   sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");
