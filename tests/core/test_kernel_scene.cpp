@@ -5,7 +5,9 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 using namespace sciagraph;
 using namespace sciagraph::test;
@@ -89,8 +91,11 @@ BOOST_AUTO_TEST_CASE(topology_closed_capped_convex) {
   add_mesh(s, make_quad(0, 0, 1, 1));
   BOOST_CHECK(s.meshes[0].closed && !s.meshes[0].capped && s.meshes[0].convex);
   BOOST_CHECK(!s.meshes[1].closed && s.meshes[1].capped && s.meshes[1].convex);
-  BOOST_REQUIRE_EQUAL(s.meshes[1].caps.size(), 1u);
-  BOOST_CHECK(s.meshes[1].caps[0].z() < 0 && s.meshes[1].caps[0].x() == 0 && s.meshes[1].caps[0].y() == 0);
+  BOOST_REQUIRE_EQUAL(s.meshes[1].solid_count, 1);
+  const Solid& capped = s.solids[s.meshes[1].first_solid];
+  BOOST_CHECK(!capped.closed && capped.capped && capped.convex);
+  BOOST_REQUIRE_EQUAL(capped.caps.size(), 1u);
+  BOOST_CHECK(capped.caps[0].z() < 0 && capped.caps[0].x() == 0 && capped.caps[0].y() == 0);
   BOOST_CHECK_EQUAL(s.meshes[1].face_count, 5);
   // A quad is "capped" by its own back side: closed as a zero-volume solid.
   BOOST_CHECK(s.meshes[2].capped);
@@ -99,6 +104,131 @@ BOOST_AUTO_TEST_CASE(topology_closed_capped_convex) {
   for (auto& f : in.faces) std::reverse(f.begin(), f.end());
   add_mesh(s, in);
   BOOST_CHECK(s.meshes[3].closed && !s.meshes[3].convex);
+}
+
+// One mesh, several solids (scene.h, Solid): connected components through manifold edges, the
+// vertices welded by exact coordinates, closed / capped / convex decided per solid.
+BOOST_AUTO_TEST_CASE(solids_are_the_connected_components_of_a_mesh) {
+  // Interleaved faces of two bottomless boxes, one far below the other: each is capped by its own
+  // footprint (the cap test sees only its own vertices: the lower box lies on the positive side of
+  // the upper box's cap plane), then a cube written with its own vertices per face, then an L prism.
+  RawMesh a = make_box(0, 0, 0, 1, 1, 1, false), b = make_box(3, 0, -5, 4, 1, -4, false);
+  RawMesh m;
+  m.name = m.source = "mixed";
+  auto append = [&m](const RawMesh& r, std::size_t f) {
+    std::vector<int> idx;
+    for (int v : r.faces[f]) {
+      idx.push_back(static_cast<int>(m.vertices.size()));
+      m.vertices.push_back(r.vertices[v]);
+    }
+    m.faces.push_back(idx);
+  };
+  for (std::size_t f = 0; f < 5; ++f) {
+    append(a, f);
+    append(b, f);
+  }
+  const RawMesh cube = make_box(10, 10, 10, 11, 12, 13, true);
+  for (std::size_t f = 0; f < cube.faces.size(); ++f) append(cube, f);
+  // Closed, not convex: an L outline extruded.
+  const std::vector<std::array<double, 2>> outline{{20, 0}, {26, 0}, {26, 2}, {22, 2}, {22, 5}, {20, 5}};
+  const int n = static_cast<int>(outline.size()), base = static_cast<int>(m.vertices.size());
+  for (const auto& p : outline) m.vertices.push_back({p[0], p[1], 0});
+  for (const auto& p : outline) m.vertices.push_back({p[0], p[1], 4});
+  std::vector<int> bottom, top;
+  for (int i = n - 1; i >= 0; --i) bottom.push_back(base + i);
+  for (int i = 0; i < n; ++i) top.push_back(base + n + i);
+  m.faces.push_back(bottom);
+  m.faces.push_back(top);
+  for (int i = 0; i < n; ++i) m.faces.push_back({base + i, base + (i + 1) % n, base + n + (i + 1) % n, base + n + i});
+
+  Scene s;
+  add_mesh(s, make_quad(-5, -5, 5, 5));  // a mesh of its own first: solid ids are scene-wide
+  add_mesh(s, m);
+  const Mesh& M = s.meshes[1];
+  BOOST_REQUIRE_EQUAL(M.solid_count, 4);
+  BOOST_CHECK_EQUAL(M.first_solid, 1);
+  BOOST_CHECK(!M.closed && !M.capped && !M.convex);  // summaries: not one solid, not all closed
+  const Solid &A = s.solids[1], &B = s.solids[2], &C = s.solids[3], &D = s.solids[4];
+  BOOST_CHECK(A.faces == (std::vector<int>{1, 3, 5, 7, 9}));  // not contiguous
+  BOOST_CHECK(B.faces == (std::vector<int>{2, 4, 6, 8, 10}));
+  for (const Solid* c : {&A, &B}) {
+    BOOST_CHECK(!c->closed && c->capped && c->convex);
+    BOOST_CHECK_EQUAL(c->vertices.size(), 8u);  // welded: 20 indices, 8 points
+    BOOST_REQUIRE_EQUAL(c->caps.size(), 1u);
+    BOOST_CHECK(c->caps[0].z() < 0 && c->caps[0].x() == 0 && c->caps[0].y() == 0);
+  }
+  BOOST_CHECK(C.closed && !C.capped && C.convex && C.vertices.size() == 8u && C.faces.size() == 6u);
+  BOOST_CHECK(D.closed && !D.convex && D.faces.size() == 8u);
+  // Every face in exactly one solid, and Face::solid names it; loops follow the faces' vertices.
+  std::vector<int> seen(s.faces.size(), 0);
+  for (std::size_t k = 0; k < s.solids.size(); ++k) {
+    const Solid& c = s.solids[k];
+    BOOST_REQUIRE_EQUAL(c.loops.size(), c.faces.size());
+    for (std::size_t i = 0; i < c.faces.size(); ++i) {
+      const Face& f = s.faces[c.faces[i]];
+      ++seen[c.faces[i]];
+      BOOST_CHECK_EQUAL(f.solid, static_cast<int>(k));
+      BOOST_REQUIRE_EQUAL(c.loops[i].size(), f.vertices.size());
+      for (std::size_t v = 0; v < f.vertices.size(); ++v) BOOST_CHECK(c.vertices[c.loops[i][v]] == f.vertices[v]);
+    }
+  }
+  BOOST_CHECK(std::all_of(seen.begin(), seen.end(), [](int x) { return x == 1; }));
+}
+
+BOOST_AUTO_TEST_CASE(edges_of_more_than_two_faces_do_not_join_solids) {
+  // All with shared indices. Mesh 0: two cubes sharing the edge x = 1, y = 1: four faces use it,
+  // so the cubes stay apart, each closed and convex. Mesh 1: two cubes sharing a whole face
+  // (coincident, opposite faces): every edge of the shared square has four uses, so each of the
+  // two coincident faces is a solid of its own and each cube's other five faces are a box capped
+  // where that face is (a known limit: pairing the faces around such an edge by angle would keep
+  // both cubes closed). Mesh 2: a cube with one face flipped is not closed: that face's edges run
+  // the same way as their neighbours', so it is a solid of its own, the rest a capped box.
+  auto one_mesh = [](const std::vector<RawMesh>& parts) {
+    RawMesh m;
+    m.name = m.source = "parts";
+    std::map<Vec3d, int> index;
+    for (const RawMesh& r : parts)
+      for (const auto& f : r.faces) {
+        std::vector<int> idx;
+        for (int v : f) idx.push_back(index.emplace(r.vertices[v], static_cast<int>(index.size())).first->second);
+        m.faces.push_back(idx);
+      }
+    m.vertices.resize(index.size());
+    for (const auto& [p, v] : index) m.vertices[v] = p;
+    return m;
+  };
+  Scene s;
+  add_mesh(s, one_mesh({make_box(0, 0, 0, 1, 1, 1), make_box(1, 1, 0, 2, 2, 1)}));
+  add_mesh(s, one_mesh({make_box(0, 0, 0, 1, 1, 1), make_box(1, 0, 0, 2, 1, 1)}));
+  RawMesh flipped = make_box(0, 0, 0, 1, 1, 1);
+  std::reverse(flipped.faces[2].begin(), flipped.faces[2].end());
+  add_mesh(s, flipped);
+  BOOST_REQUIRE_EQUAL(s.meshes[0].solid_count, 2);
+  BOOST_REQUIRE_EQUAL(s.meshes[1].solid_count, 4);
+  BOOST_REQUIRE_EQUAL(s.meshes[2].solid_count, 2);
+  for (int k = 0; k < 2; ++k) BOOST_CHECK(s.solids[k].closed && s.solids[k].convex && s.solids[k].faces.size() == 6u);
+  BOOST_CHECK(s.meshes[0].closed && !s.meshes[1].closed && !s.meshes[2].closed);
+  // Mesh 1: cube 0's +x face (face 3 of its box) and cube 1's -x face (face 5) stand alone.
+  const int f1 = s.meshes[1].first_face;
+  int alone = 0, boxes = 0;
+  for (int k = 2; k < 6; ++k) {
+    const Solid& c = s.solids[k];
+    if (c.faces.size() == 1u) {
+      ++alone;
+      BOOST_CHECK(c.faces[0] == f1 + 3 || c.faces[0] == f1 + 6 + 5);
+    } else {
+      boxes += c.faces.size() == 5u && c.capped && c.convex;
+    }
+  }
+  BOOST_CHECK_EQUAL(alone, 2);
+  BOOST_CHECK_EQUAL(boxes, 2);
+  // Mesh 2: the flipped face alone; the cap of the rest faces where the face should have.
+  const int f2 = s.meshes[2].first_face + 2;
+  const Solid& rest = s.solids[s.meshes[2].first_solid];
+  BOOST_CHECK(s.solids[s.meshes[2].first_solid + 1].faces == std::vector<int>{f2});
+  BOOST_CHECK(rest.faces.size() == 5u && rest.capped && rest.convex);
+  BOOST_REQUIRE_EQUAL(rest.caps.size(), 1u);
+  BOOST_CHECK(rest.caps[0] * s.faces[f2].normal < 0);
 }
 
 BOOST_AUTO_TEST_CASE(transforms_are_exact) {

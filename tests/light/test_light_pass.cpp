@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <map>
 
 using namespace sciagraph;
 using namespace sciagraph::test;
@@ -457,6 +458,158 @@ BOOST_AUTO_TEST_CASE(nan_and_self_intersecting_input_are_errors) {
     BOOST_ERROR("no error for a self-intersecting face");
   } catch (const InputError& e) {
     BOOST_CHECK(std::string(e.what()).find("bowtie.obj: face 0") != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// Solids are the connected components of meshes (core/scene.h, Solid): a city written as one mesh
+// (as converted city models are) has the occluder units of a city of one mesh per building, and
+// the light pass gives it the identical map — exact areas, states, occluders and pieces as sets.
+BOOST_AUTO_TEST_SUITE(shadows_solids)
+
+namespace {
+
+// The scene's faces, in order, as one mesh: `shared` writes each distinct point once, else every
+// face gets its own vertices (as a triangle soup does).
+RawMesh as_one_mesh(const Scene& s, bool shared) {
+  RawMesh m;
+  m.name = m.source = shared ? "one mesh, shared vertices" : "one mesh, vertices per face";
+  std::map<Vec3d, int> index;
+  for (const Face& f : s.faces) {
+    std::vector<int> idx;
+    for (const Vec3d& p : to_doubles(f.vertices)) {
+      const int fresh = static_cast<int>(m.vertices.size());
+      const int v = shared ? index.emplace(p, fresh).first->second : fresh;
+      if (v == fresh) m.vertices.push_back(p);
+      idx.push_back(v);
+    }
+    m.faces.push_back(idx);
+  }
+  return m;
+}
+
+bool same_rings(std::vector<Polygon2> a, std::vector<Polygon2> b) {
+  if (a.size() != b.size()) return false;
+  for (const Polygon2& p : a) {
+    auto it = std::find_if(b.begin(), b.end(), [&](const Polygon2& q) { return sciagraph::same_cycle(p, q); });
+    if (it == b.end()) return false;
+    b.erase(it);
+  }
+  return true;
+}
+
+// The same pieces, as sets: each piece's outer boundary the same cycle, its holes the same set.
+bool same_pieces(const std::vector<PolygonWithHoles2>& a, std::vector<PolygonWithHoles2> b) {
+  if (a.size() != b.size()) return false;
+  for (const PolygonWithHoles2& p : a) {
+    const std::vector<Polygon2> ph(p.holes_begin(), p.holes_end());
+    auto it = std::find_if(b.begin(), b.end(), [&](const PolygonWithHoles2& q) {
+      return sciagraph::same_cycle(p.outer_boundary(), q.outer_boundary()) &&
+             same_rings(ph, std::vector<Polygon2>(q.holes_begin(), q.holes_end()));
+    });
+    if (it == b.end()) return false;
+    b.erase(it);
+  }
+  return true;
+}
+
+// Every light of `a` and `b` (the same faces in the same order, meshes split differently) gives
+// the identical map and the same units (hull casts, candidate pairs). Returns the hull casts.
+long long expect_same_maps(const Scene& a, const Scene& b) {
+  BOOST_REQUIRE_EQUAL(a.faces.size(), b.faces.size());
+  BOOST_REQUIRE_EQUAL(a.lights.size(), b.lights.size());
+  long long hulls = 0;
+  for (int l = 0; l < static_cast<int>(a.lights.size()); ++l) {
+    const OcclusionMap ma = compute_shadows(a, l), mb = compute_shadows(b, l);
+    BOOST_TEST_CONTEXT("light " << l) {
+      BOOST_CHECK_EQUAL(ma.stats.hull_casts, mb.stats.hull_casts);
+      BOOST_CHECK_EQUAL(ma.stats.candidate_pairs, mb.stats.candidate_pairs);
+      for (std::size_t i = 0; i < a.faces.size(); ++i) {
+        BOOST_TEST_CONTEXT("face " << i) {
+          const FaceOcclusion &fa = ma.faces[i], &fb = mb.faces[i];
+          BOOST_CHECK(fa.state == fb.state);
+          BOOST_CHECK(fa.exposed_area == fb.exposed_area);
+          BOOST_CHECK(fa.hidden_area == fb.hidden_area);
+          BOOST_CHECK(fa.occluders == fb.occluders);
+          BOOST_CHECK(same_pieces(fa.exposed, fb.exposed));
+          BOOST_CHECK(same_pieces(fa.hidden, fb.hidden));
+        }
+      }
+    }
+    hulls += ma.stats.hull_casts;
+  }
+  return hulls;
+}
+
+void add_test_lights(Scene& s, const Vec3d& among) {
+  s.lights.push_back(sun_from_direction({4, -7, 6}));
+  s.lights.push_back(sun_from_direction({-1, 0.5, 0.75}));
+  s.lights.push_back(point_light({60.5, 55.25, 90}));
+  s.lights.push_back(point_light(among));  // among the buildings: some solids hold it in their box
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_city_as_one_mesh_gives_the_map_of_one_mesh_per_building) {
+  Scene many = generate_city(40, 3, 120);
+  add_test_lights(many, {61.5, 58.25, 10});
+  for (bool shared : {true, false}) {
+    BOOST_TEST_CONTEXT((shared ? "shared vertices" : "vertices per face")) {
+      Scene one;
+      add_mesh(one, as_one_mesh(many, shared));
+      one.lights = many.lights;
+      BOOST_REQUIRE_EQUAL(one.meshes.size(), 1u);
+      BOOST_CHECK_EQUAL(one.solids.size(), many.solids.size());  // the ground and 40 boxes
+      BOOST_CHECK_GT(expect_same_maps(many, one), 0);            // and hulls were cast
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(solids_touching_at_a_vertex_or_along_an_edge_stay_apart) {
+  // Cube A; cube B touching A at the vertex (2, 2, 2); cube C sharing A's edge x = 2, y = 0; in
+  // one mesh with shared indices they are three convex solids, as when they are three meshes.
+  const std::vector<RawMesh> parts{ground(-10, -10, 10, 10), box(0, 0, 0, 2, 2, 2, "A"), box(2, 2, 2, 4, 4, 4, "B"),
+                                   box(2, -2, 0, 4, 0, 2, "C")};
+  Scene many, one_scene;
+  for (const RawMesh& m : parts) add_mesh(many, m);
+  add_mesh(one_scene, as_one_mesh(many, true));
+  BOOST_REQUIRE_EQUAL(one_scene.solids.size(), 4u);
+  for (int s = 1; s < 4; ++s) BOOST_CHECK(one_scene.solids[s].closed && one_scene.solids[s].convex);
+  BOOST_CHECK(one_scene.meshes[0].vertices.size() < many.meshes[1].vertices.size() * 3 + 4);  // indices shared
+  add_test_lights(many, {2.5, 1.25, 1.5});
+  one_scene.lights = many.lights;
+  BOOST_CHECK_GT(expect_same_maps(many, one_scene), 0);
+  check_scene(one_scene, 12, 5);
+  // Cubes sharing a whole face in one mesh: the coincident faces stand alone (core test
+  // edges_of_more_than_two_faces_do_not_join_solids); the map still agrees with the oracle.
+  Scene twin;
+  for (const RawMesh& m : {ground(-10, -10, 10, 10), box(0, 0, 0, 2, 2, 2), box(2, 0, 0, 4, 2, 2)}) add_mesh(twin, m);
+  Scene twin_one;
+  add_mesh(twin_one, as_one_mesh(twin, true));
+  BOOST_CHECK_EQUAL(twin_one.solids.size(), 5u);  // the ground, two capped boxes, two lone faces
+  twin_one.lights = many.lights;
+  check_scene(twin_one, 12, 6);
+}
+
+BOOST_AUTO_TEST_CASE(a_realistic_city_as_one_mesh_gives_the_same_regions) {
+  // Parts that share walls are joined into one solid in one mesh (their shared bottom edges are
+  // manifold edges): other units, the same regions.
+  RealisticCityOptions o;
+  o.buildings = 10;
+  o.seed = 5;
+  Scene parts = generate_realistic_city(o);
+  o.one_mesh = true;
+  Scene one = generate_realistic_city(o);
+  add_test_lights(parts, {61.5, 58.25, 3});
+  one.lights = parts.lights;
+  BOOST_REQUIRE_EQUAL(parts.faces.size(), one.faces.size());
+  for (int l = 0; l < static_cast<int>(parts.lights.size()); ++l) {
+    const OcclusionMap a = compute_shadows(parts, l), b = compute_shadows(one, l);
+    for (std::size_t i = 0; i < parts.faces.size(); ++i) {
+      BOOST_CHECK(a.faces[i].hidden_area == b.faces[i].hidden_area);
+      BOOST_CHECK(symmetric_difference_area(a.faces[i].hidden, b.faces[i].hidden) == 0);
+    }
   }
 }
 

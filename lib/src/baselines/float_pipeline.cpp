@@ -5,8 +5,8 @@
 // garbage, or disagrees with the exact answer.
 //
 // Per light: facing from n·l in doubles (n·l < 0 one-sided: attached; = 0: edge-on; both wholly in
-// shadow, casting nothing); back faces of closed or capped meshes do not occlude (as in the exact
-// pipeline, from the meshes' exact topology flags). Broad phase: CGAL::box_intersection_d on double
+// shadow, casting nothing); back faces of closed or capped solids do not occlude (as in the exact
+// pipeline, from the solids' exact topology flags). Broad phase: CGAL::box_intersection_d on double
 // boxes — for the sun the vertices projected along the direction onto the plane x_k = 0 (k the
 // direction's dominant axis), for a point light 3D boxes, a receiver's grown to hold the light.
 // Per receiver R (light on the positive side of its oriented plane P) and candidate F ≠ R: F
@@ -168,7 +168,7 @@ class FloatPipeline final : public FloatPipelineBase {
                   std::vector<Poly>& casts) const;
   void receive(int i, bool back, const std::vector<int>& cand, const std::vector<char>& convex);
   std::vector<int> facing(const FloatScene& fs, std::vector<CGAL::Sign>& sgn, std::vector<char>& convex);
-  std::vector<char> solid_meshes(const Scene& scene, const FloatScene& fs) const;
+  std::vector<char> solid_components(const Scene& scene, const FloatScene& fs) const;
   std::vector<std::vector<int>> candidates(const FloatScene& fs, const std::vector<int>& receivers,
                                            const std::vector<int>& occluders) const;
   static void note(std::vector<std::string>& list, const char* kind, int face, const std::string& what) {
@@ -404,38 +404,38 @@ std::vector<int> FloatPipeline<K>::facing(const FloatScene& fs, std::vector<CGAL
   return receivers;
 }
 
-// Step 2: meshes whose back faces hide behind their front faces: closed or capped solids, the
-// light outside the mesh's box.
+// Step 2: solids (connected components, core/scene.h) whose back faces hide behind their front
+// faces: closed or capped, the light outside the solid's box.
 template <class K>
-std::vector<char> FloatPipeline<K>::solid_meshes(const Scene& scene, const FloatScene& fs) const {
-  std::vector<char> solid(scene.meshes.size(), 0);
-  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-    const Mesh& M = scene.meshes[m];
-    solid[m] = M.closed;
-    if (M.capped) {
+std::vector<char> FloatPipeline<K>::solid_components(const Scene& scene, const FloatScene& fs) const {
+  std::vector<char> solid(scene.solids.size(), 0);
+  for (std::size_t s = 0; s < scene.solids.size(); ++s) {
+    const Solid& S = scene.solids[s];
+    solid[s] = S.closed;
+    if (S.capped) {
       bool away = true;
-      for (std::size_t c = 0; c < M.caps.size() && away; ++c) {
+      for (std::size_t c = 0; c < S.caps.size() && away; ++c) {
         if (light_.sun) {
-          const Vec3d cap{to_double(M.caps[c].x()), to_double(M.caps[c].y()), to_double(M.caps[c].z())};
+          const Vec3d cap{to_double(S.caps[c].x()), to_double(S.caps[c].y()), to_double(S.caps[c].z())};
           away = dot(cap, light_.dir) <= 0;
         } else {
-          const Plane3& cp = M.cap_planes[c];
+          const Plane3& cp = S.cap_planes[c];
           away = to_double(cp.a()) * light_.pos[0] + to_double(cp.b()) * light_.pos[1] +
                      to_double(cp.c()) * light_.pos[2] + to_double(cp.d()) <= 0;
         }
       }
-      solid[m] = away;
+      solid[s] = away;
     }
-    if (solid[m] && !light_.sun && M.face_count > 0) {
-      std::array<double, 6> b = fs.faces[M.first_face].bbox;
-      for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+    if (solid[s] && !light_.sun && !S.faces.empty()) {
+      std::array<double, 6> b = fs.faces[S.faces.front()].bbox;
+      for (int j : S.faces)
         for (int k = 0; k < 3; ++k) {
           b[k] = std::min(b[k], fs.faces[j].bbox[k]);
           b[k + 3] = std::max(b[k + 3], fs.faces[j].bbox[k + 3]);
         }
       bool inside = true;
       for (int k = 0; k < 3; ++k) inside &= b[k] <= light_.pos[k] && light_.pos[k] <= b[k + 3];
-      if (inside) solid[m] = 0;
+      if (inside) solid[s] = 0;
     }
   }
   return solid;
@@ -513,12 +513,12 @@ void FloatPipeline<K>::run(const Scene& scene, const FloatScene& fs, const Light
   const std::vector<int> receivers = facing(fs, sgn, convex);
   counts.receivers = static_cast<long long>(receivers.size());
   // Occluders: not edge-on, and not the back face of a solid.
-  const std::vector<char> solid = solid_meshes(scene, fs);
+  const std::vector<char> solid = solid_components(scene, fs);
   std::vector<int> occluders;
   for (int j = 0; j < nf; ++j) {
     const FloatFace& f = fs.faces[j];
     if (sgn[j] == CGAL::ZERO) continue;
-    if (sgn[j] == CGAL::NEGATIVE && solid[f.mesh_id] && !f.two_sided) continue;
+    if (sgn[j] == CGAL::NEGATIVE && solid[scene.faces[j].solid] && !f.two_sided) continue;
     occluders.push_back(j);
   }
   std::vector<std::vector<int>> cand = candidates(fs, receivers, occluders);

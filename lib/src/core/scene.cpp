@@ -1,6 +1,7 @@
 #include "sciagraph/core/scene.h"
 
 #include "sciagraph/core/convex_cells.h"
+#include "core/solids.h"
 
 #include <cmath>
 #include <map>
@@ -115,69 +116,6 @@ bool make_face(Face& f) {
     else detail::triangulate_simple(c, f.triangles);
   }
   return true;
-}
-
-// Closedness from the faces' index lists: every directed edge used once and its reverse used
-// once. Otherwise, when the boundary edges form loops that are planar with non-zero area and the
-// mesh lies behind each loop's plane, the mesh is "capped": closed once those loops are capped.
-//
-// The one place that decides closedness, for every mesh source (mesh files, inline meshes,
-// CityJSON, GeoJSON, generators); the scene file checks a "closed" claim against it. Until the
-// house, read_mesh also ran OpenMesh's test (RawMesh::closed) — read by nothing but that claim
-// check, while the light pass (light/units.cpp) always used this one. This one stays because it
-// sees the faces the pass sees (zero-area faces dropped, repeats removed by exact coordinates,
-// non-planar faces triangulated), it also finds capped meshes, and it covers the CityJSON and
-// GeoJSON meshes, which OpenMesh's never saw. Measured on the 648 meshes of the bundled data
-// (data/meshes, data/scenes, data/degenerate, the CityJSON and GeoJSON samples, make_box): the two
-// agree on 644. data/degenerate/repeated_vertices.json's cube (a face ends on a copy of its first
-// vertex): OpenMesh "open", this "closed" (right: the copy is the same point). Three 3DBAG
-// buildings: OpenMesh "closed", this "open": the exact triangulation of a non-planar roof puts a
-// diagonal on an edge two other faces share (four faces at one edge). Conservative: the pass then
-// also tests their back faces, and no result changes.
-void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& f : faces)
-    for (std::size_t k = 0; k < f.vidx.size(); ++k)
-      directed[{f.vidx[k], f.vidx[(k + 1) % f.vidx.size()]}]++;
-  std::map<int, int> next;  // boundary edge a -> b, keyed by a
-  bool manifold = true;
-  for (const auto& [e, n] : directed) {
-    if (n != 1) manifold = false;
-    if (!directed.count({e.second, e.first})) {
-      if (next.count(e.first)) manifold = false;
-      next[e.first] = e.second;
-    }
-  }
-  if (!manifold) return;
-  if (next.empty()) {
-    mesh.closed = true;
-    return;
-  }
-  // Chain the boundary edges into loops; each cap runs against the boundary direction.
-  while (!next.empty()) {
-    std::vector<int> loop;
-    int start = next.begin()->first, v = start;
-    do {
-      auto it = next.find(v);
-      if (it == next.end()) return;  // open chain: not cappable
-      loop.push_back(v);
-      v = it->second;
-      next.erase(it);
-    } while (v != start && loop.size() <= mesh.vertices.size());
-    if (v != start) return;
-    std::vector<Point3> cap;
-    for (auto it = loop.rbegin(); it != loop.rend(); ++it) cap.push_back(mesh.vertices[*it]);
-    const Vector3 n = newell(cap);
-    if (n == CGAL::NULL_VECTOR) return;
-    const Plane3 pl(cap[0], n);
-    for (const auto& p : cap)
-      if (!pl.has_on(p)) return;
-    for (const auto& p : mesh.vertices)
-      if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) return;
-    mesh.caps.push_back(n);
-    mesh.cap_planes.push_back(pl);
-  }
-  mesh.capped = true;
 }
 
 }  // namespace
@@ -333,23 +271,6 @@ void add_input_face(const InputFace& in, const std::vector<Point3>& vertices, Sc
   faces.push_back(std::move(f));
 }
 
-// Convexity (exact) of a closed or capped mesh: every vertex on or behind every face's plane, and
-// some vertex strictly behind each (a flat, zero-volume mesh is no convex solid: its hull is not
-// its shadow). Not decided (false) beyond 4e6 vertex-plane tests.
-bool is_convex_solid(const Mesh& mesh, const std::vector<Face>& faces) {
-  if (!(mesh.closed || mesh.capped) || faces.size() * mesh.vertices.size() > 4000000) return false;
-  for (const auto& f : faces) {
-    bool behind = false;
-    for (const auto& p : mesh.vertices) {
-      const CGAL::Oriented_side side = f.plane.oriented_side(p);
-      if (side == CGAL::ON_POSITIVE_SIDE) return false;
-      if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
-    }
-    if (!behind) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const Transform& xf) {
@@ -374,8 +295,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   if (faces.empty()) throw InputError(raw.source, "", "mesh has no face with non-zero area");
 
   mesh.face_count = static_cast<int>(faces.size());
-  analyse_topology(mesh, faces);
-  mesh.convex = is_convex_solid(mesh, faces);
+  detail::add_solids(scene, mesh, mesh_id, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;
@@ -406,10 +326,13 @@ int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& pol
   }
   scene.input_faces += static_cast<int>(polygons.size());
   mesh.face_count = static_cast<int>(faces.size());
+  detail::add_open_solids(scene, mesh, mesh_id, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;
 }
+
+Vector3 detail::newell_normal(const std::vector<Point3>& loop) { return newell(loop); }
 
 Light sun_from_direction(const Vec3d& d, const std::string& name) {
   for (double c : d)

@@ -224,46 +224,41 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
   if (any) occ.push_back(j);
 }
 
-std::vector<Receiver::Crossing> Receiver::crossing_points(const Mesh& M, const std::vector<Face>& faces,
-                                                          const std::vector<CGAL::Oriented_side>& side,
+std::vector<Receiver::Crossing> Receiver::crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
                                                           std::vector<Point2>& pts) const {
   std::vector<Crossing> crossings;
-  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
-    const auto& vi = faces[j].vidx;
-    for (std::size_t k = 0; k < vi.size(); ++k) {
-      int a = vi[k], b = vi[(k + 1) % vi.size()];
-      if (a > b) std::swap(a, b);
-      const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
-                         (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
-      if (!cross) continue;
-      bool seen = false;
-      for (const auto& c : crossings) seen |= c.first == std::make_pair(a, b);
-      if (seen) continue;
-      const Point3& pa = M.vertices[a];
-      const Point3& pb = M.vertices[b];
-      const FT ha = height(pa), hb = height(pb);
-      const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
-      crossings.push_back({{a, b}, R_.chart(x)});
-      pts.push_back(crossings.back().second);
-    }
-  }
+  S.for_each_edge([&](int, int a, int b) {
+    if (a > b) std::swap(a, b);
+    const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
+                       (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
+    if (!cross) return;
+    for (const auto& c : crossings)
+      if (c.first == std::make_pair(a, b)) return;
+    const Point3& pa = S.vertices[a];
+    const Point3& pb = S.vertices[b];
+    const FT ha = height(pa), hb = height(pb);
+    const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
+    crossings.push_back({{a, b}, R_.chart(x)});
+    pts.push_back(crossings.back().second);
+  });
   return crossings;
 }
 
-void Receiver::convex_mesh_occluders(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
-                                     const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
-                                     const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
-                                     std::vector<int>& occ) const {
-  for (int j = M.first_face; j < M.first_face + M.face_count; ++j) {
+void Receiver::convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn,
+                                      const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
+                                      const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
+                                      std::vector<int>& occ) const {
+  for (std::size_t k = 0; k < S.faces.size(); ++k) {
+    const int j = S.faces[k];
     if (sgn[j] != CGAL::POSITIVE) continue;
-    const auto& vi = faces[j].vidx;
+    const auto& vi = S.loops[k];
     std::vector<Point2> fp, fh;
     bool pos = false;
-    for (std::size_t k = 0; k < vi.size(); ++k) {
-      const int v = vi[k];
+    for (std::size_t e = 0; e < vi.size(); ++e) {
+      const int v = vi[e];
       pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
       if (used[v]) fp.push_back(proj[v]);
-      int a = v, b = vi[(k + 1) % vi.size()];
+      int a = v, b = vi[(e + 1) % vi.size()];
       if (a > b) std::swap(a, b);
       for (const auto& c : crossings)
         if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
@@ -274,33 +269,33 @@ void Receiver::convex_mesh_occluders(const Mesh& M, const std::vector<Face>& fac
   }
 }
 
-bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
-                                const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
-                                std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const {
-  // The occluding part of a convex solid is the convex solid M ∩ {P > 0}: its vertices are M's
+bool Receiver::cast_convex_solid(const Solid& S, const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
+                                 std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const {
+  // The occluding part of a convex solid is the convex solid S ∩ {P > 0}: its vertices are S's
   // vertices on the light's side (or on P: a building standing on the ground) and the points
-  // where M's edges cross P. Its cast is the hull of their projections. Vertices must lie
+  // where S's edges cross P. Its cast is the hull of their projections. Vertices must lie
   // strictly below a point light's level, where the central projection is defined; otherwise
-  // the caller casts M's faces one by one (with the pyramid clip).
-  const std::size_t nv = M.vertices.size();
+  // the caller casts S's faces one by one (with the pyramid clip).
+  const std::vector<Point3>& V = S.vertices;
+  const std::size_t nv = V.size();
   std::vector<CGAL::Oriented_side> side(nv);
   bool any_pos = false, any_neg = false;
   for (std::size_t v = 0; v < nv; ++v) {
-    const Point3& p = M.vertices[v];
+    const Point3& p = V[v];
     side[v] = P_.oriented_side(p);
     any_pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
     any_neg |= side[v] == CGAL::ON_NEGATIVE_SIDE;
     if (!sun_ && Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return false;
   }
   if (!any_pos) return true;  // on or behind the plane: casts nothing of area
-  if (certainly_apart(M.vertices, side)) return true;  // filtered, before any construction
+  if (certainly_apart(V, side)) return true;  // filtered, before any construction
   std::vector<Point2> proj(nv);
   std::vector<char> used(nv, 0);
   std::vector<Point2> pts;
   pts.reserve(nv + 8);
   for (std::size_t v = 0; v < nv; ++v)
     if (side[v] != CGAL::ON_NEGATIVE_SIDE) {
-      proj[v] = project(M.vertices[v]);
+      proj[v] = project(V[v]);
       used[v] = 1;
       pts.push_back(proj[v]);
     }
@@ -322,7 +317,7 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
   }
   // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
   std::vector<Crossing> crossings;
-  if (any_neg) crossings = crossing_points(M, faces, side, pts);
+  if (any_neg) crossings = crossing_points(S, side, pts);
   if (!use_silhouette) {
     std::vector<Point2> hull;
     CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
@@ -332,7 +327,7 @@ bool Receiver::cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces,
   if (!overlaps(cast)) return true;
   casts.push_back(std::move(cast));
   if (!lists) return true;
-  convex_mesh_occluders(M, faces, sgn, side, used, proj, crossings, occ);
+  convex_solid_occluders(S, sgn, side, used, proj, crossings, occ);
   return true;
 }
 

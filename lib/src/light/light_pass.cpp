@@ -63,25 +63,25 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
       if (covered) break;
     }
     const detail::Unit& unit = in.units.units[u];
-    if (unit.mesh < 0) {
+    if (unit.solid < 0) {
       if (unit.face != i) rec.cast_face(unit.face, scene.faces[unit.face], casts, occ);
       continue;
     }
-    const Mesh& M = scene.meshes[unit.mesh];
-    if (unit.mesh == R.mesh_id) {
+    const Solid& S = scene.solids[unit.solid];
+    if (unit.solid == R.solid) {
       // A convex solid does not shadow its own front faces. A two-sided face of it lit from
       // behind receives the light through the solid: the solid's front faces occlude it.
       if (!rec.back()) continue;
-      for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+      for (int j : S.faces)
         if (j != i && in.sgn[j] == CGAL::POSITIVE && (opt.occluders.empty() || opt.occluders[j]))
           rec.cast_face(j, scene.faces[j], casts, occ);
       continue;
     }
-    if (rec.cast_convex_mesh(M, scene.faces, in.sgn, in.units.silhouette[unit.mesh], casts, occ, opt.occluder_lists)) {
+    if (rec.cast_convex_solid(S, in.sgn, in.units.silhouette[unit.solid], casts, occ, opt.occluder_lists)) {
       ++hulls;
       continue;
     }
-    for (int j = M.first_face; j < M.first_face + M.face_count; ++j)
+    for (int j : S.faces)
       if (in.sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
   }
   return hulls;

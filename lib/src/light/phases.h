@@ -3,7 +3,7 @@
 //   1. facing (facing.cpp): the exact sign of n·l per face; turned-away and edge-on faces are
 //      wholly hidden without a Boolean; the rest are the receivers;
 //   2. occluder units (units.cpp): which faces can occlude at all (closed and capped solids hide
-//      their back faces), and which closed convex meshes cast as one hull or silhouette;
+//      their back faces), and which closed convex solids cast as one hull or silhouette;
 //   3. broad phase (broad_phase.cpp): per receiver, the units whose conservative boxes overlap
 //      its own (the sun's path: boxes of the parallel projection; the point source's: gnomonic
 //      boxes on either side of the source, 3D boxes for what straddles it), in index order or
@@ -27,19 +27,20 @@ CGAL::Sign facing(const Face& f, const Light& light);
 std::vector<int> classify_faces(const Scene& scene, const Light& light, const OcclusionOptions& opt,
                                 OcclusionMap& map, std::vector<CGAL::Sign>& sgn);
 
-/// An occluder unit of the broad phase: one face, or a whole closed convex mesh (cast as a hull).
+/// An occluder unit of the broad phase: one face, or a whole closed convex solid (a connected
+/// component of a mesh, core/scene.h; cast as a hull or silhouette).
 struct Unit {
-  int face = -1;  ///< >= 0: a face
-  int mesh = -1;  ///< >= 0: a convex mesh
+  int face = -1;   ///< >= 0: a face
+  int solid = -1;  ///< >= 0: a convex solid (index in Scene::solids)
 };
 
 struct OccluderUnits {
   std::vector<Unit> units;
-  std::vector<char> mesh_unit;               ///< per mesh: cast as one unit (hull / silhouette)
-  std::vector<std::vector<int>> silhouette;  ///< per such mesh: its silhouette loop, or empty
-  /// The points whose boxes bound the unit: the face's vertices or the mesh's.
+  std::vector<char> solid_unit;              ///< per solid: cast as one unit (hull / silhouette)
+  std::vector<std::vector<int>> silhouette;  ///< per such solid: its silhouette loop, or empty
+  /// The points whose boxes bound the unit: the face's vertices or the solid's.
   const std::vector<Point3>& points(const Scene& scene, const Unit& u) const {
-    return u.face >= 0 ? scene.faces[u.face].vertices : scene.meshes[u.mesh].vertices;
+    return u.face >= 0 ? scene.faces[u.face].vertices : scene.solids[u.solid].vertices;
   }
 };
 

@@ -1,7 +1,7 @@
 // light/receiver.h (private) — the exact per-receiver steps of the light pass (casts.cpp,
 // booleans.cpp).
 //
-// A Receiver holds one face i and one light. `cast_face` / `cast_convex_mesh` turn an occluder
+// A Receiver holds one face i and one light. `cast_face` / `cast_convex_solid` turn an occluder
 // into convex polygons in i's chart: the occluding part (strictly on the light's side of plane(i);
 // for a point light also strictly below the light's level, after clipping to the pyramid from the
 // light over i), projected exactly (parallel along the sun direction, or centrally from the
@@ -28,13 +28,13 @@ class Receiver {
   /// Append the cast of face F (index j) to `casts` and j to `occ` when it overlaps.
   void cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
 
-  /// A closed convex mesh wholly inside the occluding region casts the hull of its projected
+  /// A closed (or capped) convex solid casts the hull of its occluding part's projected
   /// vertices: appended, its overlapping front faces appended to `occ` (if `lists`), returns true.
-  /// Returns false (nothing appended) when the mesh is not wholly inside; cast its faces instead.
-  /// `silhouette`: the mesh's silhouette loop for this light (may be empty: then a hull).
-  bool cast_convex_mesh(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
-                        const std::vector<int>& silhouette, std::vector<Polygon2>& casts,
-                        std::vector<int>& occ, bool lists) const;
+  /// Returns false (nothing appended) when some vertex is not strictly below a point light's
+  /// level; cast its faces instead. `silhouette`: the solid's silhouette loop for this light
+  /// (indices into S.vertices; may be empty: then a hull).
+  bool cast_convex_solid(const Solid& S, const std::vector<CGAL::Sign>& sgn, const std::vector<int>& silhouette,
+                         std::vector<Polygon2>& casts, std::vector<int>& occ, bool lists) const;
 
  private:
   Point2 project(const Point3& q) const;
@@ -47,16 +47,16 @@ class Receiver {
   void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
                   bool& any) const;
   const std::vector<Plane3>& pyramid() const;
-  /// A convex mesh's edges crossing plane(R) (each once, as (a, b) with a < b) and the crossing
-  /// points in R's chart, also appended to `pts`.
+  /// A convex solid's edges crossing plane(R) (each once, as (a, b) with a < b, indices into
+  /// S.vertices) and the crossing points in R's chart, also appended to `pts`.
   using Crossing = std::pair<std::pair<int, int>, Point2>;
-  std::vector<Crossing> crossing_points(const Mesh& M, const std::vector<Face>& faces,
-                                        const std::vector<CGAL::Oriented_side>& side, std::vector<Point2>& pts) const;
-  /// The front faces of a convex mesh whose own occluding part overlaps the receiver, into `occ`.
-  void convex_mesh_occluders(const Mesh& M, const std::vector<Face>& faces, const std::vector<CGAL::Sign>& sgn,
-                             const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
-                             const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
-                             std::vector<int>& occ) const;
+  std::vector<Crossing> crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
+                                        std::vector<Point2>& pts) const;
+  /// The front faces of a convex solid whose own occluding part overlaps the receiver, into `occ`.
+  void convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn,
+                              const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
+                              const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
+                              std::vector<int>& occ) const;
 
   const Face& R_;
   const Light& L_;

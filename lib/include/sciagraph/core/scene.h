@@ -5,9 +5,9 @@
 // exactly, into Epeck (a NaN or infinite coordinate is an InputError naming file and vertex), then
 // per input face: removes repeated consecutive vertices, computes the exact Newell normal, drops a
 // zero-area face (Diagnostic), triangulates a non-planar face exactly (Diagnostic; every triangle
-// keeps the input face id), and rejects a self-intersecting face (InputError); then per mesh,
-// from the kept faces' vertex indices, decides closed, capped and convex (Mesh) — the one place
-// that does, for every mesh source (readers leave RawMesh::closed false).
+// keeps the input face id), and rejects a self-intersecting face (InputError); then splits the
+// kept faces into solids (connected components, Solid) and decides per solid closed, capped and
+// convex — the one place that does, for every mesh source (readers leave RawMesh::closed false).
 // Outputs: `Scene::faces`, each planar, simple, with non-zero area, its exact plane and its 2D
 // chart (the normal's dominant axis dropped, counter-clockwise). Faces are one-sided: the front is
 // the side the normal (right-hand rule on the vertex order) points to, unless the material is
@@ -22,6 +22,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sciagraph {
@@ -93,6 +94,7 @@ struct Face {
   int face_id = 0;   ///< index of the input face across the scene, in input order, 0-based
   int part = 0;      ///< triangle index when a non-planar input face was triangulated, else 0
   int mesh_id = 0;
+  int solid = 0;     ///< index in Scene::solids: the connected component the face belongs to
   std::array<double, 6> bbox{};  ///< xmin ymin zmin xmax ymax zmax (enclosing, outward-rounded)
 
   /// |n|² / n_axis²: the factor between chart area² and 3D area².
@@ -105,24 +107,63 @@ struct Face {
   ExactArea area() const;
 };
 
-struct Mesh {
-  std::string name, source;
-  Material material;
-  /// Watertight and consistently oriented: every directed edge of the kept faces is used once
-  /// and its reverse once. Back faces never occlude (for a light outside it).
+/// A solid: one connected component of a mesh's faces, the unit in which the light pass reasons
+/// about closed surfaces (light/units.cpp). add_mesh finds them (core/scene.cpp, find_solids):
+///  * Vertices are the same when their exact coordinates are equal, not only when their indices
+///    are: a file that repeats a point per face (converted models, triangle soups) is as
+///    connected as one that shares it. Closedness is a property of the surface.
+///  * Two faces are joined across an edge that exactly two ring edges of the mesh use, once in
+///    each direction (a manifold edge). Faces that meet only at a vertex are not joined (two
+///    boxes touching at a corner are two convex solids), nor across an edge that more faces use
+///    (two buildings sharing a wall edge stay two solids, each closed on its own).
+///  * Every ring counts: a face's outer ring and its holes' rings (Face::hole_vidx).
+/// A mesh's solids are contiguous in Scene::solids, in the order of their first faces; a solid's
+/// faces need not be contiguous in Scene::faces.
+struct Solid {
+  int mesh = 0;
+  std::vector<int> faces;           ///< indices in Scene::faces, ascending
+  std::vector<Point3> vertices;     ///< the distinct points of those faces' rings, exact
+  std::vector<std::vector<int>> loops;  ///< loops[k]: the outer ring of faces[k], indices into `vertices`
+  /// Holes' rings: (k, ring) for a hole of faces[k], indices into `vertices`.
+  std::vector<std::pair<int, std::vector<int>>> hole_loops;
+  /// Watertight and consistently oriented: every directed edge of its rings is used once and
+  /// its reverse once. Back faces never occlude (for a light outside it).
   bool closed = false;
   /// Closed once its planar boundary loops are capped (a box without its bottom): `caps` holds
   /// the outward normals of those caps. Back faces never occlude for a light that every cap
-  /// faces away from (or is edge-on to). Empty and false for a closed mesh.
+  /// faces away from (or is edge-on to). Empty and false for a closed solid.
   bool capped = false;
   std::vector<Vector3> caps;
   std::vector<Plane3> cap_planes;
   /// Every vertex on or behind every face's plane (exact), closed or capped: for a light that the
-  /// caps face away from, the mesh casts the hull of its projected vertices.
+  /// caps face away from, the solid casts the hull of its projected vertices.
+  bool convex = false;
+
+  /// fn(k, a, b) for every directed edge a -> b (indices into `vertices`) of every ring of
+  /// faces[k]: the outer rings first, then the holes'.
+  template <class Fn>
+  void for_each_edge(Fn&& fn) const {
+    auto ring = [&](int k, const std::vector<int>& r) {
+      for (std::size_t e = 0; e < r.size(); ++e) fn(k, r[e], r[(e + 1) % r.size()]);
+    };
+    for (std::size_t k = 0; k < loops.size(); ++k) ring(static_cast<int>(k), loops[k]);
+    for (const auto& [k, r] : hole_loops) ring(k, r);
+  }
+};
+
+struct Mesh {
+  std::string name, source;
+  Material material;
+  /// Summaries of the mesh's solids (Scene::solids[first_solid, first_solid + solid_count)):
+  /// closed = every solid closed (the mesh is watertight); capped / convex = the mesh is one
+  /// solid, and it is capped / convex. The light pass reads the solids, not these.
+  bool closed = false;
+  bool capped = false;
   bool convex = false;
   int first_face = 0, face_count = 0;  ///< range in Scene::faces
   int first_face_id = 0, input_face_count = 0;  ///< range of input face ids
-  std::vector<Point3> vertices;  ///< exact, transformed (used for hulls)
+  int first_solid = 0, solid_count = 0;         ///< range in Scene::solids
+  std::vector<Point3> vertices;  ///< exact, transformed
   std::string object_type;             ///< city models: CityObject type, else ""
   std::vector<std::string> parents;    ///< city models: parent CityObject ids
 };
@@ -163,6 +204,7 @@ struct CameraSpec {
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Face> faces;
+  std::vector<Solid> solids;  ///< connected components of the meshes' faces (Solid)
   std::vector<Light> lights;
   std::optional<CameraSpec> camera;
   std::vector<Diagnostic> diagnostics;
@@ -182,7 +224,8 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material = {},
              const Transform& xf = {});
 
 /// Append an open mesh of exact planar polygons (counter-clockwise seen from the front; pieces
-/// of faces, for instance). Zero-area polygons are dropped. \returns the new mesh id.
+/// of faces, for instance). Zero-area polygons are dropped; each polygon is a solid of its own,
+/// open (not analysed). \returns the new mesh id.
 int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& polygons,
                        const std::string& name, const Material& material = {});
 

@@ -15,7 +15,7 @@
 // (closed, no zero-area pieces); exposed ∪ hidden = face and exposed ∩ hidden has zero area,
 // exactly.
 // Method (docs/pipeline.md, one file per phase under lib/src/light/): facing without Booleans
-// (facing.cpp); occluder units — closed solids hide their back faces, closed convex meshes cast
+// (facing.cpp); occluder units — closed solids hide their back faces, closed convex solids cast
 // one hull or silhouette (units.cpp); a conservative broad phase on interval-arithmetic boxes, the
 // sun's and the point source's paths (broad_phase.cpp); the occluding part of each candidate (the
 // part strictly on the source's side of the receiver's plane; for a point source strictly between
@@ -59,7 +59,7 @@ struct OcclusionStats {
   long long exact_pairs = 0;      ///< pairs with an occluding part that overlaps the receiver
   long long no_candidates = 0;    ///< receivers fully lit without any exact work
   long long booleans = 0;         ///< receivers that needed the Boolean step
-  long long hull_casts = 0;       ///< convex meshes cast as one hull
+  long long hull_casts = 0;       ///< convex solids cast as one hull
   double seconds_broad = 0, seconds_exact = 0, seconds_total = 0;
 };
 
@@ -71,7 +71,7 @@ struct OcclusionMap {
 
 struct OcclusionOptions {
   bool parallel = true;        ///< receivers in parallel (TBB)
-  bool convex_hulls = true;    ///< closed convex meshes cast one hull instead of one shadow per face
+  bool convex_hulls = true;    ///< closed convex solids cast one hull instead of one shadow per face
   bool occluder_lists = true;  ///< fill FaceOcclusion::occluders
   bool fast_booleans = true;   ///< convex-receiver shortcuts; false: generic Polygon_set_2 only
   /// One-sided faces turned away from the source still occlude (true: physical light). The view
