@@ -3,6 +3,8 @@
 #include "sciagraph/core/convex_cells.h"
 #include "core/solids.h"
 
+#include <gmpxx.h>
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -19,21 +21,21 @@ std::string where(const RawMesh& raw, int f) {
   return s.str();
 }
 
-// The exact Newell normal, its terms summed pairwise (kernel.h): a face of 200,000 vertices
-// summed term by term built a 200,000-deep lazy DAG whose exact evaluation overflowed the stack.
+// The exact Newell normal, summed on the exact coordinates (GMP rationals), with no lazy DAG: a
+// lazy running sum over a 200,000-vertex face was a DAG whose exact evaluation overflowed the
+// stack, and even summed pairwise the lazy nodes (and the interval conversion of each through
+// MPFR) made newell 35 % of reading a one-mesh OBJ city of 10,000 boxes (perf).
 Vector3 newell(const std::vector<Point3>& v) {
   const std::size_t n = v.size();
-  std::vector<FT> x, y, z;
-  x.reserve(n), y.reserve(n), z.reserve(n);
+  mpq_class x, y, z;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point3& a = v[i];
-    const Point3& b = v[(i + 1) % n];
-    x.push_back((a.y() - b.y()) * (a.z() + b.z()));
-    y.push_back((a.z() - b.z()) * (a.x() + b.x()));
-    z.push_back((a.x() - b.x()) * (a.y() + b.y()));
+    const auto& a = CGAL::exact(v[i]);
+    const auto& b = CGAL::exact(v[(i + 1) % n]);
+    x += (a.y() - b.y()) * (a.z() + b.z());
+    y += (a.z() - b.z()) * (a.x() + b.x());
+    z += (a.x() - b.x()) * (a.y() + b.y());
   }
-  const FT nx = pairwise_sum(std::move(x)), ny = pairwise_sum(std::move(y)), nz = pairwise_sum(std::move(z));
-  return Vector3(FT(CGAL::exact(nx)), FT(CGAL::exact(ny)), FT(CGAL::exact(nz)));
+  return Vector3(FT(x), FT(y), FT(z));
 }
 
 int dominant_axis(const Vector3& n) {
