@@ -91,6 +91,35 @@ FT area(const std::vector<PolygonWithHoles2>& ps) {
   return pairwise_sum(std::move(terms));
 }
 
+namespace {
+
+// Twice the signed area of a ring: its terms, in rationals, appended to `terms`.
+void twice_area_terms(const Polygon2& p, std::vector<mpq_class>& terms) {
+  const std::size_t n = p.size();
+  if (n < 3) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = CGAL::exact(p[i]);
+    const auto& b = CGAL::exact(p[(i + 1) % n]);
+    terms.emplace_back(a.x() * b.y() - b.x() * a.y());
+  }
+}
+
+}  // namespace
+
+ExactArea exact_area_of(const std::vector<PolygonWithHoles2>& ps, const FT& scale_sq) {
+  std::vector<mpq_class> terms;
+  for (const auto& p : ps) {
+    twice_area_terms(p.outer_boundary(), terms);
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) twice_area_terms(*h, terms);  // clockwise
+  }
+  // Summed pairwise, as pairwise_sum: terms with unrelated denominators (crossing points) keep
+  // the partial sums balanced instead of one growing sum.
+  for (std::size_t width = 1; width < terms.size(); width *= 2)
+    for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] += terms[i + width];
+  const mpq_class twice = terms.empty() ? mpq_class(0) : terms[0];
+  return ExactArea{FT(mpq_class(twice / 2)), scale_sq};
+}
+
 double nearest_double(const FT& x) {
   const mpq_class& q = CGAL::exact(x);
   const double d = q.get_d();  // truncated toward zero

@@ -87,13 +87,31 @@ void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
   }
 }
 
-// A light's area, lit and shadow totals over all faces, exact while every term is rational.
-Json light_totals(const OcclusionMap& map) {
-  Total area, lit, shadow;
+// Per face of a map, its lit and shadow areas with `planar` as exact leaves (exact_area_of: the
+// same values as FaceOcclusion::exposed_area / hidden_area). Measured (perf, summary.json of a
+// one-mesh OBJ city of 4,000 boxes): the exact evaluation of the pass's lazy area DAGs was 75 %
+// of this writer.
+struct ExactAreas {
+  std::vector<ExactArea> lit, shadow;
+};
+ExactAreas exact_areas(const OcclusionMap& map) {
+  ExactAreas a;
+  a.lit.reserve(map.faces.size());
+  a.shadow.reserve(map.faces.size());
   for (const FaceOcclusion& fs : map.faces) {
-    area.add(fs.area);
-    lit.add(fs.exposed_area);
-    shadow.add(fs.hidden_area);
+    a.lit.push_back(exact_area_of(fs.exposed, fs.area.scale_sq));
+    a.shadow.push_back(exact_area_of(fs.hidden, fs.area.scale_sq));
+  }
+  return a;
+}
+
+// A light's area, lit and shadow totals over all faces, exact while every term is rational.
+Json light_totals(const OcclusionMap& map, const ExactAreas& ea) {
+  Total area, lit, shadow;
+  for (std::size_t i = 0; i < map.faces.size(); ++i) {
+    area.add(map.faces[i].area);
+    lit.add(ea.lit[i]);
+    shadow.add(ea.shadow[i]);
   }
   Json t;
   t["area"] = area.value;
@@ -111,7 +129,8 @@ Json light_totals(const OcclusionMap& map) {
 }
 
 // Face i of the scene: ids, mesh, and per light its state, areas and occluders (face ids).
-Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap>& maps) {
+Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap>& maps,
+               const std::vector<ExactAreas>& ea) {
   const Face& f = scene.faces[i];
   Json jf;
   jf["face_id"] = f.face_id;
@@ -120,17 +139,18 @@ Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap
   jf["mesh"] = f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size()) ? Json(scene.meshes[f.mesh_id].name)
                                                                                    : Json(nullptr);
   Json per = Json::array();
-  for (const OcclusionMap& map : maps) {
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const OcclusionMap& map = maps[m];
     const FaceOcclusion& fs = map.faces[i];
     Json p;
     p["light"] = map.light;
     p["state"] = to_string(fs.state);
     p["area"] = fs.area.value();
     p["area_exact"] = fs.area.exact_string();
-    p["lit_area"] = fs.exposed_area.value();
-    p["lit_area_exact"] = fs.exposed_area.exact_string();
-    p["shadow_area"] = fs.hidden_area.value();
-    p["shadow_area_exact"] = fs.hidden_area.exact_string();
+    p["lit_area"] = ea[m].lit[i].value();  // from the exact leaf: the nearest double, or next to it
+    p["lit_area_exact"] = ea[m].lit[i].exact_string();
+    p["shadow_area"] = ea[m].shadow[i].value();
+    p["shadow_area_exact"] = ea[m].shadow[i].exact_string();
     Json occ = Json::array();
     for (int j : fs.occluders)
       occ.push_back(j >= 0 && j < static_cast<int>(scene.faces.size()) ? Json(scene.faces[j].face_id) : Json(nullptr));
@@ -147,17 +167,20 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
   jsonw::check_map_sizes("write_summary_json", "shadow map", scene, maps);
   Json root;
   root["scene"] = scene_json(scene);
+  std::vector<ExactAreas> ea;
+  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(map));
   Json lights = Json::array();
-  for (const OcclusionMap& map : maps) {
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const OcclusionMap& map = maps[m];
     Json l;
     light_identity(scene, map, l);
-    l["totals"] = light_totals(map);
+    l["totals"] = light_totals(map, ea[m]);
     l["stats"] = stats_json(map.stats);
     lights.push_back(std::move(l));
   }
   root["lights"] = std::move(lights);
   Json faces = Json::array();
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps));
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps, ea));
   root["faces"] = std::move(faces);
   Json diags = Json::array();
   for (const Diagnostic& d : scene.diagnostics) diags.push_back({{"where", d.where}, {"what", d.what}});

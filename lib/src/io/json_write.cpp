@@ -4,6 +4,7 @@
 #include "sciagraph/core/error.h"
 
 #include <fstream>
+#include <iomanip>
 #include <stdexcept>
 
 namespace sciagraph::io::jsonw {
@@ -20,7 +21,7 @@ void check_map_sizes(const char* writer, const char* map_kind, const Scene& scen
 void write_json(const std::string& path, const nlohmann::ordered_json& j, int indent) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, "", "cannot write");
-  out << j.dump(indent) << '\n';
+  out << std::setw(indent) << j << '\n';  // serialized into the stream: no second copy as one string
   out.flush();
   if (!out) throw InputError(path, "", "cannot write");
 }

@@ -1,10 +1,10 @@
 // io/vtk_shadows.cpp — the shadow map as VTK PolyData (see io/vtk.h).
 //
 // A piece without holes is one polygon cell (its outer ring). A piece with holes is split exactly
-// into convex hole-free pieces by CGAL's vertical decomposition (convex_cells.h, shared with the
-// view writer io/vtk_view.cpp; compiled once in core/convex_cells.cpp). Rings are lifted
-// exactly with Face::lift (the chart keeps the face's orientation, so cells are counter-clockwise
-// seen from the front), and converted to double only when the points are stored.
+// into triangles by a constrained triangulation (convex_cells.h, shared with the view writer
+// io/vtk_view.cpp; compiled once in core/convex_cells.cpp). Rings are lifted to doubles in
+// interval arithmetic (vtk_write.h, LiftFrame; the chart keeps the face's orientation, so cells
+// are counter-clockwise seen from the front).
 #include "io/vtk_write.h"
 #include "render/map_checks.h"
 #include "sciagraph/io/vtk.h"
@@ -47,9 +47,9 @@ struct Cells {
     area->SetName("area");
   }
 
-  void add(const Face& f, const Polygon2& ring, int light, bool is_lit) {
+  void add(const Face& f, const detail::LiftFrame& frame, const Polygon2& ring, int light, bool is_lit) {
     if (ring.size() < 3) return;
-    const double a = detail::add_lifted_cell(points, polys, f, ring);
+    const double a = detail::add_lifted_cell(points, polys, frame, ring);
     faces.add(f);
     light_id->InsertNextValue(light);
     lit->InsertNextValue(is_lit ? 1 : 0);
@@ -68,11 +68,12 @@ void write_shadows_vtp(const std::string& path, const Scene& scene, const std::v
     for (std::size_t i = 0; i < scene.faces.size(); ++i) {
       const Face& f = scene.faces[i];
       const FaceOcclusion& fs = map.faces[i];
+      const detail::LiftFrame frame(f);
       for (int kind = 0; kind < 2; ++kind) {
         for (const PolygonWithHoles2& p : kind == 0 ? fs.exposed : fs.hidden) {
           parts.clear();
           detail::hole_free_cells(p, parts);
-          for (const Polygon2& q : parts) c.add(f, q, map.light, kind == 0);
+          for (const Polygon2& q : parts) c.add(f, frame, q, map.light, kind == 0);
         }
       }
     }

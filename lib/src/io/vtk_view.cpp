@@ -1,7 +1,7 @@
 // io/vtk_view.cpp — the visible regions as VTK PolyData (see io/vtk.h).
 //
 // Each region's chart polygon is split into hole-free cells (core/convex_cells.h, the decomposition of
-// io/vtk_shadows.cpp), every ring lifted exactly with Face::lift and converted to double when stored.
+// io/vtk_shadows.cpp), every ring lifted to doubles in interval arithmetic (vtk_write.h, LiftFrame).
 #include "io/vtk_write.h"
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
@@ -60,11 +60,12 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   std::vector<Polygon2> cells;
   for (const VisibleRegion& r : map.regions) {
     const Face& f = scene.faces[r.face];
+    const detail::LiftFrame frame(f);
     cells.clear();
     detail::hole_free_cells(r.chart, cells);
     for (const Polygon2& ring : cells) {
       if (ring.size() < 3) continue;
-      const double a = detail::add_lifted_cell(points, polys, f, ring);
+      const double a = detail::add_lifted_cell(points, polys, frame, ring);
       faces.add(f);
       for (std::size_t l = 0; l < nl; ++l) lit_l[l]->InsertNextValue(r.lit[l] ? 1 : 0);
       if (nl > 0) lit->InsertNextValue(r.lit[0] ? 1 : 0);

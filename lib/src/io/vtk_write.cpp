@@ -10,7 +10,9 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <fstream>
+#include <vector>
 
 namespace sciagraph::detail {
 
@@ -24,17 +26,51 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
   writer->SetInputData(pd);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
+  // zlib as before, at level 1: VTK's default (5) was 40 % of writing the .vtp of a one-mesh city
+  // of 10,000 boxes (perf); level 1 makes the file about X % larger.
+  writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
   if (writer->Write() != 1) throw InputError(path, "", "cannot write");
 }
 
-double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const Face& f, const Polygon2& ring) {
-  vtkNew<vtkIdList> ids;
-  for (const auto& v : ring.container()) {
-    const Point3 p = f.lift(v);
-    ids->InsertNextId(points->InsertNextPoint(to_double(p.x()), to_double(p.y()), to_double(p.z())));
+// Measured (perf, .vtp of a one-mesh city of 10,000 boxes): Face::lift and the exact chart area
+// per cell built lazy constructions only to convert them to doubles — 40 % of the writer. The
+// same enclosures in interval arithmetic, without the construction DAG.
+LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
+  const auto& pl = CGAL::approx(f.plane);
+  a_[0] = pl.a();
+  a_[1] = pl.b();
+  a_[2] = pl.c();
+  d_ = pl.d();
+  scale_ = std::sqrt(CGAL::to_double(f.area_scale_sq()));
+}
+
+std::array<double, 3> LiftFrame::lift(const Point2& p) const {
+  using I = CGAL::Interval_nt<false>;
+  const auto& q = CGAL::approx(p);  // no lazy node per coordinate (p.x() would make one)
+  const I u = q.x(), v = q.y();
+  I x[3];
+  x[ua_] = u;
+  x[ub_] = v;
+  x[axis_] = -(a_[ua_] * u + a_[ub_] * v + d_) / a_[axis_];
+  return {CGAL::to_double(x[0]), CGAL::to_double(x[1]), CGAL::to_double(x[2])};
+}
+
+double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f, const Polygon2& ring) {
+  using I = CGAL::Interval_nt<false>;
+  const std::size_t n = ring.size();
+  std::vector<vtkIdType> ids(n);
+  std::vector<I> u(n), v(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::array<double, 3> p = f.lift(ring[k]);
+    ids[k] = points->InsertNextPoint(p[0], p[1], p[2]);
+    u[k] = CGAL::approx(ring[k]).x();
+    v[k] = CGAL::approx(ring[k]).y();
   }
-  polys->InsertNextCell(ids);
-  return ExactArea{CGAL::abs(area(ring)), f.area_scale_sq()}.value();
+  polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  I twice(0);  // relative to the first vertex: less cancellation far from the origin
+  for (std::size_t k = 1; k + 1 < n; ++k) twice += (u[k] - u[0]) * (v[k + 1] - v[0]) - (u[k + 1] - u[0]) * (v[k] - v[0]);
+  return std::abs(CGAL::to_double(twice)) / 2 * f.scale();
 }
 
 FaceArrays::FaceArrays() {

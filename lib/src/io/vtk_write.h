@@ -1,13 +1,16 @@
 // io/vtk_write.h (private) — what the two VTK writers share (io/vtk.h): lifting a chart ring to
-// one polygon cell, the face arrays every cell carries, and writing a vtkPolyData with VTK's XML
+// one polygon cell (in interval arithmetic: doubles are the output), the face arrays every cell carries, and writing a vtkPolyData with VTK's XML
 // writer or throwing InputError.
 #pragma once
 
 #include "sciagraph/core/scene.h"
 
+#include <CGAL/Interval_nt.h>
+
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 
+#include <array>
 #include <string>
 
 class vtkCellArray;
@@ -17,13 +20,30 @@ class vtkPolyData;
 namespace sciagraph::detail {
 
 /// Probe the path first, so that an unwritable path is one clear error and not VTK's console
-/// noise; then vtkXMLPolyDataWriter (appended, raw). \throws InputError(path, "", "cannot write").
+/// noise; then vtkXMLPolyDataWriter (appended, raw, zlib at level 1).
+/// \throws InputError(path, "", "cannot write").
 void write_vtp(const std::string& path, vtkPolyData* pd);
 
+/// Face f's plane and chart in interval arithmetic, for lifting chart points to 3D doubles
+/// without building exact constructions (a writer's last step: doubles are its output).
+class LiftFrame {
+ public:
+  explicit LiftFrame(const Face& f);
+  /// The 3D point of f's plane above chart point p, as doubles (inside the interval enclosure
+  /// of Face::lift(p), which is exact).
+  std::array<double, 3> lift(const Point2& p) const;
+  double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) as a double
+
+ private:
+  int axis_, ua_, ub_;
+  CGAL::Interval_nt<false> a_[3], d_;
+  double scale_;
+};
+
 /// Appends chart ring `ring` of face f (>= 3 vertices) as one polygon cell: every vertex lifted
-/// exactly (Face::lift), then converted to double and appended to `points`, in ring order.
-/// \returns the cell's 3D area (the exact chart area times the face's factor, as a double).
-double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const Face& f, const Polygon2& ring);
+/// (LiftFrame) and appended to `points`, in ring order. \returns the cell's 3D area as a double
+/// (the chart area in interval arithmetic times the face's factor).
+double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f, const Polygon2& ring);
 
 /// The cell data naming the face of every cell: face_id, part, mesh_id.
 struct FaceArrays {

@@ -66,5 +66,10 @@ FT area(const Polygon2& p);
 FT area(const PolygonWithHoles2& p);
 /// Exact sum of the areas of a set of polygons with holes.
 FT area(const std::vector<PolygonWithHoles2>& ps);
+/// ExactArea{area(ps), scale_sq} with `planar` an exact leaf: the signed chart area summed in
+/// rationals from the vertices' exact coordinates, without area()'s lazy DAG (whose exact
+/// evaluation, a rational and an MPFR interval per node, is the cost of printing exact areas).
+/// For writers that print exact areas; the same value.
+ExactArea exact_area_of(const std::vector<PolygonWithHoles2>& ps, const FT& scale_sq);
 
 }  // namespace sciagraph
