@@ -73,4 +73,15 @@ if(TARGET sciagraph_cli)
            COMMAND sciagraph_cli bench --quick --robustness -o ${CMAKE_CURRENT_BINARY_DIR}/cli-bench)
   set_tests_properties(cli:bench-quick PROPERTIES
                        PASS_REGULAR_EXPRESSION "exact method 0 disagreements with the oracle" TIMEOUT 900)
+
+  # --formats: only the outputs named are written, and the summary line lists only them; an
+  # unknown name is an error naming it (exit 2, nothing written).
+  set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli-formats)
+  set(lecture ${PROJECT_SOURCE_DIR}/data/scenes/lecture.json)
+  add_test(NAME cli:shadows-formats
+           COMMAND sh -c "rm -rf '${cli_out}/s' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats json,svg -o '${cli_out}/s') && echo \"$out\" && echo \"$out\" | grep -q 'wrote [^ ]*/shadows.svg, [^ ]*/summary.json$' && test -s '${cli_out}/s/shadows.svg' -a -s '${cli_out}/s/summary.json' -a ! -e '${cli_out}/s/shadows.png' -a ! -e '${cli_out}/s/shadows.vtp'")
+  add_test(NAME cli:view-formats
+           COMMAND sh -c "rm -rf '${cli_out}/v' && out=$($<TARGET_FILE:sciagraph_cli> view '${lecture}' --formats png,vtp -o '${cli_out}/v') && echo \"$out\" && echo \"$out\" | grep -q 'wrote [^ ]*/view.png, [^ ]*/view.vtp$' && test -s '${cli_out}/v/view.png' -a -s '${cli_out}/v/view.vtp' -a ! -e '${cli_out}/v/view.svg' -a ! -e '${cli_out}/v/depth_order.json'")
+  add_test(NAME cli:formats-unknown
+           COMMAND sh -c "rm -rf '${cli_out}/u'; out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats svg,gif -o '${cli_out}/u' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--formats svg,gif: unknown format .gif. (expected svg, png, vtp, json)' && test ! -e '${cli_out}/u'")
 endif()

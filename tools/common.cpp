@@ -99,6 +99,34 @@ void add_light_options(CLI::App* sub, LightArgs& a) {
   sub->add_option("--point", a.points, "point light position X,Y,Z (repeatable)");
 }
 
+void add_formats_option(CLI::App* sub, std::string& formats) {
+  sub->add_option("--formats", formats, "outputs to write, comma-separated: svg,png,vtp,json (default all)");
+}
+
+Formats parse_formats(const std::string& s) {
+  if (s.empty()) return Formats{};
+  Formats f{false, false, false, false};
+  std::stringstream ss(s);
+  std::string name;
+  bool any = false;
+  while (std::getline(ss, name, ',')) {
+    if (name == "svg") f.svg = true;
+    else if (name == "png") f.png = true;
+    else if (name == "vtp") f.vtp = true;
+    else if (name == "json") f.json = true;
+    else throw InputError("", "--formats " + s, "unknown format '" + name + "' (expected svg, png, vtp, json)");
+    any = true;
+  }
+  if (!any) throw InputError("", "--formats " + s, "no format named (expected svg, png, vtp, json)");
+  return f;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
 void add_lights(Scene& scene, const LightArgs& a) {
   int n = 0;
   for (const auto& s : a.suns)

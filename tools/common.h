@@ -33,4 +33,16 @@ void add_lights(Scene& scene, const LightArgs& args);
 /// Create the output directory. \throws InputError naming it when that fails.
 void make_output_dir(const std::string& dir);
 
+/// --formats svg,png,vtp,json: which outputs a command writes (default all of them).
+struct Formats {
+  bool svg = true, png = true, vtp = true, json = true;
+};
+void add_formats_option(CLI::App* sub, std::string& formats);
+/// Comma-separated names, any subset in any order, at least one. \throws InputError naming
+/// --formats and the name that is not one of svg, png, vtp, json.
+Formats parse_formats(const std::string& formats);
+
+/// "a, b, c": the files written, for the summary line.
+std::string joined(const std::vector<std::string>& items);
+
 }  // namespace sciagraph::tools

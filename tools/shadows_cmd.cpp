@@ -1,4 +1,5 @@
-// `sciagraph shadows` — the light pass on a scene file or a mesh, written as SVG, PNG, VTK and JSON.
+// `sciagraph shadows` — the light pass on a scene file or a mesh, written as SVG, PNG, VTK and JSON
+// (--formats: a subset).
 #include "commands.h"
 #include "common.h"
 
@@ -26,12 +27,15 @@ struct ShadowsArgs {
   std::string view;
   double scale = 0;
   int png_width = 0;  ///< 0: the SVG's width and scale
+  std::string formats;  ///< --formats, "" = all
   bool serial = false, quiet = false;
 };
 
 int run(const ShadowsArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  const Formats formats = parse_formats(a.formats);
   io::SceneFile sf = load_input(a.input);
+  const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
   if (scene.lights.empty())
@@ -54,23 +58,35 @@ int run(const ShadowsArgs& a) {
   }
 
   make_output_dir(a.out);
-  const std::string svg = (std::filesystem::path(a.out) / "shadows.svg").string();
-  const std::string png = (std::filesystem::path(a.out) / "shadows.png").string();
-  const std::string vtp = (std::filesystem::path(a.out) / "shadows.vtp").string();
-  const std::string json = (std::filesystem::path(a.out) / "summary.json").string();
+  const auto tw = std::chrono::steady_clock::now();
+  auto path = [&](const char* name) { return (std::filesystem::path(a.out) / name).string(); };
+  std::vector<std::string> wrote;
   io::SvgOptions so;
   so.view = a.view.empty() ? sf.output.view : a.view;
   so.scale = a.scale != 0 ? a.scale : sf.output.scale;
   so.width = sf.output.width;
   so.title = std::filesystem::path(a.input).filename().string();
-  io::write_shadows_svg(svg, scene, maps, so);
-  RasterOptions ro;
-  ro.view = so.view;
-  ro.width = a.png_width > 0 ? a.png_width : so.width;
-  ro.scale = a.png_width > 0 ? 0 : so.scale;  // by default the PNG lines up with the SVG
-  io::write_png(png, rasterize_shadows(scene, maps, ro));
-  io::write_shadows_vtp(vtp, scene, maps);
-  io::write_summary_json(json, scene, maps);
+  if (formats.svg) {
+    wrote.push_back(path("shadows.svg"));
+    io::write_shadows_svg(wrote.back(), scene, maps, so);
+  }
+  if (formats.png) {
+    RasterOptions ro;
+    ro.view = so.view;
+    ro.width = a.png_width > 0 ? a.png_width : so.width;
+    ro.scale = a.png_width > 0 ? 0 : so.scale;  // by default the PNG lines up with the SVG
+    wrote.push_back(path("shadows.png"));
+    io::write_png(wrote.back(), rasterize_shadows(scene, maps, ro));
+  }
+  if (formats.vtp) {
+    wrote.push_back(path("shadows.vtp"));
+    io::write_shadows_vtp(wrote.back(), scene, maps);
+  }
+  if (formats.json) {
+    wrote.push_back(path("summary.json"));
+    io::write_summary_json(wrote.back(), scene, maps);
+  }
+  const double writing = std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
 
   long long pairs = 0, shadowed = 0;
   double light_pass = 0;
@@ -81,9 +97,8 @@ int run(const ShadowsArgs& a) {
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "
-            << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; light pass "
-            << light_pass << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
-            << ", " << json
+            << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; reading "
+            << reading << " s, light pass " << light_pass << " s, writing " << writing << " s, total " << total << " s; wrote " << joined(wrote)
             << "\n";
   return 0;
 }
@@ -101,6 +116,7 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   sub->add_option("--png-width", args->png_width,
                   "PNG width in pixels, drawing fitted (default: the SVG's width and scale)")
       ->check(CLI::Range(1, 1 << 16));
+  add_formats_option(sub, args->formats);
   sub->add_flag("--serial", args->serial, "one thread");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };

@@ -1,5 +1,6 @@
 // `sciagraph view` — the observer's pass on a scene file or a mesh: the exact visible-face map
-// from a camera, its depth order, written as SVG, PNG, VTK and JSON (and the painter's picture).
+// from a camera, its depth order, written as SVG, PNG, VTK and JSON (--formats: a subset; and the
+// painter's picture).
 #include "commands.h"
 #include "common.h"
 
@@ -31,6 +32,7 @@ struct ViewArgs {
   double fov = 0;
   int width = 0, height = 0;  ///< 0: not given
   LightArgs lights;
+  std::string formats;  ///< --formats, "" = all
   bool painter = false, hidden_edges = false, no_legend = false, serial = false, quiet = false;
 };
 
@@ -74,6 +76,7 @@ CameraSpec resolve_camera(const ViewArgs& a, const Scene& scene) {
 
 int run(const ViewArgs& a) {
   const auto t0 = Clock::now();
+  const Formats formats = parse_formats(a.formats);
   io::SceneFile sf = load_input(a.input);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
@@ -111,20 +114,32 @@ int run(const ViewArgs& a) {
   const auto tw = Clock::now();
   namespace fs = std::filesystem;
   make_output_dir(a.out);
-  const std::string svg = (fs::path(a.out) / "view.svg").string();
-  const std::string png = (fs::path(a.out) / "view.png").string();
-  const std::string vtp = (fs::path(a.out) / "view.vtp").string();
-  const std::string json = (fs::path(a.out) / "depth_order.json").string();
-  const std::string painter = (fs::path(a.out) / "painter.svg").string();
+  auto path = [&](const char* name) { return (fs::path(a.out) / name).string(); };
+  std::vector<std::string> wrote;
   io::ViewSvgOptions so;
   so.title = fs::path(a.input).filename().string();
   so.hidden_edges = a.hidden_edges;
   so.legend = !a.no_legend;
-  io::write_view_svg(svg, scene, camera, vm, so);
-  io::write_png(png, rasterize_view(scene, camera, vm));
-  io::write_view_vtp(vtp, scene, vm);
-  io::write_depth_order_json(json, scene, order, vm.shadows);
-  if (a.painter) io::write_painter_svg(painter, scene, camera, order, vm.shadows, so);
+  if (formats.svg) {
+    wrote.push_back(path("view.svg"));
+    io::write_view_svg(wrote.back(), scene, camera, vm, so);
+  }
+  if (formats.png) {
+    wrote.push_back(path("view.png"));
+    io::write_png(wrote.back(), rasterize_view(scene, camera, vm));
+  }
+  if (formats.vtp) {
+    wrote.push_back(path("view.vtp"));
+    io::write_view_vtp(wrote.back(), scene, vm);
+  }
+  if (formats.json) {
+    wrote.push_back(path("depth_order.json"));
+    io::write_depth_order_json(wrote.back(), scene, order, vm.shadows);
+  }
+  if (a.painter) {
+    wrote.push_back(path("painter.svg"));
+    io::write_painter_svg(wrote.back(), scene, camera, order, vm.shadows, so);
+  }
   const double t_write = since(tw);
 
   const double total = since(t0);
@@ -141,8 +156,7 @@ int run(const ViewArgs& a) {
             << " cycle(s), " << order.splits << " split(s)" << (order.resolved ? "" : " (UNRESOLVED)")
             << "; view pass " << sec(vm.stats.seconds_view) << ", lights " << sec(vm.stats.seconds_lights)
             << ", regions " << sec(vm.stats.seconds_regions) << ", depth order " << sec(t_depth) << ", writing "
-            << sec(t_write) << ", total " << sec(total) << "; wrote " << svg << ", " << png << ", " << vtp << ", "
-            << json << (a.painter ? ", " + painter : std::string()) << "\n";
+            << sec(t_write) << ", total " << sec(total) << "; wrote " << joined(wrote) << "\n";
   return 0;
 }
 
@@ -165,7 +179,9 @@ std::function<int()> add_view_command(CLI::App& app) {
   sub->add_option("--width", args->width, "image width, pixels")->check(CLI::Range(1, 100000));
   sub->add_option("--height", args->height, "image height, pixels")->check(CLI::Range(1, 100000));
   add_light_options(sub, args->lights);
-  sub->add_flag("--painter", args->painter, "also painter.svg: the depth order's pieces drawn back to front");
+  add_formats_option(sub, args->formats);
+  sub->add_flag("--painter", args->painter,
+                "also painter.svg: the depth order's pieces drawn back to front (whatever --formats says)");
   sub->add_flag("--hidden-edges", args->hidden_edges, "draw hidden edges dashed");
   sub->add_flag("--no-legend", args->no_legend, "SVGs without the legend box");
   sub->add_flag("--serial", args->serial, "one thread");
