@@ -2,6 +2,9 @@
 
 #include "sciagraph/core/convex_cells.h"
 #include "sciagraph/core/polygons.h"
+#include "core/solids.h"
+
+#include <gmpxx.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,21 +25,21 @@ std::string where(const RawMesh& raw, int f) {
   return s.str();
 }
 
-// The exact Newell normal, its terms summed pairwise (kernel.h): a face of 200,000 vertices
-// summed term by term built a 200,000-deep lazy DAG whose exact evaluation overflowed the stack.
+// The exact Newell normal, summed on the exact coordinates (GMP rationals), with no lazy DAG: a
+// lazy running sum over a 200,000-vertex face was a DAG whose exact evaluation overflowed the
+// stack, and even summed pairwise the lazy nodes (and the interval conversion of each through
+// MPFR) made newell 35 % of reading a one-mesh OBJ city of 10,000 boxes (perf).
 Vector3 newell(const std::vector<Point3>& v) {
   const std::size_t n = v.size();
-  std::vector<FT> x, y, z;
-  x.reserve(n), y.reserve(n), z.reserve(n);
+  mpq_class x, y, z;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point3& a = v[i];
-    const Point3& b = v[(i + 1) % n];
-    x.push_back((a.y() - b.y()) * (a.z() + b.z()));
-    y.push_back((a.z() - b.z()) * (a.x() + b.x()));
-    z.push_back((a.x() - b.x()) * (a.y() + b.y()));
+    const auto& a = CGAL::exact(v[i]);
+    const auto& b = CGAL::exact(v[(i + 1) % n]);
+    x += (a.y() - b.y()) * (a.z() + b.z());
+    y += (a.z() - b.z()) * (a.x() + b.x());
+    z += (a.x() - b.x()) * (a.y() + b.y());
   }
-  const FT nx = pairwise_sum(std::move(x)), ny = pairwise_sum(std::move(y)), nz = pairwise_sum(std::move(z));
-  return Vector3(FT(CGAL::exact(nx)), FT(CGAL::exact(ny)), FT(CGAL::exact(nz)));
+  return Vector3(FT(x), FT(y), FT(z));
 }
 
 int dominant_axis(const Vector3& n) {
@@ -132,73 +135,6 @@ std::vector<std::vector<Point2>> chart_rings(const Face& f) {
   std::vector<std::vector<Point2>> rings{std::vector<Point2>(f.polygon.vertices_begin(), f.polygon.vertices_end())};
   for (const auto& h : f.hole_polygons) rings.emplace_back(h.vertices_begin(), h.vertices_end());
   return rings;
-}
-
-// Closedness from the faces' index lists: every directed edge used once and its reverse used
-// once. Otherwise, when the boundary edges form loops that are planar with non-zero area and the
-// mesh lies behind each loop's plane, the mesh is "capped": closed once those loops are capped.
-//
-// The one place that decides closedness, for every mesh source (mesh files, inline meshes,
-// CityJSON, GeoJSON, generators); the scene file checks a "closed" claim against it. Until the
-// house, read_mesh also ran OpenMesh's test (RawMesh::closed) — read by nothing but that claim
-// check, while the light pass (light/units.cpp) always used this one. This one stays because it
-// sees the faces the pass sees (zero-area faces dropped, repeats removed by exact coordinates,
-// non-planar faces triangulated), it also finds capped meshes, and it covers the CityJSON and
-// GeoJSON meshes, which OpenMesh's never saw. Measured on the 648 meshes of the bundled data
-// (data/meshes, data/scenes, data/degenerate, the CityJSON and GeoJSON samples, make_box): the two
-// agree on 644. data/degenerate/repeated_vertices.json's cube (a face ends on a copy of its first
-// vertex): OpenMesh "open", this "closed" (right: the copy is the same point). Three 3DBAG
-// buildings: OpenMesh "closed", this "open": the exact triangulation of a non-planar roof puts a
-// diagonal on an edge two other faces share (four faces at one edge). Conservative: the pass then
-// also tests their back faces, and no result changes.
-void analyse_topology(Mesh& mesh, const std::vector<Face>& faces) {
-  std::map<std::pair<int, int>, int> directed;
-  auto add_loop = [&](const std::vector<int>& loop) {
-    for (std::size_t k = 0; k < loop.size(); ++k) directed[{loop[k], loop[(k + 1) % loop.size()]}]++;
-  };
-  for (const auto& f : faces) {
-    add_loop(f.vidx);
-    for (const auto& h : f.hole_vidx) add_loop(h);  // holes run clockwise: their own boundary
-  }
-  std::map<int, int> next;  // boundary edge a -> b, keyed by a
-  bool manifold = true;
-  for (const auto& [e, n] : directed) {
-    if (n != 1) manifold = false;
-    if (!directed.count({e.second, e.first})) {
-      if (next.count(e.first)) manifold = false;
-      next[e.first] = e.second;
-    }
-  }
-  if (!manifold) return;
-  if (next.empty()) {
-    mesh.closed = true;
-    return;
-  }
-  // Chain the boundary edges into loops; each cap runs against the boundary direction.
-  while (!next.empty()) {
-    std::vector<int> loop;
-    int start = next.begin()->first, v = start;
-    do {
-      auto it = next.find(v);
-      if (it == next.end()) return;  // open chain: not cappable
-      loop.push_back(v);
-      v = it->second;
-      next.erase(it);
-    } while (v != start && loop.size() <= mesh.vertices.size());
-    if (v != start) return;
-    std::vector<Point3> cap;
-    for (auto it = loop.rbegin(); it != loop.rend(); ++it) cap.push_back(mesh.vertices[*it]);
-    const Vector3 n = newell(cap);
-    if (n == CGAL::NULL_VECTOR) return;
-    const Plane3 pl(cap[0], n);
-    for (const auto& p : cap)
-      if (!pl.has_on(p)) return;
-    for (const auto& p : mesh.vertices)
-      if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) return;
-    mesh.caps.push_back(n);
-    mesh.cap_planes.push_back(pl);
-  }
-  mesh.capped = true;
 }
 
 }  // namespace
@@ -590,24 +526,6 @@ void add_input_face(const InputFace& in, std::vector<Point3>& vertices, Scene& s
   add_region_parts(in, f, vertices, scene, faces);
 }
 
-// Convexity (exact) of a closed or capped mesh: every vertex on or behind every face's plane, and
-// some vertex strictly behind each (a flat, zero-volume mesh is no convex solid: its hull is not
-// its shadow). Not decided (false) beyond 4e6 vertex-plane tests.
-bool is_convex_solid(const Mesh& mesh, const std::vector<Face>& faces) {
-  if (!(mesh.closed || mesh.capped) || faces.size() * mesh.vertices.size() > 4000000) return false;
-  for (const auto& f : faces) {
-    bool behind = false;
-    for (const auto& p : mesh.vertices) {
-      const CGAL::Oriented_side side = f.plane.oriented_side(p);
-      if (side == CGAL::ON_POSITIVE_SIDE) return false;
-      if (side == CGAL::ON_NEGATIVE_SIDE) behind = true;
-    }
-    if (!behind) return false;
-  }
-  return true;
-}
-
-
 // ---------------------------------------------------------------------------- orientation
 
 // Face f turned over: every ring reversed, the plane, chart and triangles rebuilt (exact).
@@ -770,8 +688,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   }
   mesh.face_count = static_cast<int>(faces.size());
   orient_faces(raw, material, faces, scene);
-  analyse_topology(mesh, faces);
-  mesh.convex = is_convex_solid(mesh, faces);
+  detail::add_solids(scene, mesh, mesh_id, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;
@@ -802,10 +719,13 @@ int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& pol
   }
   scene.input_faces += static_cast<int>(polygons.size());
   mesh.face_count = static_cast<int>(faces.size());
+  detail::add_open_solids(scene, mesh, mesh_id, faces);
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;
 }
+
+Vector3 detail::newell_normal(const std::vector<Point3>& loop) { return newell(loop); }
 
 Light sun_from_direction(const Vec3d& d, const std::string& name) {
   for (double c : d)
