@@ -8,7 +8,11 @@ removed; a ring with < 3 distinct vertices or an exactly zero Newell vector (rat
 dropped, a dropped exterior drops the surface. Diagnostics: one per dropped ring, one per kept
 ring with repeats removed, one per kept ring visiting a vertex twice, one per non-surface
 geometry, one per object without the asked LoD, one for "appearance", one for a missing
-transform (version >= 1.1), one for merged vertices."""
+transform (version >= 1.1), one for merged vertices, one per Solid shell whose kept rings have
+the wrong orientation (signed volume, relative to the shell's first vertex, times the sign of the
+scale product: negative for an exterior shell, positive for an interior one), and one per
+MultiSurface / CompositeSurface geometry whose kept rings are closed by their vertex indices
+(every directed edge once, its reverse once) with a negative signed volume."""
 import collections
 import json
 import sys
@@ -28,18 +32,38 @@ def zero_vector_area(pts):
 
 
 def surfaces_of(g):
-    """(rings, semantic index or None) per surface; values sit two levels above the rings."""
+    """(rings, semantic index or None, shell key) per surface; values sit two levels above the
+    rings; the shell key is the index path above the surface (None for a MultiSurface)."""
     sem = g.get("semantics")
     vals = sem.get("values") if sem else None
+    solid = g["type"] in ("Solid", "CompositeSolid", "MultiSolid")
 
-    def walk(node, v, depth):
+    def walk(node, v, depth, at):
         if depth == 2:
-            yield node, v
+            yield node, v, tuple(at[:-1]) if solid else None
             return
         for i, c in enumerate(node):
-            yield from walk(c, None if v is None else v[i], depth - 1)
+            yield from walk(c, None if v is None else v[i], depth - 1, at + [i])
 
-    yield from walk(g["boundaries"], vals, LEVELS[g["type"]])
+    yield from walk(g["boundaries"], vals, LEVELS[g["type"]], [])
+
+
+def closed_by_indices(rings):
+    edges = collections.Counter((r[k], r[(k + 1) % len(r)]) for r in rings for k in range(len(r)))
+    return bool(edges) and all(n == 1 and edges[(b, a)] == 1 for (a, b), n in edges.items())
+
+
+def signed_volume(rings, P):
+    """6 × the signed volume of the rings' fans, relative to the first vertex (exact)."""
+    o = P[rings[0][0]]
+    vol = F(0)
+    for r in rings:
+        q = [tuple(P[i][k] - o[k] for k in range(3)) for i in r]
+        for t in range(1, len(q) - 1):
+            a, b, c = q[0], q[t], q[t + 1]
+            vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                    + a[2] * (b[0] * c[1] - b[1] * c[0]))
+    return vol
 
 
 def clean(ring, canon, P, res, diag):
@@ -71,6 +95,8 @@ def analyse(fn, lod=None):
         canon.append(first.setdefault(tuple(v), i))
     dup = sum(1 for i, c in enumerate(canon) if c != i)
     P = [tuple(F(c) for c in v) for v in V]
+    sc = d.get("transform", {}).get("scale", [1, 1, 1])
+    scale_sign = -1 if sum(x < 0 for x in sc) % 2 else 1
     res, sem, diag = collections.Counter(), collections.Counter(), collections.Counter()
     objverts = {}
     for oid, o in d["CityObjects"].items():
@@ -85,7 +111,8 @@ def analyse(fn, lod=None):
             diag["no_lod"] += 1
         for g in sel:
             labels = g["semantics"]["surfaces"] if g.get("semantics") else None
-            for rings, sv in surfaces_of(g):
+            shells = collections.OrderedDict()
+            for rings, sv, key in surfaces_of(g):
                 kept = []
                 for ri, r in enumerate(rings):
                     out = clean(r, canon, P, res, diag)
@@ -101,6 +128,13 @@ def analyse(fn, lod=None):
                 res["vertex_refs"] += sum(len(r) for r in kept)
                 objverts.setdefault(oid, set()).update(x for r in kept for x in r)
                 sem[labels[sv]["type"] if sv is not None else ""] += 1
+                shells.setdefault(key, []).extend(kept)
+            for key, rings in shells.items():
+                if key is None and not closed_by_indices(rings):
+                    continue
+                v = signed_volume(rings, P) * scale_sign
+                if ((key is None or key[-1] == 0) and v < 0) or (key is not None and key[-1] > 0 and v > 0):
+                    diag["shell_reversed"] += 1
     diag["appearance"] += "appearance" in d
     diag["no_transform"] += "transform" not in d and not d["version"].startswith("1.0")
     diag["merged"] += dup > 0

@@ -97,7 +97,7 @@ Counts count(const io::CityModel& m) {
 const char* kDiagKinds[] = {"fewer than 3 distinct vertices", "zero area (exactly)",
                             "repeated consecutive vertices removed", "visits a vertex twice", "skipped",
                             "no surface geometry with LoD", "materials and textures",
-                            "the coordinates of an earlier vertex"};
+                            "the coordinates of an earlier vertex", "oriented inward"};
 
 void check_counts(const io::CityModel& m, const Expected& e) {
   const Counts c = count(m);
@@ -245,8 +245,8 @@ BOOST_AUTO_TEST_CASE(plateau_v20_multisurface_and_solid) {
   BOOST_CHECK_EQUAL(m.version, "2.0");
   BOOST_CHECK_EQUAL(m.crs, "http://www.opengis.net/def/crs/EPSG/0/6677");
   check_counts(m, {4, 4, 198, 0, 0, 802, {{"Building", 2}, {"BuildingInstallation", 2}},
-                   {{"GroundSurface", 2}, {"RoofSurface", 16}, {"WallSurface", 25}, {"", 155}}, 0, {},
-                   4, 247, 244, {68632, 219847, 0}});
+                   {{"GroundSurface", 2}, {"RoofSurface", 16}, {"WallSurface", 25}, {"", 155}}, 4,
+                   {{"oriented inward", 4}}, 4, 247, 244, {68632, 219847, 0}});
   check_frame_exact(m);
   int ms = 0, solid = 0;
   for (const auto& s : m.surfaces) (s.type == io::CityGeometryType::MultiSurface ? ms : solid)++;
@@ -254,8 +254,17 @@ BOOST_AUTO_TEST_CASE(plateau_v20_multisurface_and_solid) {
   BOOST_CHECK_EQUAL(ms, 155);
   BOOST_CHECK_EQUAL(solid, 43);
   const io::CityModel l1 = read("plateau_tokyo_minato_2bldg.city.json", "1");
-  check_counts(l1, {4, 2, 20, 0, 0, 96, {{"Building", 2}, {"BuildingInstallation", 2}}, {{"", 20}}, 2,
-                    {{"no surface geometry with LoD", 2}}, 2, 32, 32, {68632, 219847, 0}});
+  check_counts(l1, {4, 2, 20, 0, 0, 96, {{"Building", 2}, {"BuildingInstallation", 2}}, {{"", 20}}, 4,
+                    {{"no surface geometry with LoD", 2}, {"oriented inward", 2}}, 2, 32, 32, {68632, 219847, 0}});
+  // PLATEAU's solids are inside out, and so are its two BuildingInstallations (closed
+  // MultiSurfaces; count_expected.py finds the same shells): every ring of each is reversed, so
+  // that the exact scene sees outward faces (else a closed mesh's back faces, skipped as
+  // occluders, would be its front: the exact map disagreed with the oracle on 22 % of points).
+  BOOST_CHECK(has_diag(m.diagnostics, "CityObjects[\"bldg_ae456d21-3425-4a03-813d-c06e999bd1b8\"].geometry[2].boundaries[0]",
+                       "shell oriented inward (negative signed volume): its 9 surfaces reversed"));
+  BOOST_CHECK(has_diag(m.diagnostics,
+                       "CityObjects[\"bldg_f40ad798-d23b-4d45-a3b3-6028f4920c03_BuildingInstallation_1060\"].geometry[0].boundaries",
+                       "closed surface set oriented inward (negative signed volume): its 34 surfaces reversed"));
   // 220 surfaces over all LoDs (SUMMARY): 198 + 20 + LoD 0.
   BOOST_CHECK_EQUAL(read("plateau_tokyo_minato_2bldg.city.json", "0").surfaces.size(), 2u);
 }
@@ -329,6 +338,57 @@ BOOST_AUTO_TEST_CASE(hole_multisurface_null_semantics_repeats) {
   BOOST_CHECK(f.exact);
   BOOST_CHECK(!io::local_to_real(m).exact);  // 1000 · 0.001 + 85000.25 is not a double
   BOOST_CHECK(f.transform.A == (std::array<double, 9>{0.001, 0, 0, 0, 0.001, 0, 0, 0, 0.001}));
+}
+
+BOOST_AUTO_TEST_CASE(solid_shells_are_oriented) {
+  // A 4-unit cube given inside out (every ring clockwise seen from outside) with a 2-unit void
+  // given outward: both shells are reversed, so that the exterior faces point out of the solid and
+  // the void's into the void. The same cube given right is left alone.
+  const auto cube = [](int base, bool outward) {
+    const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    std::string s = "[";
+    for (int k = 0; k < 6; ++k) {
+      s += k ? ", [[" : "[[";
+      for (int i = 0; i < 4; ++i) s += (i ? ", " : "") + std::to_string(base + f[k][outward ? i : 3 - i]);
+      s += "]]";
+    }
+    return s + "]";
+  };
+  std::string verts;
+  for (int c : {0, 1})
+    for (int k = 0; k < 8; ++k) {
+      const int lo = c ? 1 : 0, hi = c ? 3 : 4;
+      const int x = (k == 1 || k == 2 || k == 5 || k == 6) ? hi : lo, y = (k == 2 || k == 3 || k == 6 || k == 7) ? hi : lo,
+                z = k >= 4 ? hi : lo;
+      verts += std::string(verts.empty() ? "" : ", ") + "[" + std::to_string(x) + ", " + std::to_string(y) + ", " +
+               std::to_string(z) + "]";
+    }
+  const auto model = [&](bool ext_outward, bool void_outward) {
+    return io::parse_cityjson(R"({"type": "CityJSON", "version": "2.0", "transform": {"scale": [1, 1, 1], "translate": [0, 0, 0]},
+        "CityObjects": {"b": {"type": "Building", "geometry": [{"type": "Solid", "lod": "1", "boundaries": [)" +
+                                  cube(0, ext_outward) + ", " + cube(8, void_outward) +
+                                  R"(]}]}}, "vertices": [)" + verts + "]}",
+                              "shells.city.json");
+  };
+  const io::CityModel wrong = model(false, true);
+  BOOST_TEST_CONTEXT(dump(wrong.diagnostics)) {
+    BOOST_CHECK_EQUAL(wrong.diagnostics.size(), 2u);
+    BOOST_CHECK(has_diag(wrong.diagnostics, "CityObjects[\"b\"].geometry[0].boundaries[0]",
+                         "shell oriented inward (negative signed volume): its 6 surfaces reversed"));
+    BOOST_CHECK(has_diag(wrong.diagnostics, "CityObjects[\"b\"].geometry[0].boundaries[1]",
+                         "interior shell (a void) oriented outward (positive signed volume): its 6 surfaces reversed"));
+  }
+  const io::CityModel right = model(true, false);
+  BOOST_CHECK(right.diagnostics.empty());
+  BOOST_REQUIRE_EQUAL(wrong.surfaces.size(), 12u);
+  Scene s;
+  add_mesh(s, io::to_meshes(wrong)[0]);
+  BOOST_REQUIRE_EQUAL(s.faces.size(), 12u);
+  BOOST_CHECK(CGAL::is_negative(s.faces[0].normal.z()));  // exterior bottom: down, out of the solid
+  BOOST_CHECK(CGAL::is_positive(s.faces[1].normal.z()));  // exterior top: up
+  BOOST_CHECK(CGAL::is_positive(s.faces[6].normal.z()));  // the void's bottom: up, into the void
+  BOOST_CHECK(CGAL::is_negative(s.faces[7].normal.z()));  // the void's top: down
+  for (std::size_t i = 0; i < 12; ++i) BOOST_CHECK(wrong.surfaces[i].rings == right.surfaces[i].rings);
 }
 
 BOOST_AUTO_TEST_CASE(composite_solid_parents_instances) {

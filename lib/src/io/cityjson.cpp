@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 namespace sciagraph::io {
@@ -110,6 +111,7 @@ class Reader {
   void read_surface(const Walk& w, const json& surface, const json* value, const std::vector<int>& at,
                     const std::string& path, const std::string& vpath);
   bool clean_ring(std::vector<int>& ring, bool exterior, std::size_t holes, const std::string& path);
+  void orient_shells(std::size_t first, bool solid);
 
   Access a_;
   const CityReadOptions& opt_;
@@ -412,7 +414,67 @@ void Reader::read_geometry(const json& g, int oi, int gi, const std::string& pat
   }
   Walk w{oi, gi, kind, keep, &types, vp};
   std::vector<int> at;
+  const std::size_t first = m_.surfaces.size();
   walk(w, b, values, kind.levels, at, bp, vp);
+  orient_shells(first, kind.levels >= 2);
+}
+
+// Is the surface set closed by its vertex indices: every directed ring edge used once and its
+// reverse once (holes included)?
+bool closed_by_indices(const std::vector<std::vector<int>*>& rings) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto* r : rings)
+    for (std::size_t k = 0; k < r->size(); ++k) directed[{(*r)[k], (*r)[(k + 1) % r->size()]}]++;
+  for (const auto& [e, n] : directed) {
+    const auto it = directed.find({e.second, e.first});
+    if (n != 1 || it == directed.end() || it->second != 1) return false;
+  }
+  return !directed.empty();
+}
+
+// The kept surfaces [first, end) of one geometry. A Solid, CompositeSolid or MultiSolid, shell by
+// shell (`solid`): an exterior shell must enclose a positive volume (outward-facing, CityJSON's
+// rule), an interior one (a void) a negative one. A MultiSurface or CompositeSurface that is
+// closed by its vertex indices: a positive one. A shell or surface set the other way round has
+// every ring reversed, with a diagnostic. The sign is exact (rationals), in real coordinates (the
+// local volume times the sign of the scale product); a signed volume of zero is left alone.
+void Reader::orient_shells(std::size_t first, bool solid) {
+  const int negative_scales = (m_.scale[0] < 0) + (m_.scale[1] < 0) + (m_.scale[2] < 0);
+  const int scale_sign = negative_scales % 2 ? -1 : 1;
+  for (std::size_t s = first; s < m_.surfaces.size();) {
+    std::size_t e = s;
+    std::vector<std::vector<frame::V3>> rings;
+    while (e < m_.surfaces.size() && m_.surfaces[e].solid == m_.surfaces[s].solid &&
+           m_.surfaces[e].shell == m_.surfaces[s].shell) {
+      for (const auto& r : m_.surfaces[e].rings) {
+        rings.emplace_back();
+        for (int v : r) rings.back().push_back(m_.vertices[v]);
+      }
+      ++e;
+    }
+    if (!solid) {
+      std::vector<std::vector<int>*> idx;
+      for (std::size_t k = s; k < e; ++k)
+        for (auto& r : m_.surfaces[k].rings) idx.push_back(&r);
+      if (!closed_by_indices(idx)) {
+        s = e;
+        continue;
+      }
+    }
+    const int sign = frame::signed_volume_sign(rings) * scale_sign;
+    const bool exterior = !solid || m_.surfaces[s].shell == 0;
+    if ((exterior && sign < 0) || (!exterior && sign > 0)) {
+      for (std::size_t k = s; k < e; ++k)
+        for (auto& r : m_.surfaces[k].rings) std::reverse(r.begin(), r.end());
+      const std::string& p = m_.surfaces[s].path;  // the shell's path: the surface's without its index
+      diag(p.substr(0, p.rfind('[')),
+           std::string(!solid    ? "closed surface set oriented inward (negative signed volume)"
+                       : exterior ? "shell oriented inward (negative signed volume)"
+                                  : "interior shell (a void) oriented outward (positive signed volume)") +
+               ": its " + plural(e - s, "surface", "surfaces") + " reversed");
+    }
+    s = e;
+  }
 }
 
 // Down the array levels above the surfaces; `values` (semantics) follows two levels shallower

@@ -117,6 +117,23 @@ bool compose_affine(const std::array<double, 9>& A, const V3& u, const V3& scale
   return exact;
 }
 
+int signed_volume_sign(const std::vector<std::vector<V3>>& rings) {
+  if (rings.empty() || rings[0].empty()) return 0;
+  const V3& o = rings[0][0];
+  mpq_class vol = 0;
+  for (const auto& r : rings) {
+    std::vector<std::array<mpq_class, 3>> p(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = q(r[i][k]) - q(o[k]);
+    for (std::size_t t = 1; t + 1 < p.size(); ++t) {
+      const auto &a = p[0], &b = p[t], &c = p[t + 1];
+      vol += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+             a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+  }
+  return sgn(vol);
+}
+
 int determinant_sign(const std::array<double, 9>& a) {
   const auto m = [&](int i) { return q(a[i]); };
   const mpq_class d = m(0) * (m(4) * m(8) - m(5) * m(7)) - m(1) * (m(3) * m(8) - m(5) * m(6)) +

@@ -42,6 +42,11 @@ V3 nearest_real(const V3& scale, const V3& origin, const V3& translate);
 bool compose_affine(const std::array<double, 9>& A, const V3& u, const V3& scale, const V3& t,
                     std::array<double, 9>& A_out, V3& t_out);
 
+/// Exact sign (-1, 0, +1) of the signed volume enclosed by the rings (a shell's surfaces: each
+/// ring fanned from its first vertex, the triple products summed relative to the first vertex of
+/// the first ring; for a closed shell the enclosed volume, outward-oriented positive).
+int signed_volume_sign(const std::vector<std::vector<V3>>& rings);
+
 /// Exact sign (-1, 0, +1) of the determinant of a row-major 3x3 matrix of doubles.
 int determinant_sign(const std::array<double, 9>& A);
 

@@ -7,7 +7,10 @@
 // zero-area face (Diagnostic), triangulates a non-planar face exactly (Diagnostic; every triangle
 // keeps the input face id), and rejects a self-intersecting face (InputError); then per mesh,
 // from the kept faces' vertex indices, decides closed, capped and convex (Mesh) — the one place
-// that does, for every mesh source (readers leave RawMesh::closed false).
+// that does, for every mesh source (readers leave RawMesh::closed false). City attributes are
+// carried over: RawMesh::semantics into Face::semantic (interned in Scene::semantics; the pieces of
+// a triangulated face keep its semantic), object_type and parents into Mesh; RawMesh::face_paths
+// name faces in messages.
 // Outputs: `Scene::faces`, each planar, simple, with non-zero area, its exact plane and its 2D
 // chart (the normal's dominant axis dropped, counter-clockwise). Faces are one-sided: the front is
 // the side the normal (right-hand rule on the vertex order) points to, unless the material is
