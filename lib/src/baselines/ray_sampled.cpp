@@ -123,7 +123,20 @@ class RaySampled final : public Method {
       alignas(64) int valid[16];
       for (int k = 0; k < 16; ++k) {
         const std::size_t i = s + k;
+        // An unused lane is a well-formed empty ray (tnear > tfar) too: without the 16-wide
+        // kernels (AVX-512) Embree 3.13 runs rtcOccluded16 through its stream path, which ignores
+        // `valid` and takes every lane with tnear <= tfar — uninitialised lanes then failed its
+        // assertion `all(valid, ray.valid())` at random (a partial last packet of a face).
         valid[k] = 0;
+        rays.org_x[k] = rays.org_y[k] = rays.org_z[k] = 0;
+        rays.dir_x[k] = rays.dir_y[k] = 0;
+        rays.dir_z[k] = 1;
+        rays.tnear[k] = 0;
+        rays.tfar[k] = -INFINITY;
+        rays.time[k] = 0;
+        rays.mask[k] = 0;
+        rays.id[k] = 0;
+        rays.flags[k] = 0;
         if (i >= pts.size()) continue;
         const Ray r = ray_from(pts[i]);
         if (!(r.tnear < r.tfar)) continue;
