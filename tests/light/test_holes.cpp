@@ -93,13 +93,16 @@ RawMesh inside_out_box(double x0, double y0, double z0, double x1, double y1, do
 
 BOOST_AUTO_TEST_SUITE(real_orientation)
 
-BOOST_AUTO_TEST_CASE(a_city_solid_given_inside_out_is_turned_outward) {
-  RawMesh b = inside_out_box(0, 0, 0, 2, 2, 2);
+BOOST_AUTO_TEST_CASE(a_city_solid_mostly_inside_out_is_turned_outward) {
+  // Four of six faces given the wrong way round: the consistent orientation kept by the majority
+  // is inward, so the exact volume turns the whole box outward (the four reversed).
+  RawMesh b = box(0, 0, 0, 2, 2, 2, "mixed");
+  for (int k = 0; k < 4; ++k) std::reverse(b.faces[k].begin(), b.faces[k].end());
   b.lenient = true;
   Scene s;
   add_mesh(s, ground(-6, -6, 6, 6));
   add_mesh(s, b);
-  BOOST_CHECK(has_diagnostic(s, "6 of 6 faces reversed (1 closed part inside out: negative volume)"));
+  BOOST_CHECK(has_diagnostic(s, "4 of 6 faces reversed (1 closed part inside out: negative volume)"));
   BOOST_CHECK(s.meshes[1].closed);
   for (int j = 1; j <= 6; ++j) {  // every normal points away from the box's centre (1,1,1)
     const Face& f = s.faces[static_cast<std::size_t>(j)];
@@ -110,6 +113,17 @@ BOOST_AUTO_TEST_CASE(a_city_solid_given_inside_out_is_turned_outward) {
   const auto maps = check_scene(s, 8);
   // Sun (1,2,4): the 2×2 footprint swept by (−1/2, −1): 4 + 2·1 + 2·(1/2) = 7 on the ground.
   BOOST_CHECK(maps[0].faces[0].hidden_area.planar == 7);
+}
+
+BOOST_AUTO_TEST_CASE(a_consistent_inside_out_city_mesh_is_left_to_the_reader) {
+  // Wholly inside out but consistent: add_mesh leaves it (the CityJSON reader orients shells,
+  // knowing voids from exteriors).
+  RawMesh b = inside_out_box(0, 0, 0, 2, 2, 2);
+  b.lenient = true;
+  Scene s;
+  add_mesh(s, b);
+  BOOST_CHECK(!has_diagnostic(s, "reversed"));
+  BOOST_CHECK(CGAL::is_positive(s.faces[0].normal.z()));
 }
 
 BOOST_AUTO_TEST_CASE(one_face_the_wrong_way_is_turned_like_its_neighbours) {

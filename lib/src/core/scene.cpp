@@ -559,11 +559,12 @@ FT signed_volume6(const std::vector<Face>& faces, const std::vector<int>& which)
   return pairwise_sum(std::move(terms));
 }
 
-// Real models carry faces given the wrong way round (the PLATEAU solids are all inside out: every
-// ring clockwise seen from outside, so their walls faced inward). Faces that share an edge with
-// exactly one other face must run along it in opposite directions; a connected set of faces is
-// oriented consistently (the orientation of the larger part kept), and when it closes (every edge
-// shared by exactly two faces) it is turned outward: a negative enclosed volume reverses it all.
+// Real models carry faces given the wrong way round. Whole shells given inside out (the PLATEAU
+// solids) are reversed by the CityJSON reader, which knows exterior shells from voids; here,
+// faces that share an edge with exactly one other face must run along it in opposite directions:
+// a connected set of faces is oriented consistently (the orientation of the larger part kept),
+// and when it closes (every edge shared by exactly two faces) and had faces both ways round, it
+// is turned outward by the sign of its enclosed volume.
 // Done for city models only (RawMesh::lenient: buildings are solids seen from outside); a mesh
 // file's orientation is the user's (an inside-out box is a room lit from within) and is kept,
 // unchecked. Two-sided materials are left alone. Exact: the volume is summed on
@@ -629,8 +630,10 @@ void orient_faces(const RawMesh& raw, const Material& material, std::vector<Face
       check(faces[static_cast<std::size_t>(i)].vidx);
       for (const auto& h : faces[static_cast<std::size_t>(i)].hole_vidx) check(h);
     }
-    if (closed) {
-      // Orient as the flips say, then outward by the volume's sign.
+    if (closed && ones > 0) {
+      // Faces both ways round in a closed part: orient as the flips say, then outward by the
+      // volume's sign. (A consistent closed part is left as given: the CityJSON reader orients
+      // whole shells, voids inward, io/cityjson.h.)
       std::vector<int> as_is, turned;
       for (int i : part) (flip[static_cast<std::size_t>(i)] ? turned : as_is).push_back(i);
       const FT v = signed_volume6(faces, as_is) - signed_volume6(faces, turned);
