@@ -13,12 +13,10 @@
 // split at its repeated points into loops, counter-clockwise loops the face and clockwise ones
 // holes; holes not inside the exterior or overlapping are subtracted (exterior − ∪ holes); a
 // self-crossing exterior is an InputError, or, for a lenient mesh (city models), its even-odd
-// region. City meshes are oriented (faces like their neighbours, closed parts outward). Then the
-// kept faces are split into solids (connected components, Solid; holes' rings included) and each
-// solid's closed, capped and convex are decided — the one place that does, for every mesh source
-// (readers leave RawMesh::closed false). City attributes are carried over: RawMesh::semantics
-// into Face::semantic (interned in Scene::semantics; the pieces of a triangulated face keep its
-// semantic), object_type and parents into Mesh; RawMesh::face_paths name faces in messages.
+// region. City meshes: faces oriented like their neighbours; RawMesh::semantics interned into
+// Face::semantic (pieces keep it), object_type/parents into Mesh, face_paths name faces in messages.
+// Then the kept faces are split into solids (connected components, Solid; holes' rings included)
+// and each solid's closed, capped and convex decided — the one place, for every mesh source.
 // Outputs: `Scene::faces`, each planar, simple (its holes strictly inside, disjoint, touching at
 // most at vertices), with non-zero area, its exact plane and its 2D chart (the normal's dominant
 // axis dropped, counter-clockwise; holes clockwise). Faces are one-sided: the front is
