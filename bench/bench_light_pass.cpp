@@ -1,6 +1,9 @@
-// Light-pass benchmark: generated cities of N boxes (roof + 4 walls) on a ground quad, one sun.
-// Prints faces, candidate pairs, exact pairs and times for each configuration; no assertions.
+// Light-pass benchmark: generated cities of N boxes (roof + 4 walls) on a ground quad, or of N
+// realistic building sites (--realistic), one sun. Prints faces, candidate pairs, exact pairs and
+// times for each configuration (threads: TBB in a -DSCIAGRAPH_THREADS=ON build; jobs: worker
+// processes, with the time spent encoding and decoding their results); no assertions.
 // Usage: bench_light_pass [N ...] [--sun X,Y,Z] [--point X,Y,Z] [--repeat K] [--naive]
+//                         [--jobs J1,J2,...] [--realistic]
 #include "sciagraph/core/generate.h"
 #include "sciagraph/light/occlusion.h"
 
@@ -19,6 +22,8 @@ int main(int argc, char** argv) {
   bool point = false, naive = false;
   Vec3d lamp{};
   int repeat = 3;
+  bool realistic = false;
+  std::vector<int> jobs_list{1};
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if ((a == "--sun" || a == "--point") && i + 1 < argc) {
@@ -32,25 +37,49 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--naive") {
       naive = true;
+    } else if (a == "--realistic") {
+      realistic = true;
+    } else if (a == "--jobs" && i + 1 < argc) {
+      jobs_list.clear();
+      for (const char* p = argv[++i]; *p;) {
+        char* e = nullptr;
+        jobs_list.push_back(static_cast<int>(std::strtol(p, &e, 10)));
+        p = *e == ',' ? e + 1 : e;
+        if (e == p && *p) break;
+      }
     } else {
       sizes.push_back(std::atoi(a.c_str()));
     }
   }
   if (sizes.empty()) sizes = {1000, 4000, 10000};
-  std::printf("%-7s %-8s %-9s %-10s %-9s %-9s %-9s %-9s %-9s\n", "boxes", "faces", "threads",
-              "mode", "cand", "exact", "broad_s", "exact_s", "total_s");
+  std::printf("%-7s %-8s %-9s %-5s %-10s %-9s %-9s %-9s %-9s %-9s %-9s %-9s\n", realistic ? "sites" : "boxes",
+              "faces", "threads", "jobs", "mode", "cand", "exact", "broad_s", "exact_s", "total_s", "encode_s",
+              "decode_s");
   double grand = 0;
   for (int n : sizes) {
     const auto tg = std::chrono::steady_clock::now();
-    Scene s = generate_city(n, 1);
+    Scene s;
+    if (realistic) {
+      RealisticCityOptions ro;
+      ro.buildings = n;
+      s = generate_realistic_city(ro);
+    } else {
+      s = generate_city(n, 1);
+    }
     if (point) s.lights.push_back(point_light(lamp));
     else s.lights.push_back(sun_from_direction(sun));
     const double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - tg).count();
     std::fprintf(stderr, "bench: city of %d boxes built in %.2f s\n", n, gen);
-    for (int par = 0; par < 2; ++par) {
+#ifdef SCIAGRAPH_NO_THREADS
+    const int pars = 1;  // no TBB in this build
+#else
+    const int pars = 2;
+#endif
+    for (int par = 0; par < pars; ++par) for (int jobs : jobs_list) {
       for (int mode = naive ? 0 : 1; mode < 2; ++mode) {
         OcclusionOptions opt;
         opt.parallel = par == 1;
+        opt.jobs = jobs;
         opt.convex_hulls = mode == 1;
         double best = 1e300;
         OcclusionStats st;
@@ -59,9 +88,10 @@ int main(int argc, char** argv) {
           if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; }
         }
         grand += best;
-        std::printf("%-7d %-8zu %-9s %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f\n", n, s.faces.size(),
-                    par ? "tbb" : "1", mode ? "hulls" : "per-face", st.candidate_pairs, st.exact_pairs,
-                    st.seconds_broad, st.seconds_exact, st.seconds_total);
+        std::printf("%-7d %-8zu %-9s %-5d %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f\n", n,
+                    s.faces.size(), par ? "tbb" : "1", st.jobs, mode ? "hulls" : "per-face", st.candidate_pairs,
+                    st.exact_pairs, st.seconds_broad, st.seconds_exact, st.seconds_total, st.seconds_encode,
+                    st.seconds_decode);
         std::fflush(stdout);
       }
     }

@@ -30,7 +30,8 @@ target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph sciagraph_tes
 
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_EXACT_SUITES kernel scene shadows_analytic shadows_invariants shadows_oracle
-    shadows_degenerate shadows_realistic shadows_big_faces shadows_holes real_orientation view_pass depth_order_dag)
+    shadows_degenerate shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass
+    depth_order_dag)
 set(SCIAGRAPH_SUITES mesh_io scene_json cityjson geojson writers raster view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled fuzz_regressions)
 foreach(suite ${SCIAGRAPH_EXACT_SUITES})

@@ -47,6 +47,7 @@ struct BenchArgs {
   bool robustness = false, robustness_only = false, quick = false;
   int points = 16;
   int oracle_points = 400;
+  int jobs = 0;  ///< the exact pass's processes; 0: every core
   double timeout = 300;
   double bias = 1.0, slope_bias = 1.0;
   std::string out = "out/bench";
@@ -200,6 +201,7 @@ int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
   AccuracyOptions ao;
   ao.points_per_face = a.points;
   ao.oracle_points = a.oracle_points;
+  ao.jobs = a.jobs;
   int problems = 0;
   print_header(std::cout);
   for (const auto& ns : scenes) {
@@ -243,6 +245,7 @@ int run_robustness(const BenchArgs& a, std::vector<AccuracyRow>& rows, std::map<
   const auto cfgs = configs(a, {1024}, {16});
   AccuracyOptions ao;
   ao.points_per_face = 8;
+  ao.jobs = a.jobs;
   ao.oracle_points = 1 << 30;  // every point: these scenes are small
   int visited = 0;
   auto add = [&](const std::string& key, const AccuracyRow& r) {
@@ -373,6 +376,7 @@ std::function<int()> add_bench_command(CLI::App& app) {
   sub->add_option("--grids", a->grids, "ray-sampled grids G (G×G per face)")->delimiter(',')->check(CLI::Range(1, 1024));
   sub->add_option("--method", a->methods, "methods to run (repeatable): exact shadow-map ray-sampled float-epick float-cartesian");
   sub->add_flag("--bvh", a->own_bvh, "also run ray-sampled shadows on the project's own BVH (when Embree is the default)");
+  add_jobs_option(sub, a->jobs);
   sub->add_option("--points", a->points, "sample points per face for the misclassified fraction")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--oracle-points", a->oracle_points,

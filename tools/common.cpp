@@ -44,6 +44,13 @@ void make_output_dir(const std::string& dir) {
   if (ec) throw InputError(dir, "", "cannot create the output directory (" + ec.message() + ")");
 }
 
+void add_jobs_option(CLI::App* sub, int& jobs) {
+  sub->add_option("-j,--jobs", jobs,
+                  "processes for the light pass's exact work (0 = every core; small scenes use one)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+}
+
 namespace {
 
 // A CityJSON model as a scene: one mesh per CityObject with surfaces, in metres relative to the

@@ -30,6 +30,9 @@ void add_light_options(CLI::App* sub, LightArgs& args);
 /// angles), then point lights "point0", … (intensity 1).
 void add_lights(Scene& scene, const LightArgs& args);
 
+/// --jobs N: processes for the light pass's exact work (OcclusionOptions::jobs; 0 = every core).
+void add_jobs_option(CLI::App* sub, int& jobs);
+
 /// Create the output directory. \throws InputError naming it when that fails.
 void make_output_dir(const std::string& dir);
 

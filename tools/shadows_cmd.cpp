@@ -10,6 +10,7 @@
 #include "sciagraph/render/raster.h"
 #include "sciagraph/light/occlusion.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -26,6 +27,7 @@ struct ShadowsArgs {
   std::string view;
   double scale = 0;
   int png_width = 0;  ///< 0: the SVG's width and scale
+  int jobs = 0;  ///< 0: every core
   bool serial = false, quiet = false;
 };
 
@@ -41,6 +43,7 @@ int run(const ShadowsArgs& a) {
 
   OcclusionOptions opt;
   opt.parallel = !a.serial;
+  opt.jobs = a.serial ? 1 : a.jobs;
   std::vector<OcclusionMap> maps;
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     if (!a.quiet && scene.faces.size() > 2000) {
@@ -74,7 +77,9 @@ int run(const ShadowsArgs& a) {
 
   long long pairs = 0, shadowed = 0;
   double light_pass = 0;
+  int jobs = 1;
   for (const auto& m : maps) {
+    jobs = std::max(jobs, m.stats.jobs);
     pairs += m.stats.exact_pairs;
     light_pass += m.stats.seconds_total;
     for (const auto& f : m.faces) shadowed += !f.hidden.empty();
@@ -82,7 +87,7 @@ int run(const ShadowsArgs& a) {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "shadows: " << scene.faces.size() << " faces, " << scene.lights.size() << " light(s), "
             << pairs << " occluding pairs, " << shadowed << " face-light pairs with shadow; light pass "
-            << light_pass << " s, total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
+            << light_pass << " s (" << jobs << (jobs == 1 ? " process" : " processes") << "), total " << total << " s; wrote " << svg << ", " << png << ", " << vtp
             << ", " << json
             << "\n";
   return 0;
@@ -101,7 +106,8 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   sub->add_option("--png-width", args->png_width,
                   "PNG width in pixels, drawing fitted (default: the SVG's width and scale)")
       ->check(CLI::Range(1, 1 << 16));
-  sub->add_flag("--serial", args->serial, "one thread");
+  add_jobs_option(sub, args->jobs);
+  sub->add_flag("--serial", args->serial, "one process, one thread (the same as --jobs 1)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };
 }

@@ -31,6 +31,7 @@ struct ViewArgs {
   double fov = 0;
   int width = 0, height = 0;  ///< 0: not given
   LightArgs lights;
+  int jobs = 0;  ///< 0: every core
   bool painter = false, hidden_edges = false, no_legend = false, serial = false, quiet = false;
 };
 
@@ -87,6 +88,7 @@ int run(const ViewArgs& a) {
 
   ViewOptions opt;
   opt.occlusion.parallel = !a.serial;
+  opt.occlusion.jobs = a.serial ? 1 : a.jobs;
   if (!a.quiet && scene.faces.size() > 2000) {
     // The passes report in turn: the view pass from the eye, then one light pass per light.
     auto pass = std::make_shared<int>(0);
@@ -139,7 +141,8 @@ int run(const ViewArgs& a) {
             << vm.stats.visible_faces << " visible faces, " << vm.stats.regions << " regions; depth order "
             << order.pieces.size() << " pieces, " << order.edges.size() << " edges, " << order.cycles.size()
             << " cycle(s), " << order.splits << " split(s)" << (order.resolved ? "" : " (UNRESOLVED)")
-            << "; view pass " << sec(vm.stats.seconds_view) << ", lights " << sec(vm.stats.seconds_lights)
+            << "; view pass " << sec(vm.stats.seconds_view) << " (" << vm.from_eye.stats.jobs
+            << (vm.from_eye.stats.jobs == 1 ? " process" : " processes") << "), lights " << sec(vm.stats.seconds_lights)
             << ", regions " << sec(vm.stats.seconds_regions) << ", depth order " << sec(t_depth) << ", writing "
             << sec(t_write) << ", total " << sec(total) << "; wrote " << svg << ", " << png << ", " << vtp << ", "
             << json << (a.painter ? ", " + painter : std::string()) << "\n";
@@ -168,7 +171,8 @@ std::function<int()> add_view_command(CLI::App& app) {
   sub->add_flag("--painter", args->painter, "also painter.svg: the depth order's pieces drawn back to front");
   sub->add_flag("--hidden-edges", args->hidden_edges, "draw hidden edges dashed");
   sub->add_flag("--no-legend", args->no_legend, "SVGs without the legend box");
-  sub->add_flag("--serial", args->serial, "one thread");
+  add_jobs_option(sub, args->jobs);
+  sub->add_flag("--serial", args->serial, "one process, one thread (the same as --jobs 1)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");
   return [args]() { return run(*args); };
 }

@@ -46,7 +46,9 @@ std::string light_name(const Scene& scene, int light) {
 Reference make_reference(const Scene& scene, int light, const AccuracyOptions& opt) {
   Reference ref;
   const auto t0 = Clock::now();
-  ref.map = compute_shadows(scene, light);
+  OcclusionOptions oo;
+  oo.jobs = opt.jobs;
+  ref.map = compute_shadows(scene, light, oo);
   ref.seconds = since(t0);
   const Light& L = scene.lights.at(static_cast<std::size_t>(light));
   std::mt19937 rng(opt.seed);
@@ -105,6 +107,7 @@ AccuracyRow exact_row(const Scene& scene, const Reference& ref) {
   AccuracyRow r = base_row(scene, ref);
   r.method = "exact";
   r.engine = "epeck";
+  r.parameter = "jobs=" + std::to_string(ref.map.stats.jobs);  // the processes that did the work
   r.seconds = ref.seconds;
   r.shadow_estimated = r.shadow_exact;
   r.points = ref.oracle_checked;

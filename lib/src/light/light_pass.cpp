@@ -4,6 +4,7 @@
 
 #include "light/phases.h"
 #include "light/receiver.h"
+#include "light/workers.h"
 
 #ifndef SCIAGRAPH_NO_THREADS
 #include <tbb/blocked_range.h>
@@ -32,10 +33,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// What the exact work of one receiver adds to the statistics.
-struct ReceiverCounts {
-  long long exact_pairs = 0, no_candidates = 0, booleans = 0, hulls = 0;
-};
+using detail::ReceiverCounts;
 
 // Everything the exact per-receiver work reads.
 struct PassInputs {
@@ -115,9 +113,44 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   return c;
 }
 
-// Phase 4: every receiver's exact work, serially or (thread-safe Epeck only) with TBB.
+// Phase 4 in worker processes (workers.h): receivers without candidates here (no exact work),
+// the others in `jobs` workers.
+void occlude_receivers_in_workers(const PassInputs& in, const std::vector<int>& receivers,
+                                  const std::vector<std::vector<int>>& cand, int jobs, OcclusionMap& map) {
+  std::vector<int> busy;
+  ReceiverCounts sum;
+  for (int i : receivers) {
+    if (cand[i].empty()) sum += occlude_receiver(in, i, cand[i], map.faces[i]);
+    else busy.push_back(i);
+  }
+  const long long total = static_cast<long long>(receivers.size()), here = total - static_cast<long long>(busy.size());
+  std::function<void(long long, long long)> progress;
+  if (in.opt.progress) progress = [&](long long done, long long) { in.opt.progress(here + done, total); };
+  const detail::WorkerRun run = detail::run_workers(
+      busy, jobs, [&](int i, FaceOcclusion& out) { return occlude_receiver(in, i, cand[i], out); }, map.faces,
+      progress, in.opt.worker_hook);
+  sum += run.counts;
+  OcclusionStats& st = map.stats;
+  st.exact_pairs = sum.exact_pairs;
+  st.no_candidates = sum.no_candidates;
+  st.booleans = sum.booleans;
+  st.hull_casts = sum.hulls;
+  st.jobs = jobs;
+  st.seconds_encode = run.seconds_encode;
+  st.seconds_decode = run.seconds_decode;
+}
+
+// Phase 4: every receiver's exact work: in forked workers, serially, or (thread-safe Epeck only)
+// with TBB.
 void occlude_receivers(const PassInputs& in, const std::vector<int>& receivers,
                        const std::vector<std::vector<int>>& cand, OcclusionMap& map) {
+#ifdef SCIAGRAPH_NO_THREADS
+  long long pairs = 0;
+  for (int i : receivers) pairs += static_cast<long long>(cand[i].size());
+  const int jobs = detail::worker_count(in.opt.jobs, static_cast<long long>(receivers.size()), pairs,
+                                        in.opt.jobs_min_pairs);
+  if (jobs > 1) return occlude_receivers_in_workers(in, receivers, cand, jobs, map);
+#endif
   std::atomic<long long> done{0}, exact_pairs{0}, no_cand{0}, booleans{0}, hulls{0};
   std::mutex progress_mutex;
   const long long total = static_cast<long long>(receivers.size());

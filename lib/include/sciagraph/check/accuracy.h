@@ -30,6 +30,7 @@ struct AccuracyOptions {
   int points_per_face = 16;  ///< K sample points per face
   int oracle_points = 400;   ///< points re-decided by the exact oracle (the exact row's check)
   unsigned seed = 1;
+  int jobs = 0;              ///< the exact light pass's processes (OcclusionOptions::jobs)
 };
 
 struct SamplePoint {

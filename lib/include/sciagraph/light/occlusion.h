@@ -61,6 +61,9 @@ struct OcclusionStats {
   long long booleans = 0;         ///< receivers that needed the Boolean step
   long long hull_casts = 0;       ///< convex meshes cast as one hull
   double seconds_broad = 0, seconds_exact = 0, seconds_total = 0;
+  int jobs = 1;                   ///< processes that did the exact work (1: this one, no fork)
+  double seconds_encode = 0;      ///< workers (summed): exact results into bytes (in seconds_exact)
+  double seconds_decode = 0;      ///< this process: the bytes back into exact results (idem)
 };
 
 struct OcclusionMap {
@@ -70,7 +73,19 @@ struct OcclusionMap {
 };
 
 struct OcclusionOptions {
-  bool parallel = true;        ///< receivers in parallel (TBB)
+  /// Processes for the exact per-receiver work: 0 = one per available core, 1 = this process
+  /// only. Workers are forked after the broad phase and send their exact results back
+  /// losslessly: the map is the same for every value. The pass stays in this process when the
+  /// work is small (below jobs_min_pairs), when other threads run (fork copies only the calling
+  /// one), and in the -DSCIAGRAPH_THREADS=ON build (TBB threads instead, `parallel`).
+  int jobs = 0;
+  /// Candidate pairs (summed over the receivers) below which one process does the work: a fork
+  /// and the wire cost more than they save there (docs/pipeline.md, "Workers").
+  long long jobs_min_pairs = 4000;
+  /// Tests: runs in each worker process (0, 1, …) before each of its receivers (a face index),
+  /// to make a worker fail.
+  std::function<void(int worker, int face)> worker_hook;
+  bool parallel = true;        ///< -DSCIAGRAPH_THREADS=ON build only: receivers in parallel (TBB)
   bool convex_hulls = true;    ///< closed convex meshes cast one hull instead of one shadow per face
   bool occluder_lists = true;  ///< fill FaceOcclusion::occluders
   bool fast_booleans = true;   ///< convex-receiver shortcuts; false: generic Polygon_set_2 only
