@@ -8,6 +8,8 @@
 #include "sciagraph/light/occlusion.h"
 
 #include <algorithm>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,18 @@
 #include <vector>
 
 using namespace sciagraph;
+
+// CPU seconds of this process and of its waited-for children (the light pass's workers): on a
+// shared machine, what the work costs independently of what the others run.
+static double cpu_seconds() {
+  double s = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    s += u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return s;
+}
 
 int main(int argc, char** argv) {
   std::vector<int> sizes;
@@ -52,9 +66,9 @@ int main(int argc, char** argv) {
     }
   }
   if (sizes.empty()) sizes = {1000, 4000, 10000};
-  std::printf("%-7s %-8s %-9s %-5s %-10s %-9s %-9s %-9s %-9s %-9s %-9s %-9s\n", realistic ? "sites" : "boxes",
+  std::printf("%-7s %-8s %-9s %-5s %-10s %-9s %-9s %-9s %-9s %-9s %-9s %-9s %-9s\n", realistic ? "sites" : "boxes",
               "faces", "threads", "jobs", "mode", "cand", "exact", "broad_s", "exact_s", "total_s", "encode_s",
-              "decode_s");
+              "decode_s", "cpu_s");
   double grand = 0;
   for (int n : sizes) {
     const auto tg = std::chrono::steady_clock::now();
@@ -83,15 +97,33 @@ int main(int argc, char** argv) {
         opt.convex_hulls = mode == 1;
         double best = 1e300;
         OcclusionStats st;
+        double best_cpu = 0;
         for (int r = 0; r < repeat; ++r) {
+          const double c0 = cpu_seconds();
           OcclusionMap m = compute_shadows(s, 0, opt);
-          if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; }
+          const double cpu = cpu_seconds() - c0;
+          if (std::getenv("FORCE_EXACT")) {
+            const auto tx = std::chrono::steady_clock::now();
+            long long nq = 0;
+            for (const auto& f : m.faces) {
+              for (const auto* v : {&f.exposed, &f.hidden})
+                for (const auto& p : *v) {
+                  for (const auto& q : p.outer_boundary().vertices()) { CGAL::exact(q); ++nq; }
+                  for (auto h = p.holes_begin(); h != p.holes_end(); ++h)
+                    for (const auto& q : h->vertices()) { CGAL::exact(q); ++nq; }
+                }
+              CGAL::exact(f.area.planar); CGAL::exact(f.exposed_area.planar); CGAL::exact(f.hidden_area.planar);
+            }
+            std::fprintf(stderr, "force exact: %lld points, %.3f s\n", nq,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - tx).count());
+          }
+          if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; best_cpu = cpu; }
         }
         grand += best;
-        std::printf("%-7d %-8zu %-9s %-5d %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f\n", n,
+        std::printf("%-7d %-8zu %-9s %-5d %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f\n", n,
                     s.faces.size(), par ? "tbb" : "1", st.jobs, mode ? "hulls" : "per-face", st.candidate_pairs,
                     st.exact_pairs, st.seconds_broad, st.seconds_exact, st.seconds_total, st.seconds_encode,
-                    st.seconds_decode);
+                    st.seconds_decode, best_cpu);
         std::fflush(stdout);
       }
     }

@@ -7,11 +7,15 @@
 //   'D' the worker is done: f64 seconds spent encoding.
 // A FaceOcclusion: u8 state; area, exposed_area, hidden_area as (planar, scale_sq); the exposed
 // then the hidden pieces (u32 count; each: outer ring, u32 hole count, holes; a ring: u32 n, n
-// points); u32 n, n × i32 occluders. A point: two rationals; a rational: numerator then
+// points); u32 n, n × i32 occluders. A number: a tag, then for kValue its rational; kFacePlanar
+// and kFaceScale stand for the face's own area fields, which the parent has (the same handle as
+// before the work: nothing to evaluate or send). A point: its interval box (4 × f64, the one
+// Epeck derives from the exact value) and two rationals. A rational: numerator then
 // denominator, each an i32 signed limb count (GMP's _mp_size) and its limbs as in memory — the
 // same machine and binary on both ends, so no byte order or limb size question, and no
 // canonicalization on the way back: GMP keeps every mpq_class in lowest terms, and those are
-// the bits that are copied.
+// the bits that are copied. Measured (400,000 rationals of 2.6 limbs): raw limbs encode 0.07 s,
+// decode 0.10 s; mpz_export 0.20 / 0.18 s; base-32 strings 0.19 / 0.30 s.
 #include "light/workers.h"
 
 #include <fcntl.h>
@@ -42,7 +46,6 @@ namespace sciagraph::detail {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Everything a FaceOcclusion holds is sent; a new member must be sent too.
 struct SentFaceOcclusion {
@@ -57,6 +60,32 @@ static_assert(std::is_same<std::decay_t<decltype(CGAL::exact(std::declval<FT>())
               "the wire sends Epeck's exact numbers as mpq_class");
 
 using ExactPoint = Kernel::Exact_kernel::Point_2;
+using ApproxPoint = Kernel::Approximate_kernel::Point_2;
+using PointRep = CGAL::Lazy_rep_0<ApproxPoint, ExactPoint, Kernel::E2A>;
+
+enum : std::uint8_t { kValue = 0, kFacePlanar = 1, kFaceScale = 2 };
+
+// The exact value of area(ps) (kernel.h), from the exact coordinates directly: evaluating the
+// lazy pairwise sum instead costs 3× more (a GMP operation and an interval update per node).
+mpq_class exact_area(const std::vector<PolygonWithHoles2>& ps) {
+  mpq_class twice = 0, t;
+  auto ring = [&](const Polygon2& r) {  // holes are clockwise: they subtract
+    const std::size_t n = r.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const ExactPoint& p = CGAL::exact(r.vertex(k));
+      const ExactPoint& q = CGAL::exact(r.vertex((k + 1) % n));
+      mpq_mul(t.get_mpq_t(), p.x().get_mpq_t(), q.y().get_mpq_t());
+      twice += t;
+      mpq_mul(t.get_mpq_t(), q.x().get_mpq_t(), p.y().get_mpq_t());
+      twice -= t;
+    }
+  };
+  for (const auto& p : ps) {
+    ring(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) ring(*h);
+  }
+  return twice / 2;
+}
 
 // ------------------------------------------------------------------------------- encoding
 
@@ -78,15 +107,35 @@ class Encoder {
     mpz(mpq_numref(q.get_mpq_t()));
     mpz(mpq_denref(q.get_mpq_t()));
   }
-  void ft(const FT& x) { rational(CGAL::exact(x)); }
-  void area(const ExactArea& a) {
-    ft(a.planar);
-    ft(a.scale_sq);
+  // A number: one of the face's own area fields (`face`, as before the work), or its value
+  // (`value` when given: the same number, computed faster).
+  void number(const FT& x, const ExactArea& face, const mpq_class* value = nullptr) {
+    if (CGAL::identical(x, face.planar)) return u8(kFacePlanar);
+    if (CGAL::identical(x, face.scale_sq)) return u8(kFaceScale);
+    u8(kValue);
+    rational(value ? *value : CGAL::exact(x));
+  }
+  void area(const ExactArea& a, const ExactArea& face, const std::vector<PolygonWithHoles2>* pieces = nullptr) {
+    if (pieces && !CGAL::identical(a.planar, face.planar) && !CGAL::identical(a.planar, face.scale_sq)) {
+      const mpq_class v = exact_area(*pieces);
+#ifdef SCIAGRAPH_PARANOID
+      if (v != CGAL::exact(a.planar)) throw std::logic_error("light pass worker: an area is not its pieces' area");
+#endif
+      number(a.planar, face, &v);
+    } else {
+      number(a.planar, face);
+    }
+    number(a.scale_sq, face);
   }
   void ring(const Polygon2& p) {
     u32(p.size());
     for (const Point2& v : p.vertices()) {
-      const ExactPoint& e = CGAL::exact(v);
+      const ExactPoint& e = CGAL::exact(v);  // first: then the interval is the one of the exact value
+      const ApproxPoint& a = CGAL::approx(v);
+      raw(a.x().inf());
+      raw(a.x().sup());
+      raw(a.y().inf());
+      raw(a.y().sup());
       rational(e.x());
       rational(e.y());
     }
@@ -112,7 +161,8 @@ class Encoder {
   }
 };
 
-void encode(Encoder& e, int i, const ReceiverCounts& c, const FaceOcclusion& f) {
+// `face`: the receiver's area as it was before the work.
+void encode(Encoder& e, int i, const ReceiverCounts& c, const FaceOcclusion& f, const ExactArea& face) {
   const std::size_t at = e.begin('R');
   e.raw(static_cast<std::int32_t>(i));
   e.raw(c.exact_pairs);
@@ -120,9 +170,9 @@ void encode(Encoder& e, int i, const ReceiverCounts& c, const FaceOcclusion& f) 
   e.raw(c.booleans);
   e.raw(c.hulls);
   e.u8(static_cast<std::uint8_t>(f.state));
-  e.area(f.area);
-  e.area(f.exposed_area);
-  e.area(f.hidden_area);
+  e.area(f.area, face);
+  e.area(f.exposed_area, face, &f.exposed);
+  e.area(f.hidden_area, face, &f.hidden);
   e.pieces(f.exposed);
   e.pieces(f.hidden);
   e.u32(f.occluders.size());
@@ -163,17 +213,27 @@ class Decoder {
     mpz(mpq_denref(q.get_mpq_t()));
     return q;
   }
-  FT ft() { return FT(rational()); }
-  ExactArea area() {
+  FT number(const ExactArea& face) {
+    switch (u8()) {
+      case kFacePlanar: return face.planar;
+      case kFaceScale: return face.scale_sq;
+      case kValue: return FT(rational());
+    }
+    throw std::runtime_error("light pass worker: an unknown number tag");
+  }
+  ExactArea area(const ExactArea& face) {
     ExactArea a;
-    a.planar = ft();
-    a.scale_sq = ft();
+    a.planar = number(face);
+    a.scale_sq = number(face);
     return a;
   }
   Point2 point() {
+    const double xi = raw<double>(), xs = raw<double>(), yi = raw<double>(), ys = raw<double>();
     mpq_class x = rational(), y = rational();
-    // A leaf holding the exact point (its interval computed from it): no lazy DAG to evaluate.
-    return Point2(Point2::Rep(ExactPoint(std::move(x), std::move(y))));
+    // A leaf holding the exact point and its interval box: no lazy DAG to evaluate, no interval
+    // to recompute.
+    return Point2(Point2::Rep(new PointRep(ApproxPoint(CGAL::Interval_nt<false>(xi, xs), CGAL::Interval_nt<false>(yi, ys)),
+                                           ExactPoint(std::move(x), std::move(y)))));
   }
   Polygon2 ring() {
     const std::size_t n = u32();
@@ -213,9 +273,10 @@ int decode(Decoder& d, std::vector<FaceOcclusion>& faces, ReceiverCounts& c) {
   c.hulls += d.raw<long long>();
   FaceOcclusion& f = faces[static_cast<std::size_t>(i)];
   f.state = static_cast<FaceState>(d.u8());
-  f.area = d.area();
-  f.exposed_area = d.area();
-  f.hidden_area = d.area();
+  const ExactArea face = f.area;  // as the worker had it before its work
+  f.area = d.area(face);
+  f.exposed_area = d.area(face);
+  f.hidden_area = d.area(face);
   f.exposed = d.pieces();
   f.hidden = d.pieces();
   f.occluders.resize(d.u32());
@@ -226,14 +287,20 @@ int decode(Decoder& d, std::vector<FaceOcclusion>& faces, ReceiverCounts& c) {
 
 // ------------------------------------------------------------------------------- the worker
 
-// The receivers still to hand out, shared by the workers (an anonymous shared mapping).
+double cpu_seconds() {  // of this process (single-threaded): what the work costs, however loaded the machine
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The receivers still to hand out, shared by every process (an anonymous shared mapping).
 struct Schedule {
   std::atomic<long long> next{0};
 };
 static_assert(std::atomic<long long>::is_always_lock_free, "the schedule's counter is shared across processes");
 
-// Guided chunks: a share of what is left, so that the last chunks are small and no worker
-// waits long for another at the end.
+// Guided chunks in index order (neighbouring faces share their occluders' pages): a share of
+// what is left, so that the last chunks are small and no process waits long for another.
 bool next_chunk(Schedule& s, long long total, int jobs, long long& begin, long long& end) {
   long long b = s.next.load();
   for (;;) {
@@ -247,51 +314,80 @@ bool next_chunk(Schedule& s, long long total, int jobs, long long& begin, long l
   }
 }
 
-bool write_all(int fd, const std::string& s) {
-  const char* p = s.data();
-  std::size_t left = s.size();
-  while (left > 0) {
-    const ssize_t w = write(fd, p, left);
+// Writes what the pipe takes now (the descriptor is non-blocking) and drops it from `out`; the
+// worker keeps computing while the parent is busy. False when the parent is gone.
+bool write_some(int fd, std::string& out) {
+  std::size_t sent = 0;
+  while (sent < out.size()) {
+    const ssize_t w = write(fd, out.data() + sent, out.size() - sent);
+    if (w > 0) {
+      sent += static_cast<std::size_t>(w);
+      continue;
+    }
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    left -= static_cast<std::size_t>(w);
+    if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+    return false;
+  }
+  out.erase(0, sent);
+  return true;
+}
+
+// Everything, waiting for the pipe.
+bool write_all(int fd, std::string& out) {
+  while (!out.empty()) {
+    if (!write_some(fd, out)) return false;
+    if (out.empty()) break;
+    pollfd p{fd, POLLOUT, 0};
+    if (poll(&p, 1, -1) < 0 && errno != EINTR) return false;
   }
   return true;
 }
 
-[[noreturn]] void worker_main(int k, int fd, pid_t parent, Schedule& sched, const std::vector<int>& receivers,
-                              int jobs, const std::function<ReceiverCounts(int, FaceOcclusion&)>& work,
-                              std::vector<FaceOcclusion>& faces, const std::function<void(int, int)>& hook) {
+struct WorkerArgs {
+  Schedule& sched;
+  const std::vector<int>& receivers;
+  int jobs;
+  const std::function<ReceiverCounts(int, FaceOcclusion&)>& work;
+  std::vector<FaceOcclusion>& faces;
+  const std::function<void(int, int)>& hook;
+};
+
+void send_error(int fd, Encoder& e, const char* what) {
+  const std::size_t at = e.begin('E');
+  e.out.append(what);
+  e.end(at);
+  write_all(fd, e.out);
+}
+
+[[noreturn]] void worker_main(int k, int fd, pid_t parent, const WorkerArgs& a) {
   // A crash must end the worker: drop handlers the parent installed (a test framework's, say).
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGPIPE, SIGINT, SIGTERM}) std::signal(sig, SIG_DFL);
   // Die with the parent (and do not start if it is already gone).
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);
+  fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
   Encoder e;
   double encode_s = 0;
-  auto flush = [&] {
-    if (!write_all(fd, e.out)) _exit(1);  // the parent is gone
-    e.out.clear();
-  };
   try {
-    const long long total = static_cast<long long>(receivers.size());
+    if (a.hook) a.hook(k, -1);
+    const long long total = static_cast<long long>(a.receivers.size());
     long long b = 0, en = 0;
     auto last = Clock::now();
-    while (next_chunk(sched, total, jobs, b, en)) {
+    while (next_chunk(a.sched, total, a.jobs, b, en)) {
       for (long long r = b; r < en; ++r) {
-        const int i = receivers[static_cast<std::size_t>(r)];
-        if (hook) hook(k, i);
-        FaceOcclusion& f = faces[static_cast<std::size_t>(i)];
-        const ReceiverCounts c = work(i, f);
-        const auto te = Clock::now();
-        encode(e, i, c, f);
+        const int i = a.receivers[static_cast<std::size_t>(r)];
+        if (a.hook) a.hook(k, i);
+        FaceOcclusion& f = a.faces[static_cast<std::size_t>(i)];
+        const ExactArea face = f.area;
+        const ReceiverCounts c = a.work(i, f);
+        const double c0 = cpu_seconds();
+        encode(e, i, c, f, face);
         f = FaceOcclusion();  // sent: this copy is not needed any more
+        encode_s += cpu_seconds() - c0;
+        // Send often enough for the parent's progress.
         const auto now = Clock::now();
-        encode_s += std::chrono::duration<double>(now - te).count();
-        // Send often enough for the parent's progress and to keep both sides busy.
-        if (e.out.size() > (1u << 20) || now - last > std::chrono::milliseconds(50)) {
-          flush();
+        if (e.out.size() > (1u << 16) || now - last > std::chrono::milliseconds(20)) {
+          if (!write_some(fd, e.out)) _exit(1);  // the parent is gone
           last = now;
         }
       }
@@ -299,18 +395,12 @@ bool write_all(int fd, const std::string& s) {
     const std::size_t at = e.begin('D');
     e.raw(encode_s);
     e.end(at);
-    flush();
+    if (!write_all(fd, e.out)) _exit(1);
   } catch (const std::exception& ex) {
-    const std::size_t at = e.begin('E');
-    e.out.append(ex.what());
-    e.end(at);
-    write_all(fd, e.out);
+    send_error(fd, e, ex.what());
     _exit(1);
   } catch (...) {
-    const std::size_t at = e.begin('E');
-    e.out.append("unknown exception");
-    e.end(at);
-    write_all(fd, e.out);
+    send_error(fd, e, "unknown exception");
     _exit(1);
   }
   close(fd);
@@ -331,7 +421,7 @@ struct Worker {
 
 // Kills and reaps what is left of the workers however run_workers ends (no zombie, no orphan).
 struct Crew {
-  std::vector<Worker> w;
+  std::vector<Worker> w;  // w[0] is this process
   void* shared = MAP_FAILED;
   ~Crew() {
     for (auto& x : w)
@@ -352,7 +442,7 @@ struct Crew {
 };
 
 std::string describe(const Worker& x, int k, int jobs) {
-  std::string s = "light pass: worker " + std::to_string(k + 1) + " of " + std::to_string(jobs) + " (pid " +
+  std::string s = "light pass: worker process " + std::to_string(k) + " of " + std::to_string(jobs - 1) + " (pid " +
                   std::to_string(x.pid) + ") ";
   if (!x.error.empty()) return s + "failed: " + x.error;
   if (WIFSIGNALED(x.status)) {
@@ -364,6 +454,83 @@ std::string describe(const Worker& x, int k, int jobs) {
     return s + "exited with status " + std::to_string(WEXITSTATUS(x.status)) + " before sending all its results";
   return s + "ended before sending all its results";
 }
+
+// The parent's side: reads what the workers sent and rebuilds it into `faces`.
+class Collector {
+ public:
+  Collector(Crew& crew, std::vector<FaceOcclusion>& faces, WorkerRun& run) : crew_(crew), faces_(faces), run_(run) {}
+  long long received = 0;  // receivers rebuilt
+  int failed = -1;         // the first worker that failed
+
+  /// Reads and decodes what is there; waits up to `timeout_ms` (-1: until something comes).
+  /// Returns false when every worker has ended (or one failed).
+  bool drain(int timeout_ms) {
+    pfd_.clear();
+    who_.clear();
+    for (std::size_t k = 1; k < crew_.w.size(); ++k)
+      if (!crew_.w[k].eof) {
+        pfd_.push_back({crew_.w[k].fd, POLLIN, 0});
+        who_.push_back(static_cast<int>(k));
+      }
+    if (pfd_.empty() || failed >= 0) return false;
+    if (poll(pfd_.data(), pfd_.size(), timeout_ms) < 0) {
+      if (errno == EINTR) return true;
+      throw std::runtime_error(std::string("light pass: poll: ") + std::strerror(errno));
+    }
+    for (std::size_t p = 0; p < pfd_.size() && failed < 0; ++p)
+      if (pfd_[p].revents & (POLLIN | POLLHUP | POLLERR)) read_from(who_[p]);
+    return failed < 0;
+  }
+
+ private:
+  void read_from(int k) {
+    Worker& x = crew_.w[static_cast<std::size_t>(k)];
+    const ssize_t n = read(x.fd, chunk_.data(), chunk_.size());
+    if (n < 0 && errno == EINTR) return;
+    if (n <= 0) {
+      x.eof = true;
+      if (!x.done) failed = k;
+      return;
+    }
+    x.buf.append(chunk_.data(), static_cast<std::size_t>(n));
+    const double c0 = cpu_seconds();
+    for (;;) {  // every complete frame
+      std::uint32_t len;
+      if (x.buf.size() - x.pos < sizeof len) break;
+      std::memcpy(&len, x.buf.data() + x.pos, sizeof len);
+      if (x.buf.size() - x.pos - sizeof len < len) break;
+      const char* f = x.buf.data() + x.pos + sizeof len;
+      x.pos += sizeof len + len;
+      if (len == 0) throw std::runtime_error("light pass worker: an empty frame");
+      Decoder d(f + 1, f + len);
+      if (f[0] == 'R') {
+        decode(d, faces_, run_.counts);
+        ++received;
+      } else if (f[0] == 'D') {
+        run_.seconds_encode += d.raw<double>();
+        x.done = true;
+      } else if (f[0] == 'E') {
+        x.error.assign(f + 1, len - 1);
+        failed = k;
+        break;
+      } else {
+        throw std::runtime_error("light pass worker: an unknown frame");
+      }
+    }
+    if (x.pos > (1u << 20) || x.pos == x.buf.size()) {
+      x.buf.erase(0, x.pos);
+      x.pos = 0;
+    }
+    run_.seconds_decode += cpu_seconds() - c0;
+  }
+
+  Crew& crew_;
+  std::vector<FaceOcclusion>& faces_;
+  WorkerRun& run_;
+  std::vector<pollfd> pfd_;
+  std::vector<int> who_;
+  std::vector<char> chunk_ = std::vector<char>(1 << 20);
+};
 
 }  // namespace
 
@@ -401,10 +568,12 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
   crew.shared = mmap(nullptr, sizeof(Schedule), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (crew.shared == MAP_FAILED) throw std::runtime_error(std::string("light pass: mmap: ") + std::strerror(errno));
   Schedule& sched = *new (crew.shared) Schedule();
+  const WorkerArgs args{sched, receivers, jobs, work, faces, hook};
   std::cout.flush();
   std::cerr.flush();
   const pid_t parent = getpid();
-  for (int k = 0; k < jobs; ++k) {
+  crew.w.emplace_back();  // this process
+  for (int k = 1; k < jobs; ++k) {
     int fd[2];
     if (pipe(fd) != 0) throw std::runtime_error(std::string("light pass: pipe: ") + std::strerror(errno));
     const pid_t pid = fork();
@@ -416,8 +585,9 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
     }
     if (pid == 0) {
       close(fd[0]);
-      for (auto& x : crew.w) close(x.fd);  // the other workers' pipes are the parent's
-      worker_main(k, fd[1], parent, sched, receivers, jobs, work, faces, hook);
+      for (auto& x : crew.w)
+        if (x.fd >= 0) close(x.fd);  // the other workers' pipes are the parent's
+      worker_main(k, fd[1], parent, args);
     }
     close(fd[1]);
     fcntl(fd[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups; a failure only costs those
@@ -427,87 +597,50 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
     crew.w.push_back(std::move(x));
   }
 
+  // This process works too, and collects between its receivers (at most every millisecond).
+  Collector col(crew, faces, run);
   const long long total = static_cast<long long>(receivers.size());
   const long long step = std::max<long long>(1, total / 100);
-  long long done = 0, reported = 0;
-  int failed = -1;
-  std::vector<pollfd> pfd;
-  std::vector<int> who;
-  std::vector<char> chunk(1 << 20);
-  while (failed < 0) {
-    pfd.clear();
-    who.clear();
-    for (int k = 0; k < jobs; ++k)
-      if (!crew.w[k].eof) {
-        pfd.push_back({crew.w[k].fd, POLLIN, 0});
-        who.push_back(k);
-      }
-    if (pfd.empty()) break;
-    if (poll(pfd.data(), pfd.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("light pass: poll: ") + std::strerror(errno));
+  long long here = 0, reported = 0;
+  auto report = [&] {
+    const long long done = here + col.received;
+    if (progress && done > reported && (done / step > reported / step || done == total)) {
+      progress(done, total);
+      reported = done;
     }
-    for (std::size_t p = 0; p < pfd.size() && failed < 0; ++p) {
-      if (!(pfd[p].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& x = crew.w[who[p]];
-      const ssize_t n = read(x.fd, chunk.data(), chunk.size());
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        x.eof = true;
-        if (!x.done) failed = who[p];
-        continue;
+  };
+  long long b = 0, en = 0;
+  auto last = Clock::now();
+  while (col.failed < 0 && next_chunk(sched, total, jobs, b, en)) {
+    for (long long r = b; r < en && col.failed < 0; ++r) {
+      const int i = receivers[static_cast<std::size_t>(r)];
+      run.counts += work(i, faces[static_cast<std::size_t>(i)]);
+      ++here;
+      const auto now = Clock::now();
+      if (now - last > std::chrono::milliseconds(1)) {
+        col.drain(0);
+        last = now;
       }
-      x.buf.append(chunk.data(), static_cast<std::size_t>(n));
-      // Every complete frame.
-      const auto td = Clock::now();
-      for (;;) {
-        std::uint32_t len;
-        if (x.buf.size() - x.pos < sizeof len) break;
-        std::memcpy(&len, x.buf.data() + x.pos, sizeof len);
-        if (x.buf.size() - x.pos - sizeof len < len) break;
-        const char* f = x.buf.data() + x.pos + sizeof len;
-        x.pos += sizeof len + len;
-        if (len == 0) throw std::runtime_error("light pass worker: an empty frame");
-        Decoder d(f + 1, f + len);
-        if (f[0] == 'R') {
-          decode(d, faces, run.counts);
-          ++done;
-        } else if (f[0] == 'D') {
-          run.seconds_encode += d.raw<double>();
-          x.done = true;
-        } else if (f[0] == 'E') {
-          x.error.assign(f + 1, len - 1);
-          failed = who[p];
-          break;
-        } else {
-          throw std::runtime_error("light pass worker: an unknown frame");
-        }
-      }
-      if (x.pos > (1u << 20) || x.pos == x.buf.size()) {
-        x.buf.erase(0, x.pos);
-        x.pos = 0;
-      }
-      run.seconds_decode += since(td);
-      if (progress && done > reported && (done / step > reported / step || done == total)) {
-        progress(done, total);
-        reported = done;
-      }
+      report();
     }
   }
-  if (failed >= 0) {
-    for (int k = 0; k < jobs; ++k)
-      if (k != failed) kill(crew.w[k].pid, SIGKILL);
+  while (col.drain(-1)) report();
+  if (col.failed >= 0) {
+    for (std::size_t k = 1; k < crew.w.size(); ++k)
+      if (static_cast<int>(k) != col.failed) kill(crew.w[k].pid, SIGKILL);
     crew.reap();
-    throw std::runtime_error(describe(crew.w[failed], failed, jobs));
+    throw std::runtime_error(describe(crew.w[static_cast<std::size_t>(col.failed)], col.failed, jobs));
   }
   crew.reap();
-  for (int k = 0; k < jobs; ++k) {
+  for (std::size_t k = 1; k < crew.w.size(); ++k) {
     const Worker& x = crew.w[k];
-    if (!WIFEXITED(x.status) || WEXITSTATUS(x.status) != 0) throw std::runtime_error(describe(x, k, jobs));
+    if (!WIFEXITED(x.status) || WEXITSTATUS(x.status) != 0)
+      throw std::runtime_error(describe(x, static_cast<int>(k), jobs));
   }
-  if (done != total)
-    throw std::runtime_error("light pass: the workers sent " + std::to_string(done) + " of " + std::to_string(total) +
-                             " receivers");
+  report();
+  if (here + col.received != total)
+    throw std::runtime_error("light pass: " + std::to_string(here + col.received) + " of " + std::to_string(total) +
+                             " receivers done");
   return run;
 }
 

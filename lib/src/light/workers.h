@@ -4,13 +4,14 @@
 // Why processes: the default build's Epeck is not thread-safe (CGAL_HAS_NO_THREADS; the
 // thread-safe one costs 4×, docs/pipeline.md "Threads"), so cores are used by forking after the
 // scene, the classification, the occluder units and the broad phase are built: each worker sees
-// them copy-on-write and computes whole receivers. The workers take receivers in chunks from a
-// shared counter (dynamic, in index order) and send each receiver's FaceOcclusion back through a
-// pipe, losslessly: every coordinate and area as its exact GMP rational (numerator and
-// denominator limbs, as in memory), pieces with holes in their vertex order, occluder lists and
-// counts. The parent rebuilds the same values as exact leaves (no lazy DAG below them) while the
-// workers run, and reports progress. A worker that dies or throws makes the pass throw, naming
-// the worker and the signal or message, after every worker has been killed and reaped.
+// them copy-on-write and computes whole receivers. This process and jobs − 1 forked workers take
+// receivers in chunks from a shared counter (guided, in index order); a worker sends each
+// receiver's FaceOcclusion back through its pipe, losslessly: every coordinate and area as its
+// exact GMP rational (numerator and denominator limbs, as in memory), pieces with holes in their
+// vertex order, occluder lists and counts. This process rebuilds them as exact leaves (no lazy
+// DAG below them) between its own receivers, and reports progress. A worker that dies or throws
+// makes the pass throw, naming the worker and the signal or message, after every worker has
+// been killed and reaped.
 //
 // fork copies only the calling thread: the pass forks only when this process runs one thread
 // (checked in /proc/self/status; otherwise the work runs in process) — in the default build
@@ -49,15 +50,17 @@ int worker_count(int jobs, long long receivers, long long work, long long min_wo
 
 struct WorkerRun {
   ReceiverCounts counts;     ///< summed over every receiver
-  double seconds_encode = 0; ///< summed over the workers: turning results into bytes
-  double seconds_decode = 0; ///< in this process: rebuilding the results from bytes
+  double seconds_encode = 0; ///< CPU seconds, summed over the workers: results into bytes
+  double seconds_decode = 0; ///< CPU seconds in this process: the bytes back into results
 };
 
-/// Runs `work(i, faces[i])` for every i of `receivers` in `jobs` forked processes and rebuilds
-/// each faces[i] here, exactly (see the top of this file). `progress(done, total)` as results
-/// arrive; `hook(worker, i)` runs in the worker before each receiver (tests inject failures).
-/// \throws std::runtime_error when a worker dies (naming the signal), exits early or throws
-/// (its message); no worker is left running or unreaped. \pre jobs >= 2; one thread runs.
+/// Runs `work(i, faces[i])` for every i of `receivers` in this process and jobs − 1 forked ones,
+/// and rebuilds here, exactly, each faces[i] a worker computed (see the top of this file).
+/// `progress(done, total)` as receivers are done here or arrive; `hook(worker, face)` runs in
+/// each forked worker (1 … jobs − 1) at its start (face −1) and before each of its receivers
+/// (tests inject failures). \throws std::runtime_error when a worker dies (naming the signal),
+/// exits early or throws (its message); no worker is left running or unreaped.
+/// \pre jobs >= 2; this process runs one thread.
 WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
                       const std::function<ReceiverCounts(int, FaceOcclusion&)>& work,
                       std::vector<FaceOcclusion>& faces,

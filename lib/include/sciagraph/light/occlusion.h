@@ -62,8 +62,8 @@ struct OcclusionStats {
   long long hull_casts = 0;       ///< convex meshes cast as one hull
   double seconds_broad = 0, seconds_exact = 0, seconds_total = 0;
   int jobs = 1;                   ///< processes that did the exact work (1: this one, no fork)
-  double seconds_encode = 0;      ///< workers (summed): exact results into bytes (in seconds_exact)
-  double seconds_decode = 0;      ///< this process: the bytes back into exact results (idem)
+  double seconds_encode = 0;      ///< CPU s, workers summed: exact results into bytes (jobs > 1)
+  double seconds_decode = 0;      ///< CPU s, this process: the bytes back into exact results
 };
 
 struct OcclusionMap {
@@ -82,8 +82,8 @@ struct OcclusionOptions {
   /// Candidate pairs (summed over the receivers) below which one process does the work: a fork
   /// and the wire cost more than they save there (docs/pipeline.md, "Workers").
   long long jobs_min_pairs = 4000;
-  /// Tests: runs in each worker process (0, 1, …) before each of its receivers (a face index),
-  /// to make a worker fail.
+  /// Tests: runs in each forked worker process (1 … jobs − 1) at its start (face −1) and before
+  /// each of its receivers (a face index), to make a worker fail.
   std::function<void(int worker, int face)> worker_hook;
   bool parallel = true;        ///< -DSCIAGRAPH_THREADS=ON build only: receivers in parallel (TBB)
   bool convex_hulls = true;    ///< closed convex meshes cast one hull instead of one shadow per face
