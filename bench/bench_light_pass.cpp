@@ -1,9 +1,10 @@
 // Light-pass benchmark: generated cities of N boxes (roof + 4 walls) on a ground quad, or of N
 // realistic building sites (--realistic), one sun. Prints faces, candidate pairs, exact pairs and
 // times for each configuration (threads: TBB in a -DSCIAGRAPH_THREADS=ON build; jobs: worker
-// processes, with the time spent encoding and decoding their results); no assertions.
+// processes, with the CPU time spent encoding and decoding their results, and the CPU time of
+// this process and of the workers); no assertions.
 // Usage: bench_light_pass [N ...] [--sun X,Y,Z] [--point X,Y,Z] [--repeat K] [--naive]
-//                         [--jobs J1,J2,...] [--realistic]
+//                         [--jobs J1,J2,...] [--min-pairs P] [--realistic]
 #include "sciagraph/core/generate.h"
 #include "sciagraph/light/occlusion.h"
 
@@ -18,16 +19,14 @@
 
 using namespace sciagraph;
 
-// CPU seconds of this process and of its waited-for children (the light pass's workers): on a
-// shared machine, what the work costs independently of what the others run.
-static double cpu_seconds() {
-  double s = 0;
-  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
-    rusage u{};
-    getrusage(who, &u);
-    s += u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  return s;
+// CPU seconds of this process (RUSAGE_SELF) or of its waited-for children (RUSAGE_CHILDREN: the
+// light pass's workers). On a shared machine (and under the kernel's autogroup scheduling, which
+// shares the cores between sessions, not processes) wall-clock speed-ups need idle neighbours;
+// the CPU time of the busiest process is what the parallel pass would take on idle cores.
+static double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 int main(int argc, char** argv) {
@@ -37,6 +36,7 @@ int main(int argc, char** argv) {
   Vec3d lamp{};
   int repeat = 3;
   bool realistic = false;
+  long long min_pairs = -1;
   std::vector<int> jobs_list{1};
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--naive") {
       naive = true;
+    } else if (a == "--min-pairs" && i + 1 < argc) {
+      min_pairs = std::atoll(argv[++i]);
     } else if (a == "--realistic") {
       realistic = true;
     } else if (a == "--jobs" && i + 1 < argc) {
@@ -66,9 +68,9 @@ int main(int argc, char** argv) {
     }
   }
   if (sizes.empty()) sizes = {1000, 4000, 10000};
-  std::printf("%-7s %-8s %-9s %-5s %-10s %-9s %-9s %-9s %-9s %-9s %-9s %-9s %-9s\n", realistic ? "sites" : "boxes",
+  std::printf("%-7s %-8s %-9s %-5s %-10s %-9s %-9s %-9s %-9s %-9s %-9s %-9s %-9s %-9s\n", realistic ? "sites" : "boxes",
               "faces", "threads", "jobs", "mode", "cand", "exact", "broad_s", "exact_s", "total_s", "encode_s",
-              "decode_s", "cpu_s");
+              "decode_s", "cpu_self", "cpu_kids");
   double grand = 0;
   for (int n : sizes) {
     const auto tg = std::chrono::steady_clock::now();
@@ -94,14 +96,15 @@ int main(int argc, char** argv) {
         OcclusionOptions opt;
         opt.parallel = par == 1;
         opt.jobs = jobs;
+        if (min_pairs >= 0) opt.jobs_min_pairs = min_pairs;
         opt.convex_hulls = mode == 1;
         double best = 1e300;
         OcclusionStats st;
-        double best_cpu = 0;
+        double best_cpu = 0, best_kids = 0;
         for (int r = 0; r < repeat; ++r) {
-          const double c0 = cpu_seconds();
+          const double c0 = cpu_seconds(RUSAGE_SELF), k0 = cpu_seconds(RUSAGE_CHILDREN);
           OcclusionMap m = compute_shadows(s, 0, opt);
-          const double cpu = cpu_seconds() - c0;
+          const double cpu = cpu_seconds(RUSAGE_SELF) - c0, kids = cpu_seconds(RUSAGE_CHILDREN) - k0;
           if (std::getenv("FORCE_EXACT")) {
             const auto tx = std::chrono::steady_clock::now();
             long long nq = 0;
@@ -117,13 +120,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "force exact: %lld points, %.3f s\n", nq,
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - tx).count());
           }
-          if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; best_cpu = cpu; }
+          if (m.stats.seconds_total < best) { best = m.stats.seconds_total; st = m.stats; best_cpu = cpu; best_kids = kids; }
         }
         grand += best;
-        std::printf("%-7d %-8zu %-9s %-5d %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f\n", n,
+        std::printf("%-7d %-8zu %-9s %-5d %-10s %-9lld %-9lld %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f\n", n,
                     s.faces.size(), par ? "tbb" : "1", st.jobs, mode ? "hulls" : "per-face", st.candidate_pairs,
                     st.exact_pairs, st.seconds_broad, st.seconds_exact, st.seconds_total, st.seconds_encode,
-                    st.seconds_decode, best_cpu);
+                    st.seconds_decode, best_cpu, best_kids);
         std::fflush(stdout);
       }
     }

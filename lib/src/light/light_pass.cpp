@@ -130,6 +130,7 @@ void occlude_receivers_in_workers(const PassInputs& in, const std::vector<int>& 
       busy, jobs, [&](int i, FaceOcclusion& out) { return occlude_receiver(in, i, cand[i], out); }, map.faces,
       progress, in.opt.worker_hook);
   sum += run.counts;
+  if (in.opt.progress && busy.empty() && total > 0) in.opt.progress(total, total);
   OcclusionStats& st = map.stats;
   st.exact_pairs = sum.exact_pairs;
   st.no_candidates = sum.no_candidates;
