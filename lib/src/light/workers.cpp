@@ -232,8 +232,8 @@ class Decoder {
     mpq_class x = rational(), y = rational();
     // A leaf holding the exact point and its interval box: no lazy DAG to evaluate, no interval
     // to recompute.
-    return Point2(Point2::Rep(new PointRep(ApproxPoint(CGAL::Interval_nt<false>(xi, xs), CGAL::Interval_nt<false>(yi, ys)),
-                                           ExactPoint(std::move(x), std::move(y)))));
+    using I = CGAL::Interval_nt<false>;
+    return Point2(Point2::Rep(new PointRep(ApproxPoint(I(xi, xs), I(yi, ys)), ExactPoint(std::move(x), std::move(y)))));
   }
   Polygon2 ring() {
     const std::size_t n = u32();

@@ -21,7 +21,9 @@
 // part strictly on the source's side of the receiver's plane; for a point source strictly between
 // that plane and its parallel through the source) projected exactly onto the receiver's plane
 // (casts.cpp); one aggregated join per receiver, one intersection, one difference (booleans.cpp);
-// the driver (light_pass.cpp); the oracle (oracle.cpp). Everything here is exact; only the
+// the driver (light_pass.cpp), which runs the per-receiver work in forked worker processes that
+// send their exact results back losslessly (workers.cpp, OcclusionOptions::jobs); the oracle
+// (oracle.cpp). Everything here is exact; only the
 // timings are not.
 #pragma once
 
@@ -80,7 +82,7 @@ struct OcclusionOptions {
   /// one), and in the -DSCIAGRAPH_THREADS=ON build (TBB threads instead, `parallel`).
   int jobs = 0;
   /// Candidate pairs (summed over the receivers) below which one process does the work: a fork
-  /// and the wire cost more than they save there (docs/pipeline.md, "Workers").
+  /// and the wire cost about what they save there (docs/pipeline.md, "Worker processes").
   long long jobs_min_pairs = 4000;
   /// Tests: runs in each forked worker process (1 … jobs − 1) at its start (face −1) and before
   /// each of its receivers (a face index), to make a worker fail.
