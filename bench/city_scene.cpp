@@ -1,7 +1,7 @@
 // A generated city as a scene file, so that the command line can run on it (`sciagraph shadows
 // city.json`): one inline mesh per mesh of the generated scene (so closed building parts stay
 // closed), vertices as the doubles they were generated from (exact: the generators round to
-// multiples of 1/64), and a sun.
+// multiples of 1/64), and a sun. Faces with holes are refused (scene files carry none).
 // Usage: city_scene N [--realistic] [--triangulate] [--one-mesh] [--seed S] [--sun X,Y,Z] -o FILE
 #include "sciagraph/core/generate.h"
 
@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
     f << "],\n     \"faces\": [";
     for (int k = 0; k < M.face_count; ++k) {
       const Face& F = s.faces[static_cast<std::size_t>(M.first_face + k)];
+      if (F.has_holes()) {  // scene files carry no inner rings; the generators make none
+        std::cerr << "city_scene: face " << M.first_face + k << " has holes, which a scene file cannot carry\n";
+        return 1;
+      }
       f << (k ? ", " : "") << "[";
       for (std::size_t j = 0; j < F.vidx.size(); ++j) f << (j ? ", " : "") << F.vidx[j];
       f << "]";

@@ -104,6 +104,30 @@ void check_jobs_agree(const Scene& s) {
   check_no_children();
 }
 
+// A plate at height z over [x0, x1]² with an n × n grid of square holes: a receiver with holes
+// under the taller buildings' shadows and an occluder with holes over the rest.
+RawMesh holed_plate(double x0, double x1, double z, int n) {
+  RawMesh m;
+  m.name = m.source = "plate";
+  auto ring = [&](double a0, double b0, double a1, double b1) {
+    std::vector<int> r;
+    for (const auto& [x, y] : {std::pair{a0, b0}, {a1, b0}, {a1, b1}, {a0, b1}}) {
+      r.push_back(static_cast<int>(m.vertices.size()));
+      m.vertices.push_back({x, y, z});
+    }
+    return r;
+  };
+  m.faces.push_back(ring(x0, x0, x1, x1));
+  m.holes.emplace_back();
+  const double step = (x1 - x0) / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double a = x0 + i * step + step / 4, b = x0 + j * step + step / 4;
+      m.holes.back().push_back(ring(a, b, a + step / 2, b + step / 2));
+    }
+  return m;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(shadows_jobs)
@@ -123,6 +147,20 @@ BOOST_AUTO_TEST_CASE(realistic_city_the_same_map_for_1_2_3_jobs) {
   Scene s = generate_realistic_city(o);
   s.lights.push_back(sun_from_direction({4, -7, 6}));
   s.lights.push_back(point_light({37.5, 41.25, 45}));
+  check_jobs_agree(s);
+}
+
+BOOST_AUTO_TEST_CASE(faces_with_holes_the_same_map_for_1_2_3_jobs) {
+  Scene s = random_city(40, 8, 160);
+  add_mesh(s, holed_plate(20, 140, 12, 6));
+  BOOST_REQUIRE(s.faces.back().has_holes());
+  s.lights.push_back(sun_from_direction({3, -2, 7}));
+  s.lights.push_back(point_light({80, 70, 60}));
+  long long holed_pieces = 0;  // the wire carries holes
+  for (const auto& f : compute_shadows(s, 0, with_jobs(1)).faces)
+    for (const auto* v : {&f.exposed, &f.hidden})
+      for (const auto& p : *v) holed_pieces += p.has_holes();
+  BOOST_CHECK_GT(holed_pieces, 0);
   check_jobs_agree(s);
 }
 
