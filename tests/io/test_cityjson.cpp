@@ -396,6 +396,8 @@ BOOST_AUTO_TEST_CASE(plateau_solids_are_turned_outward_and_the_map_is_right) {
   s.lights.push_back(sun_from_direction({0.4, -0.7, 0.6}));
   s.lights.push_back(point_light({(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, b.zmax() + 30}));
   test::check_scene(s, 3);
+}
+
 BOOST_AUTO_TEST_CASE(solid_shells_are_oriented) {
   // A 4-unit cube given inside out (every ring clockwise seen from outside) with a 2-unit void
   // given outward: both shells are reversed, so that the exterior faces point out of the solid and
