@@ -166,11 +166,21 @@ const std::vector<Plane3>& Receiver::pyramid() const {
   return pyramid_;
 }
 
-void Receiver::cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q,
+Point2 Receiver::project_vertex(const Point3& q) const {
+  // Faces share their mesh's vertex objects: one projection per vertex and receiver, so that the
+  // casts of neighbouring faces share their corners' exact values (computed at most once).
+  const auto key = q.rep().id();
+  auto it = projected_.find(key);
+  if (it != projected_.end()) return it->second;
+  return projected_.emplace(key, project(q)).first->second;
+}
+
+void Receiver::cast_piece(std::vector<Point3> piece, bool vertices, bool clip_q, CGAL::Sign orient,
                           std::vector<Polygon2>& casts, bool& any) const {
   if (clip_q) {
     // Parts at or above the light's level: keep only what lies in the pyramid over the receiver,
     // where the light's level is reached at the light alone (see docs/pipeline.md).
+    vertices = false;
     for (const auto& pl : pyramid()) {
       piece = clip(piece, pl);
       if (piece.size() < 3) return;
@@ -185,23 +195,42 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q,
       if (piece.size() < 3) return;
     }
   }
-  if (clip_p) {
-    piece = clip(piece, P_);
-    if (piece.size() < 3) return;
-  }
+  // The occluding part: the piece on the light's side of P (Sutherland–Hodgman, core/clip.h's
+  // rule), each point marked when it lies on P — there its projection is its own chart point, a
+  // leaf, where the projection's expression would need an exact evaluation at every tie with the
+  // receiver's own corners (neighbouring faces of real models share them).
+  const std::size_t n = piece.size();
+  std::vector<CGAL::Oriented_side> s(n);
+  for (std::size_t k = 0; k < n; ++k) s[k] = P_.oriented_side(piece[k]);
   std::vector<Point2> proj;
-  proj.reserve(piece.size());
-  for (const auto& p : piece) proj.push_back(project(p));
-  std::vector<Point2> hull;
-  CGAL::convex_hull_2(proj.begin(), proj.end(), std::back_inserter(hull));
-  if (hull.size() < 3) return;  // edge-on to the light: a segment, no area
-  Polygon2 cast(hull.begin(), hull.end());
+  proj.reserve(n + 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    const Point3& a = piece[i];
+    if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) proj.push_back(R_.chart(a));
+    else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(vertices ? project_vertex(a) : project(a));
+    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
+        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
+      const Point3& b = piece[k];
+      const FT ha = height(a), hb = height(b);
+      proj.push_back(R_.chart(a + (ha / (ha - hb)) * (b - a)));  // on P: its own projection
+    }
+  }
+  if (proj.size() < 3) return;
+  // The projection is injective on the piece's plane (the occluder is not edge-on: orient != 0)
+  // and keeps convexity, so the projected loop is the cast, in the orientation given by the
+  // facing signs of occluder and receiver (docs/pipeline.md, "casts"): no hull, no predicate on
+  // the projected points.
+  if (orient == CGAL::ZERO) return;  // edge-on to the light: a segment, no area
+  if (orient == CGAL::NEGATIVE) std::reverse(proj.begin(), proj.end());
+  Polygon2 cast(proj.begin(), proj.end());
   if (!overlaps(cast)) return;
   casts.push_back(std::move(cast));
   any = true;
 }
 
-void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const {
+void Receiver::cast_face(int j, const Face& F, CGAL::Sign facing, std::vector<Polygon2>& casts,
+                         std::vector<int>& occ) const {
   // Predicates first: which side of P (and of Q) each vertex is on.
   bool any_pos = false, any_neg = false, q_pos = false, q_nonpos = false;
   std::vector<CGAL::Oriented_side> sides;
@@ -219,14 +248,19 @@ void Receiver::cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std
   }
   if (!any_pos) return;              // nothing strictly on the light's side
   if (!sun_ && !q_pos) return;       // wholly at or above the light's level
-  if (!sun_ && F.plane.has_on(L_.position)) return;  // edge-on to the light
+  if (facing == CGAL::ZERO) return;  // edge-on to the light: casts no area
   if ((sun_ || !q_nonpos) && certainly_apart(F.vertices, sides)) return;  // filtered
+  // The cast of F's front (counter-clockwise in F's chart) is counter-clockwise in the receiver's
+  // chart when both face the light the same way.
+  const CGAL::Sign orient = back_ ? -facing : facing;
   bool any = false;
   if (F.convex) {
-    cast_piece(F.vertices, any_neg, q_nonpos, casts, any);
+    cast_piece(F.vertices, true, q_nonpos, orient, casts, any);
   } else {
-    for (const auto& t : F.triangles)
-      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, any_neg, q_nonpos, casts, any);
+    for (const auto& t : F.triangles) {
+      const CGAL::Orientation o = CGAL::orientation(F.chart_corner(t[0]), F.chart_corner(t[1]), F.chart_corner(t[2]));
+      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, true, q_nonpos, orient * o, casts, any);
+    }
   }
   if (any) occ.push_back(j);
 }

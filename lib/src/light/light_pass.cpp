@@ -62,7 +62,7 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
     }
     const detail::Unit& unit = in.units.units[u];
     if (unit.solid < 0) {
-      if (unit.face != i) rec.cast_face(unit.face, scene.faces[unit.face], casts, occ);
+      if (unit.face != i) rec.cast_face(unit.face, scene.faces[unit.face], in.sgn[unit.face], casts, occ);
       continue;
     }
     const Solid& S = scene.solids[unit.solid];
@@ -72,7 +72,7 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
       if (!rec.back()) continue;
       for (int j : S.faces)
         if (j != i && in.sgn[j] == CGAL::POSITIVE && (opt.occluders.empty() || opt.occluders[j]))
-          rec.cast_face(j, scene.faces[j], casts, occ);
+          rec.cast_face(j, scene.faces[j], in.sgn[j], casts, occ);
       continue;
     }
     if (rec.cast_convex_solid(S, in.sgn, in.units.silhouette[unit.solid], casts, occ, opt.occluder_lists)) {
@@ -80,7 +80,7 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
       continue;
     }
     for (int j : S.faces)
-      if (in.sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], casts, occ);
+      if (in.sgn[j] == CGAL::POSITIVE) rec.cast_face(j, scene.faces[j], in.sgn[j], casts, occ);
   }
   return hulls;
 }

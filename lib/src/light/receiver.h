@@ -15,6 +15,7 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <unordered_map>
 #include <vector>
 
 namespace sciagraph::detail {
@@ -25,8 +26,9 @@ class Receiver {
   Receiver(const Face& face, const Light& light, bool back);
   bool back() const { return back_; }
 
-  /// Append the cast of face F (index j) to `casts` and j to `occ` when it overlaps.
-  void cast_face(int j, const Face& F, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
+  /// Append the cast of face F (index j; `facing`: its facing sign, phases.h) to `casts` and j to
+  /// `occ` when it overlaps.
+  void cast_face(int j, const Face& F, CGAL::Sign facing, std::vector<Polygon2>& casts, std::vector<int>& occ) const;
 
   /// A closed (or capped) convex solid casts the hull of its occluding part's projected
   /// vertices: appended, its overlapping front faces appended to `occ` (if `lists`), returns true.
@@ -38,6 +40,8 @@ class Receiver {
 
  private:
   Point2 project(const Point3& q) const;
+  /// project(q) for a vertex of the scene (faces share their mesh's vertex objects), cached.
+  Point2 project_vertex(const Point3& q) const;
   /// Interval enclosure of project(q) (no exact construction). \pre q strictly below the light.
   std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> project_interval(const Point3& q) const;
   /// Filter: is the cast of these points (projections of those on or beyond P; when some are
@@ -45,8 +49,10 @@ class Receiver {
   /// receiver's box?
   bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
   bool overlaps(const Polygon2& convex_cast) const;
-  void cast_piece(std::vector<Point3> piece, bool clip_p, bool clip_q, std::vector<Polygon2>& casts,
-                  bool& any) const;
+  /// The cast of a convex piece of an occluder face (`vertices`: its points are scene vertices;
+  /// `orient`: the sign of its projection's orientation in the receiver's chart).
+  void cast_piece(std::vector<Point3> piece, bool vertices, bool clip_q, CGAL::Sign orient,
+                  std::vector<Polygon2>& casts, bool& any) const;
   const std::vector<Plane3>& pyramid() const;
   /// A convex solid's edges crossing plane(R) (each once, as (a, b) with a < b, indices into
   /// S.vertices) and the crossing points in R's chart, also appended to `pts`.
@@ -75,6 +81,7 @@ class Receiver {
   FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
   std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
   mutable std::vector<Plane3> pyramid_;
+  mutable std::unordered_map<std::ptrdiff_t, Point2> projected_;  // project_vertex's cache
 };
 
 /// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate;
