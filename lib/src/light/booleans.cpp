@@ -7,6 +7,8 @@
 #include <CGAL/Polygon_set_2.h>
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <stdexcept>
 
 namespace sciagraph::detail {
@@ -31,9 +33,16 @@ void validate(const Polygon2& p, const char* what) {
 }
 }  // namespace
 
+// Crossing points of cast edges with the receiver's edges, shared between the casts of one
+// receiver: neighbouring faces' casts share edges (the same vertex objects, receiver.h), and a
+// shared edge crossing ∂R gives one point object, whose exact value (when a tie needs it) is
+// computed once and whose ties with itself are decided on that value.
+using CrossingKey = std::tuple<std::ptrdiff_t, std::ptrdiff_t, std::size_t>;
+using CrossingCache = std::map<CrossingKey, Point2>;
+
 // The part of convex polygon `s` inside convex counter-clockwise polygon `r` (exact
 // Sutherland–Hodgman in 2D); empty when it has no area.
-std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r) {
+std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r, CrossingCache& cache) {
   std::vector<Point2> cur(s.vertices_begin(), s.vertices_end()), next;
   const std::size_t m = r.size();
   for (std::size_t e = 0; e < m && cur.size() >= 3; ++e) {
@@ -53,9 +62,17 @@ std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r) {
       if (o[i] != CGAL::RIGHT_TURN) next.push_back(cur[i]);
       if ((o[i] == CGAL::LEFT_TURN && o[k] == CGAL::RIGHT_TURN) ||
           (o[i] == CGAL::RIGHT_TURN && o[k] == CGAL::LEFT_TURN)) {
-        const FT di = CGAL::determinant(b - a, cur[i] - a);
-        const FT dk = CGAL::determinant(b - a, cur[k] - a);
-        next.push_back(cur[i] + (di / (di - dk)) * (cur[k] - cur[i]));
+        const Point2* p = &cur[i];
+        const Point2* q = &cur[k];
+        if (q->rep().id() < p->rep().id()) std::swap(p, q);
+        const CrossingKey key{p->rep().id(), q->rep().id(), e};
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+          const FT dp = CGAL::determinant(b - a, *p - a);
+          const FT dq = CGAL::determinant(b - a, *q - a);
+          it = cache.emplace(key, *p + (dp / (dp - dq)) * (*q - *p)).first;
+        }
+        next.push_back(it->second);
       }
     }
     cur.swap(next);
@@ -178,12 +195,21 @@ void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2
     }
   }
   PolygonSet S;
-  if (fast && !region.has_holes() && R.is_convex()) {
+  // Clip-first pays for one cast (no arrangement at all when it lies inside) and for the hundreds
+  // of casts on a ground (most lie inside it: the clip constructs nothing); between, the join of
+  // unclipped casts followed by one intersection is faster: on the 3DBAG tile's walls and roofs
+  // (6–60 casts, neighbours' casts sharing edges) clipping constructed a crossing point per cast
+  // edge, and ties between them forced exact evaluations — Booleans 17.4 s clipped, 10.4 s not;
+  // generated cities 1,000 boxes / 1,000 realistic sites 0.48 / 0.93 s either way
+  // (docs/benchmarks.md).
+  constexpr std::size_t kClipFirstMin = 64;
+  if (fast && !region.has_holes() && (casts.size() == 1 || casts.size() > kClipFirstMin) && R.is_convex()) {
     // Clip every cast to the receiver first (exact, no arrangement): then shadow = their union
     // and lit = receiver − shadow, one Boolean each (none for the union of a single cast).
     std::vector<Polygon2> clipped;
+    CrossingCache cache;
     for (const auto& c : casts) {
-      std::vector<Point2> p = clip_convex(c, R);
+      std::vector<Point2> p = clip_convex(c, R, cache);
       if (!p.empty()) clipped.emplace_back(p.begin(), p.end());
     }
     if (clipped.empty()) {
