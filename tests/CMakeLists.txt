@@ -82,6 +82,13 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/s' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats json,svg -o '${cli_out}/s') && echo \"$out\" && echo \"$out\" | grep -q 'wrote [^ ]*/shadows.svg, [^ ]*/summary.json$' && test -s '${cli_out}/s/shadows.svg' -a -s '${cli_out}/s/summary.json' -a ! -e '${cli_out}/s/shadows.png' -a ! -e '${cli_out}/s/shadows.vtp'")
   add_test(NAME cli:view-formats
            COMMAND sh -c "rm -rf '${cli_out}/v' && out=$($<TARGET_FILE:sciagraph_cli> view '${lecture}' --formats png,vtp -o '${cli_out}/v') && echo \"$out\" && echo \"$out\" | grep -q 'wrote [^ ]*/view.png, [^ ]*/view.vtp$' && test -s '${cli_out}/v/view.png' -a -s '${cli_out}/v/view.vtp' -a ! -e '${cli_out}/v/view.svg' -a ! -e '${cli_out}/v/depth_order.json'")
+  # Outputs are written side by side in forked processes (tools/outputs.h): the same files as
+  # one process writes (summary.json but its timings), and a writer that fails in a child is
+  # the command's error (exit 2, the file named) while every other file is still written.
+  add_test(NAME cli:outputs-parallel
+           COMMAND sh -c "rm -rf '${cli_out}/p1' '${cli_out}/p2' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 1 -o '${cli_out}/p1' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 2 -o '${cli_out}/p2' && for f in shadows.svg shadows.png shadows.vtp; do cmp '${cli_out}/p1/'$f '${cli_out}/p2/'$f || exit 1; done && grep -v seconds '${cli_out}/p1/summary.json' > '${cli_out}/p1.json' && grep -v seconds '${cli_out}/p2/summary.json' | cmp - '${cli_out}/p1.json'")
+  add_test(NAME cli:outputs-error-in-child
+           COMMAND sh -c "rm -rf '${cli_out}/e' && mkdir -p '${cli_out}/e/shadows.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 2 -o '${cli_out}/e' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'error: [^ ]*/e/shadows.svg: cannot write' && test -s '${cli_out}/e/shadows.png' -a -s '${cli_out}/e/shadows.vtp' -a -s '${cli_out}/e/summary.json'")
   add_test(NAME cli:formats-unknown
            COMMAND sh -c "rm -rf '${cli_out}/u'; out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats svg,gif -o '${cli_out}/u' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--formats svg,gif: unknown format .gif. (expected svg, png, vtp, json)' && test ! -e '${cli_out}/u'")
 endif()

@@ -2,6 +2,7 @@
 // (--formats: a subset).
 #include "commands.h"
 #include "common.h"
+#include "outputs.h"
 
 #include "sciagraph/io/json.h"
 #include "sciagraph/io/png.h"
@@ -72,26 +73,24 @@ int run(const ShadowsArgs& a) {
   so.scale = a.scale != 0 ? a.scale : sf.output.scale;
   so.width = sf.output.width;
   so.title = std::filesystem::path(a.input).filename().string();
-  if (formats.svg) {
-    wrote.push_back(path("shadows.svg"));
-    io::write_shadows_svg(wrote.back(), scene, maps, so);
-  }
+  // Weights: the share of each writer measured on a one-mesh city of 10,000 boxes (perf).
+  std::vector<OutputTask> tasks;
+  if (formats.svg)
+    tasks.push_back({path("shadows.svg"), [&, p = path("shadows.svg")] { io::write_shadows_svg(p, scene, maps, so); }, 1});
   if (formats.png) {
     RasterOptions ro;
     ro.view = so.view;
     ro.width = a.png_width > 0 ? a.png_width : so.width;
     ro.scale = a.png_width > 0 ? 0 : so.scale;  // by default the PNG lines up with the SVG
-    wrote.push_back(path("shadows.png"));
-    io::write_png(wrote.back(), rasterize_shadows(scene, maps, ro));
+    tasks.push_back({path("shadows.png"),
+                     [&, ro, p = path("shadows.png")] { io::write_png(p, rasterize_shadows(scene, maps, ro)); }, 1});
   }
-  if (formats.vtp) {
-    wrote.push_back(path("shadows.vtp"));
-    io::write_shadows_vtp(wrote.back(), scene, maps);
-  }
-  if (formats.json) {
-    wrote.push_back(path("summary.json"));
-    io::write_summary_json(wrote.back(), scene, maps);
-  }
+  if (formats.vtp)
+    tasks.push_back({path("shadows.vtp"), [&, p = path("shadows.vtp")] { io::write_shadows_vtp(p, scene, maps); }, 2});
+  if (formats.json)
+    tasks.push_back({path("summary.json"), [&, p = path("summary.json")] { io::write_summary_json(p, scene, maps); }, 4});
+  for (const auto& t : tasks) wrote.push_back(t.path);
+  write_outputs(tasks, a.serial ? 1 : a.jobs);
   const double writing = std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
 
   long long pairs = 0, shadowed = 0;

@@ -3,6 +3,7 @@
 // painter's picture).
 #include "commands.h"
 #include "common.h"
+#include "outputs.h"
 
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/depth_order.h"
@@ -125,26 +126,22 @@ int run(const ViewArgs& a) {
   so.title = fs::path(a.input).filename().string();
   so.hidden_edges = a.hidden_edges;
   so.legend = !a.no_legend;
-  if (formats.svg) {
-    wrote.push_back(path("view.svg"));
-    io::write_view_svg(wrote.back(), scene, camera, vm, so);
-  }
-  if (formats.png) {
-    wrote.push_back(path("view.png"));
-    io::write_png(wrote.back(), rasterize_view(scene, camera, vm));
-  }
-  if (formats.vtp) {
-    wrote.push_back(path("view.vtp"));
-    io::write_view_vtp(wrote.back(), scene, vm);
-  }
-  if (formats.json) {
-    wrote.push_back(path("depth_order.json"));
-    io::write_depth_order_json(wrote.back(), scene, order, vm.shadows);
-  }
-  if (a.painter) {
-    wrote.push_back(path("painter.svg"));
-    io::write_painter_svg(wrote.back(), scene, camera, order, vm.shadows, so);
-  }
+  // Side by side in forked processes (outputs.h); depth_order.json's numbers are exact.
+  std::vector<OutputTask> tasks;
+  if (formats.svg)
+    tasks.push_back({path("view.svg"), [&, p = path("view.svg")] { io::write_view_svg(p, scene, camera, vm, so); }, 1});
+  if (formats.png)
+    tasks.push_back({path("view.png"), [&, p = path("view.png")] { io::write_png(p, rasterize_view(scene, camera, vm)); }, 1});
+  if (formats.vtp)
+    tasks.push_back({path("view.vtp"), [&, p = path("view.vtp")] { io::write_view_vtp(p, scene, vm); }, 1});
+  if (formats.json)
+    tasks.push_back({path("depth_order.json"),
+                     [&, p = path("depth_order.json")] { io::write_depth_order_json(p, scene, order, vm.shadows); }, 2});
+  if (a.painter)
+    tasks.push_back({path("painter.svg"),
+                     [&, p = path("painter.svg")] { io::write_painter_svg(p, scene, camera, order, vm.shadows, so); }, 1});
+  for (const auto& t : tasks) wrote.push_back(t.path);
+  write_outputs(tasks, a.serial ? 1 : a.jobs);
   const double t_write = since(tw);
 
   const double total = since(t0);

@@ -21,22 +21,75 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// A sum of ExactArea values: the double sum and, while every term is rational, the exact sum.
+// Exact areas as GMP rationals. A face's 3D area is planar · sqrt(scale_sq); the square root is
+// taken once per distinct scale (a city has few: one per wall orientation and roof pitch) and the
+// values never pass through a lazy number (its interval, an MPFR conversion per value, cost more
+// than the strings: perf, one-mesh city of 10,000 boxes).
+class Rationals {
+ public:
+  /// a's 3D area into `out` when it is rational.
+  bool area(const ExactArea& a, mpq_class& out) {
+    const mpq_class& s = CGAL::exact(a.scale_sq);
+    if (!have_ || s != scale_) {
+      have_ = true;
+      scale_ = s;
+      ok_ = root_of(s, root_);
+    }
+    if (!ok_) return false;
+    out = CGAL::exact(a.planar) * root_;
+    return true;
+  }
+  /// ExactArea::exact_string's text: "p/q" when rational, else "p/q*sqrt(r/s)".
+  std::string text(const ExactArea& a) {
+    const mpq_class& p = CGAL::exact(a.planar);
+    if (p == 0) return "0";
+    mpq_class r;
+    if (area(a, r)) return str(r);
+    return str(p) + "*sqrt(" + str(CGAL::exact(a.scale_sq)) + ")";
+  }
+  static std::string str(const mpq_class& q) {
+    if (q.get_den() == 1) return q.get_num().get_str();
+    return q.get_num().get_str() + "/" + q.get_den().get_str();
+  }
+
+ private:
+  static bool root_of(const mpq_class& q, mpq_class& root) {
+    if (q < 0 || !mpz_perfect_square_p(q.get_num().get_mpz_t()) || !mpz_perfect_square_p(q.get_den().get_mpz_t()))
+      return false;
+    mpz_class n, d;
+    mpz_sqrt(n.get_mpz_t(), q.get_num().get_mpz_t());
+    mpz_sqrt(d.get_mpz_t(), q.get_den().get_mpz_t());
+    root = mpq_class(n, d);
+    root.canonicalize();
+    return true;
+  }
+  bool have_ = false, ok_ = false;
+  mpq_class scale_, root_;
+};
+
+// A sum of ExactArea values: the double sum and, while every term is rational, the exact sum
+// (summed pairwise: terms with unrelated denominators keep the partial sums balanced).
 struct Total {
   double value = 0;
-  FT exact = 0;
+  std::vector<mpq_class> terms;
   bool rational = true;
-  void add(const ExactArea& a) {
+  void add(const ExactArea& a, Rationals& q) {
     value += a.value();
     if (!rational) return;
-    FT r;
-    if (!a.rational(r)) {
+    mpq_class r;
+    if (!q.area(a, r)) {
       rational = false;
+      terms.clear();
       return;
     }
-    exact = FT(CGAL::exact(exact + r));
+    if (r != 0) terms.push_back(std::move(r));
   }
-  Json exact_json() const { return rational ? Json(rational_string(exact)) : Json(nullptr); }
+  Json exact_json() {
+    if (!rational) return Json(nullptr);
+    for (std::size_t width = 1; width < terms.size(); width *= 2)
+      for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] += terms[i + width];
+    return Json(Rationals::str(terms.empty() ? mpq_class(0) : terms[0]));
+  }
 };
 
 Json vec3(const FT& x, const FT& y, const FT& z) { return Json::array({to_double(x), to_double(y), to_double(z)}); }
@@ -105,13 +158,16 @@ void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
 // one-mesh OBJ city of 4,000 boxes): the exact evaluation of the pass's lazy area DAGs was 75 %
 // of this writer.
 struct ExactAreas {
-  std::vector<ExactArea> lit, shadow;
+  std::vector<ExactArea> area, lit, shadow;
 };
-ExactAreas exact_areas(const OcclusionMap& map) {
+ExactAreas exact_areas(const Scene& scene, const OcclusionMap& map) {
   ExactAreas a;
+  a.area.reserve(map.faces.size());
   a.lit.reserve(map.faces.size());
   a.shadow.reserve(map.faces.size());
-  for (const FaceOcclusion& fs : map.faces) {
+  for (std::size_t i = 0; i < map.faces.size(); ++i) {
+    const FaceOcclusion& fs = map.faces[i];
+    a.area.push_back(exact_area_of({scene.faces[i].region()}, fs.area.scale_sq));
     a.lit.push_back(exact_area_of(fs.exposed, fs.area.scale_sq));
     a.shadow.push_back(exact_area_of(fs.hidden, fs.area.scale_sq));
   }
@@ -119,12 +175,12 @@ ExactAreas exact_areas(const OcclusionMap& map) {
 }
 
 // A light's area, lit and shadow totals over all faces, exact while every term is rational.
-Json light_totals(const OcclusionMap& map, const ExactAreas& ea) {
+Json light_totals(const OcclusionMap& map, const ExactAreas& ea, Rationals& q) {
   Total area, lit, shadow;
   for (std::size_t i = 0; i < map.faces.size(); ++i) {
-    area.add(map.faces[i].area);
-    lit.add(ea.lit[i]);
-    shadow.add(ea.shadow[i]);
+    area.add(ea.area[i], q);
+    lit.add(ea.lit[i], q);
+    shadow.add(ea.shadow[i], q);
   }
   Json t;
   t["area"] = area.value;
@@ -143,7 +199,7 @@ Json light_totals(const OcclusionMap& map, const ExactAreas& ea) {
 
 // Face i of the scene: ids, mesh, and per light its state, areas and occluders (face ids).
 Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap>& maps,
-               const std::vector<ExactAreas>& ea) {
+               const std::vector<ExactAreas>& ea, Rationals& q) {
   const Face& f = scene.faces[i];
   Json jf;
   jf["face_id"] = f.face_id;
@@ -164,12 +220,12 @@ Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap
     Json p;
     p["light"] = map.light;
     p["state"] = to_string(fs.state);
-    p["area"] = fs.area.value();
-    p["area_exact"] = fs.area.exact_string();
+    p["area"] = ea[m].area[i].value();
+    p["area_exact"] = q.text(ea[m].area[i]);
     p["lit_area"] = ea[m].lit[i].value();  // from the exact leaf: the nearest double, or next to it
-    p["lit_area_exact"] = ea[m].lit[i].exact_string();
+    p["lit_area_exact"] = q.text(ea[m].lit[i]);
     p["shadow_area"] = ea[m].shadow[i].value();
-    p["shadow_area_exact"] = ea[m].shadow[i].exact_string();
+    p["shadow_area_exact"] = q.text(ea[m].shadow[i]);
     Json occ = Json::array();
     for (int j : fs.occluders)
       occ.push_back(j >= 0 && j < static_cast<int>(scene.faces.size()) ? Json(scene.faces[j].face_id) : Json(nullptr));
@@ -188,19 +244,20 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
   frame_json(scene, root);
   root["scene"] = scene_json(scene);
   std::vector<ExactAreas> ea;
-  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(map));
+  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(scene, map));
+  Rationals q;
   Json lights = Json::array();
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const OcclusionMap& map = maps[m];
     Json l;
     light_identity(scene, map, l);
-    l["totals"] = light_totals(map, ea[m]);
+    l["totals"] = light_totals(map, ea[m], q);
     l["stats"] = stats_json(map.stats);
     lights.push_back(std::move(l));
   }
   root["lights"] = std::move(lights);
   Json faces = Json::array();
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps, ea));
+  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps, ea, q));
   root["faces"] = std::move(faces);
   Json diags = Json::array();
   for (const Diagnostic& d : scene.diagnostics) diags.push_back({{"where", d.where}, {"what", d.what}});
