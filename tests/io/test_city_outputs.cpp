@@ -11,6 +11,7 @@
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/light/occlusion.h"
 #include "sciagraph/view/camera.h"
+#include "sciagraph/view/depth_order.h"
 #include "sciagraph/view/visibility.h"
 
 #include "io/exact_frame.h"
@@ -207,6 +208,33 @@ BOOST_AUTO_TEST_CASE(view_vtp_and_svg_carry_the_attributes) {
   const std::string svg = test::slurp(tmp.file("view.svg"));
   BOOST_CHECK(svg.find("class=\"face semantic-RoofSurface type-BuildingPart\"") != std::string::npos);
   BOOST_CHECK(svg.find("data-semantic=\"RoofSurface\"") != std::string::npos);
+}
+
+// depth_order.json's nodes carry the same attributes as summary.json's faces (issue: real city
+// models — "carried into every output"): each node's object, type and semantic are its face's.
+BOOST_AUTO_TEST_CASE(depth_order_json_carries_the_attributes) {
+  const Scene s = dh_with_sun();
+  const Camera cam = make_camera(camera_preset("oblique", s, 400, 300), &s);
+  const VisibleMap vm = compute_visibility(s, cam);
+  const DepthOrder order = depth_order(s, cam, vm.from_eye);
+  test::TempDir tmp("city_depth");
+  io::write_depth_order_json(tmp.file("depth_order.json"), s, order, vm.shadows);
+  std::ifstream in(tmp.file("depth_order.json"));
+  const auto d = nlohmann::json::parse(in);
+  const auto& nodes = d["depth_order"]["nodes"];
+  BOOST_REQUIRE_GT(nodes.size(), 0u);
+  int roofs = 0, walls = 0;
+  for (const auto& n : nodes) {
+    const Face& f = s.faces.at(n["face"].get<std::size_t>());
+    const Mesh& m = s.meshes[f.mesh_id];
+    BOOST_CHECK_EQUAL(n["object"].get<std::string>(), m.name);
+    BOOST_CHECK_EQUAL(n["object_type"].get<std::string>(), m.object_type);
+    BOOST_CHECK_EQUAL(n["semantic"].get<std::string>(), semantic_of(s, f));
+    roofs += n["semantic"] == "RoofSurface";
+    walls += n["semantic"] == "WallSurface";
+  }
+  BOOST_CHECK_GT(roofs, 0);  // an oblique view sees roofs and walls
+  BOOST_CHECK_GT(walls, 0);
 }
 
 BOOST_AUTO_TEST_CASE(receivers_by_attributes_on_a_real_sample) {

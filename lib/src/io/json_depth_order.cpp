@@ -1,6 +1,7 @@
 // io/json_depth_order.cpp — the depth order and the light occlusion graphs as JSON (see io/json.h).
 #include "sciagraph/io/json.h"
 
+#include "io/attributes.h"
 #include "io/json_write.h"
 
 #include <nlohmann/json.hpp>
@@ -58,11 +59,17 @@ Json depth_json(const Scene& scene, const DepthOrder& d) {
     const DepthPiece& p = d.pieces[v];
     const Face& f = scene.faces[p.face];
     const bool split = pieces_of[p.face] > 1 || p.chart.container() != f.polygon.container();
+    // The city attributes, as in summary.json: results join back to the model's objects.
+    const Mesh* obj = attrs::city_object(scene, f);
+    const std::string* sem = attrs::semantic(scene, f);
     nodes.push_back({{"piece", static_cast<int>(v)},
                      {"face", p.face},
                      {"face_id", f.face_id},
                      {"part", f.part},
                      {"mesh_id", f.mesh_id},
+                     {"object", obj ? Json(obj->name) : Json(nullptr)},
+                     {"object_type", obj ? Json(obj->object_type) : Json(nullptr)},
+                     {"semantic", sem ? Json(*sem) : Json(nullptr)},
                      {"split", split},
                      {"vertices", p.chart.size()}});
   }

@@ -9,8 +9,8 @@
 // Booleans, timings) and the scene's diagnostics (dropped or triangulated faces).
 //
 // The observer's pass (view.h before):
-// - `write_depth_order_json`: nodes (piece, face index, face_id, part, mesh_id, split), edges
-//   [j, i] (piece j hides part of piece i), order, cycles (face indices and face ids), splits,
+// - `write_depth_order_json`: nodes (piece, face index, face_id, part, mesh_id, object, object_type,
+//   semantic, split), edges [j, i] (piece j hides part of piece i), order, cycles, splits,
 //   resolved; per light the occlusion graph from FaceOcclusion::occluders: edges [occluder face_id,
 //   receiver face_id] (deduplicated, sorted) and face_edges [occluder index, receiver index].
 // Exactness: geometry is exact up to the writers, which convert to double at the end (pixels,
