@@ -10,6 +10,7 @@
 #   sciagraph_float_pipeline        the float polygon pipeline (CGAL_DEBUG), its own shared object
 #   sciagraph_invariants check/     the exact invariants of a map (invariants.h)    light
 #   sciagraph_check     check/      selftest, accuracy                              io, baselines, invariants
+#   sciagraph_sun       sun/        solar position (NREL SPA), times and zones      core; date-tz
 #   sciagraph::sciagraph            the umbrella (every stage)
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -99,8 +100,16 @@ target_link_libraries(sciagraph_check
   PUBLIC  sciagraph_io sciagraph_baselines sciagraph_invariants
   PRIVATE nlohmann_json::nlohmann_json)
 
+# The sun's position (NREL SPA, double precision) and local times: IANA zones through Howard
+# Hinnant's date library as Debian ships it (libhowardhinnant-date-dev: date::date-tz, a shared
+# library built with USE_OS_TZDB=1, which its target passes on; the system's zoneinfo, no download).
+find_package(Threads REQUIRED)
+find_package(date CONFIG REQUIRED)
+sciagraph_stage(sciagraph_sun sun)
+target_link_libraries(sciagraph_sun PUBLIC sciagraph_core PRIVATE date::date-tz)
+
 add_library(sciagraph INTERFACE)
 add_library(sciagraph::sciagraph ALIAS sciagraph)
 target_link_libraries(sciagraph INTERFACE
   sciagraph_core sciagraph_light sciagraph_view sciagraph_render sciagraph_io
-  sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check)
+  sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check sciagraph_sun)

@@ -15,7 +15,7 @@ packages=(
   g++ cmake ninja-build ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libopenmesh-dev
   libvtk9-dev libboost-test-dev nlohmann-json3-dev libcli11-dev libpng-dev libtbb-dev
-  libgoogle-perftools-dev libembree-dev
+  libgoogle-perftools-dev libembree-dev libhowardhinnant-date-dev
 )
 missing=()
 for p in "${packages[@]}" ${extra[@]+"${extra[@]}"}; do

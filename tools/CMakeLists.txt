@@ -1,7 +1,7 @@
 file(GLOB SCIAGRAPH_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sciagraph_cli ${SCIAGRAPH_TOOL_SOURCES})
 set_target_properties(sciagraph_cli PROPERTIES OUTPUT_NAME sciagraph)
-target_link_libraries(sciagraph_cli PRIVATE sciagraph::sciagraph)
+target_link_libraries(sciagraph_cli PRIVATE sciagraph::sciagraph nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sciagraph_cli PRIVATE CLI11::CLI11)
 endif()

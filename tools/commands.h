@@ -19,4 +19,7 @@ std::function<int()> add_selftest_command(CLI::App& app);
 /// Registers `sciagraph bench` (run time against error of the exact method and the baselines).
 std::function<int()> add_bench_command(CLI::App& app);
 
+/// Registers `sciagraph sun` (solar position, sunrise/transit/sunset, the scene's sun direction).
+std::function<int()> add_sun_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   auto run_view = sciagraph::tools::add_view_command(app);
   auto run_selftest = sciagraph::tools::add_selftest_command(app);
   auto run_bench = sciagraph::tools::add_bench_command(app);
+  auto run_sun = sciagraph::tools::add_sun_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("view")) return run_view();
     if (app.got_subcommand("selftest")) return run_selftest();
     if (app.got_subcommand("bench")) return run_bench();
+    if (app.got_subcommand("sun")) return run_sun();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,156 @@
+// time.cpp — ISO times and zones (time.h) through Howard Hinnant's date library (date/tz.h,
+// USE_OS_TZDB: the system's /usr/share/zoneinfo).
+#include "sciagraph/sun/time.h"
+
+#include "sciagraph/core/error.h"
+
+#include <date/tz.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <regex>
+
+namespace sciagraph::sun {
+
+namespace {
+
+using std::chrono::microseconds;
+using std::chrono::minutes;
+using LocalUs = date::local_time<microseconds>;
+using SysUs = date::sys_time<microseconds>;
+
+[[noreturn]] void bad(const std::string& option, const std::string& value, const std::string& what) {
+  throw InputError("", option + " " + value, what);
+}
+
+/// "Z", "UTC", "±hh", "±hhmm", "±hh:mm" → minutes east of UTC; nullopt if not an offset.
+std::optional<minutes> parse_offset(const std::string& s, const std::string& option, const std::string& value) {
+  if (s == "Z" || s == "UTC" || s == "utc" || s == "z") return minutes(0);
+  static const std::regex re(R"(^([+-])(\d{2})(?::?(\d{2}))?$)");
+  std::smatch m;
+  if (!std::regex_match(s, m, re)) return std::nullopt;
+  const int h = std::stoi(m[2]), mi = m[3].matched ? std::stoi(m[3]) : 0;
+  if (h > 18 || mi > 59) bad(option, value, "offset " + s + " is outside -18:00 .. +18:00");
+  return minutes((m[1] == "-" ? -1 : 1) * (h * 60 + mi));
+}
+
+std::string offset_text(minutes off) {
+  const long long t = off.count(), a = t < 0 ? -t : t;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%c%02lld:%02lld", t < 0 ? '-' : '+', a / 60, a % 60);
+  return buf;
+}
+
+std::string local_text(LocalUs lt) {
+  const auto day = date::floor<date::days>(lt);
+  const date::year_month_day ymd{day};
+  const date::hh_mm_ss<microseconds> tod{lt - day};
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%04d-%02u-%02uT%02d:%02d:%02d", int(ymd.year()), unsigned(ymd.month()),
+                unsigned(ymd.day()), int(tod.hours().count()), int(tod.minutes().count()),
+                int(tod.seconds().count()));
+  return buf;
+}
+
+CivilTime civil(LocalUs lt, minutes off, std::string zone) {
+  CivilTime c;
+  const auto day = date::floor<date::days>(lt);
+  const date::year_month_day ymd{day};
+  const date::hh_mm_ss<microseconds> tod{lt - day};
+  c.year = int(ymd.year());
+  c.month = int(unsigned(ymd.month()));
+  c.day = int(unsigned(ymd.day()));
+  c.hour = int(tod.hours().count());
+  c.minute = int(tod.minutes().count());
+  c.second = double(tod.seconds().count()) + double(tod.subseconds().count()) * 1e-6;
+  c.utc_offset_hours = double(off.count()) / 60.0;
+  c.zone = std::move(zone);
+  return c;
+}
+
+}  // namespace
+
+CivilTime resolve_time(const std::string& time, const std::string& zone) {
+  static const std::regex re(
+      R"(^(\d{4})-(\d{2})-(\d{2})[T ](\d{2}):(\d{2})(?::(\d{2})(?:\.(\d{1,6}))?)?(Z|z|[+-]\d{2}(?::?\d{2})?)?$)");
+  std::smatch m;
+  if (!std::regex_match(time, m, re))
+    bad("--time", time, "not an ISO time YYYY-MM-DDTHH:MM[:SS[.ffffff]][Z|+hh:mm]");
+  const date::year_month_day ymd{date::year(std::stoi(m[1])), date::month(unsigned(std::stoi(m[2]))),
+                                 date::day(unsigned(std::stoi(m[3])))};
+  if (!ymd.ok()) bad("--time", time, "no such date");
+  const int h = std::stoi(m[4]), mi = std::stoi(m[5]), s = m[6].matched ? std::stoi(m[6]) : 0;
+  if (h > 23 || mi > 59 || s > 59) bad("--time", time, "no such time of day");
+  long long us = 0;
+  if (m[7].matched) {
+    std::string f = m[7].str();
+    f.resize(6, '0');
+    us = std::stoll(f);
+  }
+  const LocalUs lt = LocalUs(date::local_days(ymd)) + std::chrono::hours(h) + minutes(mi) + std::chrono::seconds(s) +
+                     microseconds(us);
+  std::optional<minutes> in_time;
+  if (m[8].matched) in_time = parse_offset(m[8].str(), "--time", time);
+
+  // The zone: a fixed offset, or an IANA name.
+  std::optional<minutes> fixed;
+  const date::time_zone* tz = nullptr;
+  if (!zone.empty()) {
+    fixed = parse_offset(zone, "--tz", zone);
+    if (!fixed) {
+      try {
+        tz = date::locate_zone(zone);
+      } catch (const std::exception&) {
+        bad("--tz", zone, "unknown time zone (expected an IANA name such as Europe/Amsterdam, Z, or +hh:mm)");
+      }
+    }
+  }
+
+  if (in_time) {  // the instant is fixed by the time's own offset
+    const SysUs sys = SysUs((lt - *in_time).time_since_epoch());
+    if (tz) {
+      const date::sys_info info = tz->get_info(sys);
+      const auto off = date::floor<minutes>(info.offset);
+      return civil(LocalUs((sys + off).time_since_epoch()), off, zone + " (" + info.abbrev + ")");
+    }
+    const minutes off = fixed ? *fixed : *in_time;
+    return civil(LocalUs((sys + off).time_since_epoch()), off, offset_text(off));
+  }
+  if (!tz) {
+    const minutes off = fixed ? *fixed : minutes(0);
+    return civil(lt, off, zone.empty() ? "UTC" : offset_text(off));
+  }
+  const date::local_info info = tz->get_info(lt);
+  if (info.result == date::local_info::nonexistent)
+    bad("--time", time,
+        "does not exist in " + zone + ": the clocks jump from " + offset_text(date::floor<minutes>(info.first.offset)) +
+            " to " + offset_text(date::floor<minutes>(info.second.offset)) +
+            " at " + local_text(LocalUs((info.first.end + info.first.offset).time_since_epoch())) +
+            " (a spring-forward gap)");
+  const auto off = date::floor<minutes>(info.first.offset);
+  CivilTime c = civil(lt, off, zone + " (" + info.first.abbrev + ")");
+  if (info.result == date::local_info::ambiguous)
+    c.notes.push_back(time + " is ambiguous in " + zone + " (the clocks fall back from " + offset_text(off) +
+                      " to " + offset_text(date::floor<minutes>(info.second.offset)) + "): took the earlier instant, " +
+                      offset_text(off) + " " + info.first.abbrev);
+  return c;
+}
+
+std::string format_hours(double hours) {
+  long long s = std::llround(hours * 3600.0);
+  s = ((s % 86400) + 86400) % 86400;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%02lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+  return buf;
+}
+
+std::string format_civil(const CivilTime& t) {
+  char buf[64];
+  const int whole = int(std::floor(t.second));
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", t.year, t.month, t.day, t.hour, t.minute, whole);
+  return buf + offset_text(minutes(std::lround(t.utc_offset_hours * 60)));
+}
+
+}  // namespace sciagraph::sun
