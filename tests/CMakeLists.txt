@@ -91,4 +91,16 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/e' && mkdir -p '${cli_out}/e/shadows.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 2 -o '${cli_out}/e' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'error: [^ ]*/e/shadows.svg: cannot write' && test -s '${cli_out}/e/shadows.png' -a -s '${cli_out}/e/shadows.vtp' -a -s '${cli_out}/e/summary.json'")
   add_test(NAME cli:formats-unknown
            COMMAND sh -c "rm -rf '${cli_out}/u'; out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats svg,gif -o '${cli_out}/u' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--formats svg,gif: unknown format .gif. (expected svg, png, vtp, json)' && test ! -e '${cli_out}/u'")
+  # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
+  # --json, and bad input as one line naming the option (exit 2).
+  set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)
+  string(REPLACE ";" " " sun_example_args "${sun_example}")
+  add_test(NAME cli:sun
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun ${sun_example_args}) && echo \"$out\" && echo \"$out\" | grep -q '^zenith     50.11162 deg' && echo \"$out\" | grep -q '^azimuth    194.34024 deg' && echo \"$out\" | grep -q '^sunrise    06:12:43' && echo \"$out\" | grep -q '^sunset     17:20:19' && echo \"$out\" | grep -q '^sun: azimuth 194.34 deg'")
+  add_test(NAME cli:sun-json
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 78.2 --lon 15.6 --time 2026-06-21T12:00 --tz Europe/Oslo --json) && echo \"$out\" && echo \"$out\" | grep -q '\"day\": \"polar day\"' && echo \"$out\" | grep -q '\"sunrise\": null' && echo \"$out\" | grep -q '\"zone\": \"Europe/Oslo (CEST)\"'")
+  add_test(NAME cli:sun-bad-zone
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-21T12:00 --tz Mars/Olympus 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && test \"$out\" = 'sciagraph: error: --tz Mars/Olympus: unknown time zone (expected an IANA name such as Europe/Amsterdam, Z, or +hh:mm)'")
+  add_test(NAME cli:sun-bad-input
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 91 --lon 4.36 --time 2026-03-21T12:00 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--lat 91: outside' && out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-29T02:30 --tz Europe/Amsterdam 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'spring-forward gap'")
 endif()
