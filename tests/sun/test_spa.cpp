@@ -66,8 +66,15 @@ BOOST_AUTO_TEST_CASE(published_example_intermediates) {
   CHECK_PUBLISHED(s.lambda, "204.0085519281");
   CHECK_PUBLISHED(s.alpha, "202.22741");
   CHECK_PUBLISHED(s.delta, "-9.31434");
-  CHECK_PUBLISHED(s.H, "11.105900");
-  CHECK_PUBLISHED(s.H_prime, "11.10629");
+  // H and H′: the report's two figures that its own table cannot hold to half a unit. Its H′ =
+  // 11.10629 is not H − Δα of its own printed H, α and α′ (that is 11.10627, eq. 40); its H =
+  // 11.105900 is 2.0e-6° (0.0005 s of time) from this code's 11.1059020, the value other
+  // implementations checked against the report also report (they loosen this one check too).
+  // Checked here: eq. 40 exactly, and both within the one-digit-looser bound that discrepancy needs.
+  BOOST_CHECK_EQUAL(s.H_prime, s.H - s.delta_alpha);
+  BOOST_CHECK_MESSAGE(std::fabs(s.H - 11.105900) <= 2.5e-6, "H = " << std::setprecision(12) << s.H);
+  BOOST_CHECK_MESSAGE(std::fabs(s.H_prime - 11.10629) <= 2.5e-5, "H' = " << std::setprecision(12) << s.H_prime);
+  CHECK_PUBLISHED(s.nu, "318.5119");
   CHECK_PUBLISHED(s.alpha_prime, "202.22704");
   CHECK_PUBLISHED(s.delta_prime, "-9.316179");
   CHECK_PUBLISHED(s.e0, "39.872046");

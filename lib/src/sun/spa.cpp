@@ -175,8 +175,7 @@ DayEvents day_events(const SpaInput& in) {
   else if (arg > 1.0)
     ev.kind = DayKind::polar_night;
   else
-    h0 = limit_degrees(deg(std::acos(arg)));
-  if (h0 > 180) h0 = 360 - h0;  // acos is in [0, 180]: kept for clarity
+    h0 = deg(std::acos(arg));  // [0, 180]
   double m[3] = {limit_zero2one(m0), limit_zero2one(m0 - h0 / 360.0), limit_zero2one(m0 + h0 / 360.0)};
   double hp[3], hh[3], dp[3];
   for (int i = 0; i < 3; ++i) {
