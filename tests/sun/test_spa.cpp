@@ -135,9 +135,10 @@ BOOST_AUTO_TEST_CASE(equinox_and_solstice_noon_altitudes) {
       BOOST_CHECK_MESSAGE(std::fabs(s.elevation - expected) <= 0.05,
                           "month " << e.month << " lat " << lat << ": elevation " << s.elevation << ", expected "
                                    << expected);
-      // At transit the sun is due south (north of the declination) or due north.
+      // At transit the sun is due south (north of the declination) or due north; near the
+      // zenith the azimuth is ill-conditioned and not checked.
       const double az = lat > e.declination ? 180.0 : 0.0;
-      BOOST_CHECK_MESSAGE(std::fabs(std::remainder(s.azimuth - az, 360.0)) < 0.1,
+      BOOST_CHECK_MESSAGE(std::fabs(lat - e.declination) < 1.0 || std::fabs(std::remainder(s.azimuth - az, 360.0)) < 0.1,
                           "month " << e.month << " lat " << lat << ": azimuth " << s.azimuth);
     }
 }
