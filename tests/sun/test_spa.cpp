@@ -39,6 +39,7 @@ SpaInput published_example() {
   in.timezone = -7.0, in.delta_ut1 = 0, in.delta_t = 67;
   in.longitude = -105.1786, in.latitude = 39.742476, in.elevation = 1830.14;
   in.pressure = 820, in.temperature = 11, in.atmos_refract = 0.5667;
+  in.slope = 30, in.azm_rotation = -10;
   return in;
 }
 
@@ -86,6 +87,7 @@ BOOST_AUTO_TEST_CASE(published_example_zenith_azimuth) {
   CHECK_PUBLISHED(s.zenith, "50.11162");
   CHECK_PUBLISHED(s.azimuth, "194.34024");
   CHECK_PUBLISHED(s.azimuth_astro, "14.34024");
+  CHECK_PUBLISHED(s.incidence, "25.18700");
   BOOST_CHECK_EQUAL(s.elevation, 90.0 - s.zenith);
 }
 

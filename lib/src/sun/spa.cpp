@@ -136,6 +136,9 @@ void topocentric(const SpaInput& in, SolarPosition& s) {
   s.zenith = 90.0 - s.elevation;   // eq. 44
   s.azimuth_astro = limit_degrees(deg(std::atan2(std::sin(hp), std::cos(hp) * std::sin(phi) - std::tan(dp) * std::cos(phi))));  // eq. 45
   s.azimuth = limit_degrees(s.azimuth_astro + 180.0);  // eq. 46
+  const double z = rad(s.zenith), w = rad(in.slope);
+  s.incidence = deg(std::acos(std::cos(z) * std::cos(w) +
+                              std::sin(w) * std::sin(z) * std::cos(rad(s.azimuth_astro - in.azm_rotation))));  // eq. 47
 }
 
 /// A.2 eq. 24–25 (appendix numbering): α′ or δ′ interpolated at day fraction n from the values
@@ -242,6 +245,8 @@ std::string validate_spa_input(const SpaInput& in) {
   range("pressure", in.pressure, 0, 5000);
   range("temperature", in.temperature, -272.99, 6000);
   range("atmos-refract", in.atmos_refract, -5, 5);
+  range("slope", in.slope, -360, 360);
+  range("azm-rotation", in.azm_rotation, -360, 360);
   return os.str();
 }
 

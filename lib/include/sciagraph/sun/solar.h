@@ -39,6 +39,8 @@ struct SpaInput {
   double temperature = 12;              ///< T, °C (annual local mean)
   bool refraction = true;               ///< false: airless geometry (Δe = 0, h0′ = −0.26667°)
   double atmos_refract = kStandardRefractionDeg;  ///< refraction at the horizon, degrees
+  double slope = 0;                     ///< ω, surface slope from the horizontal, degrees (3.16)
+  double azm_rotation = 0;              ///< γ, surface azimuth rotation from south, westward, degrees
 };
 
 /// What happens on the day: the sun rises and sets, stays up (polar day), or stays down.
@@ -74,6 +76,7 @@ struct SolarPosition {
   double azimuth_astro = 0;                  ///< astronomers' azimuth, from south, westward (3.15)
   double azimuth = 0;                        ///< from north, eastward, [0, 360) (3.15)
   double elevation = 0;                      ///< 90 − zenith
+  double incidence = 0;                      ///< incidence angle on the input's surface (3.16, eq. 47)
   DayEvents day;                             ///< the input's local date (A.2)
 };
 
