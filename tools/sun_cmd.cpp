@@ -70,6 +70,13 @@ int run(const SunArgs& a) {
   const sun::SolarPosition s = sun::solar_position(in);
   const auto d = sun::sun_direction(s.azimuth, s.elevation, a.north);
   const bool events = s.day.kind == sun::DayKind::rises_and_sets;
+  // An event on the other side of a daylight-saving change is shown at its own offset.
+  auto event = [&](double hours) {
+    const sun::CivilTime e = sun::event_time(ct, hours, a.tz);
+    std::string text = sun::format_hours(e.hour + e.minute / 60.0 + e.second / 3600.0);
+    if (e.utc_offset_hours != ct.utc_offset_hours) text += " (" + sun::format_civil(e).substr(19) + ")";
+    return text;
+  };
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   for (const auto& n : ct.notes) std::cerr << "note: " << n << "\n";
@@ -79,10 +86,10 @@ int run(const SunArgs& a) {
         {"julian_day", s.jd}, {"zenith", s.zenith}, {"azimuth", s.azimuth}, {"elevation", s.elevation},
         {"declination", s.delta}, {"right_ascension", s.alpha}, {"hour_angle", s.H},
         {"refraction", in.refraction}, {"direction", {d[0], d[1], d[2]}}, {"north", a.north},
-        {"day", kind_name(s.day.kind)}, {"transit", sun::format_hours(s.day.transit)},
+        {"day", kind_name(s.day.kind)}, {"transit", event(s.day.transit)},
         {"transit_elevation", s.day.transit_elevation}, {"notes", ct.notes}};
-    j["sunrise"] = events ? nlohmann::json(sun::format_hours(s.day.sunrise)) : nlohmann::json(nullptr);
-    j["sunset"] = events ? nlohmann::json(sun::format_hours(s.day.sunset)) : nlohmann::json(nullptr);
+    j["sunrise"] = events ? nlohmann::json(event(s.day.sunrise)) : nlohmann::json(nullptr);
+    j["sunset"] = events ? nlohmann::json(event(s.day.sunset)) : nlohmann::json(nullptr);
     std::cout << std::setprecision(10) << j.dump(2) << "\n";
     return 0;
   }
@@ -95,13 +102,13 @@ int run(const SunArgs& a) {
             << "direction  " << std::setprecision(9) << d[0] << " " << d[1] << " " << d[2]
             << " (scene, z up, north = +y turned " << std::setprecision(3) << a.north << " deg counter-clockwise)\n";
   if (events)
-    std::cout << "sunrise    " << sun::format_hours(s.day.sunrise) << "\n";
+    std::cout << "sunrise    " << event(s.day.sunrise) << "\n";
   else
     std::cout << "sunrise    none (" << kind_name(s.day.kind) << ")\n";
-  std::cout << "transit    " << sun::format_hours(s.day.transit) << " (elevation " << std::setprecision(3)
+  std::cout << "transit    " << event(s.day.transit) << " (elevation " << std::setprecision(3)
             << s.day.transit_elevation << " deg)\n";
   if (events)
-    std::cout << "sunset     " << sun::format_hours(s.day.sunset) << "\n";
+    std::cout << "sunset     " << event(s.day.sunset) << "\n";
   else
     std::cout << "sunset     none (" << kind_name(s.day.kind) << ")\n";
   std::cout << std::defaultfloat << std::setprecision(6) << "sun: azimuth " << s.azimuth << " deg, elevation "

@@ -263,6 +263,24 @@ BOOST_AUTO_TEST_CASE(bad_times_and_zones) {
   BOOST_CHECK(message("2026-03-21T12:00", "+19:00").find("--tz +19:00") == 0);
 }
 
+// Sunrise on the spring-forward day, asked at 01:00 CET: SPA gives it in CET hours (about 06:20),
+// the clocks read CEST then (about 07:20).
+BOOST_AUTO_TEST_CASE(events_across_a_change_get_their_own_offset) {
+  const CivilTime t = resolve_time("2026-03-29T01:00", "Europe/Amsterdam");
+  BOOST_REQUIRE_EQUAL(t.utc_offset_hours, 1.0);
+  SpaInput in;
+  in.year = t.year, in.month = t.month, in.day = t.day, in.hour = t.hour, in.timezone = t.utc_offset_hours;
+  in.latitude = 52.0, in.longitude = 4.36;
+  const double sunrise = solar_position(in).day.sunrise;
+  BOOST_CHECK(sunrise > 6.0 && sunrise < 7.0);
+  const CivilTime e = event_time(t, sunrise, "Europe/Amsterdam");
+  BOOST_CHECK_EQUAL(e.utc_offset_hours, 2.0);
+  BOOST_CHECK_EQUAL(e.hour, int(sunrise) + 1);
+  BOOST_CHECK_EQUAL(e.day, 29);
+  const CivilTime f = event_time(t, sunrise, "+01:00");  // a fixed offset keeps it
+  BOOST_CHECK_EQUAL(f.hour, int(sunrise));
+}
+
 BOOST_AUTO_TEST_CASE(formats) {
   BOOST_CHECK_EQUAL(format_hours(6.2119444444), "06:12:43");
   BOOST_CHECK_EQUAL(format_civil(resolve_time("2026-03-21T12:00", "Europe/Amsterdam")), "2026-03-21T12:00:00+01:00");

@@ -138,6 +138,18 @@ CivilTime resolve_time(const std::string& time, const std::string& zone) {
   return c;
 }
 
+CivilTime event_time(const CivilTime& t, double local_hours, const std::string& zone) {
+  const date::year_month_day ymd{date::year(t.year), date::month(unsigned(t.month)), date::day(unsigned(t.day))};
+  const minutes off(std::lround(t.utc_offset_hours * 60));
+  const SysUs sys = SysUs(date::sys_days(ymd).time_since_epoch()) + microseconds(std::llround(local_hours * 3.6e9)) - off;
+  const date::time_zone* tz = nullptr;
+  if (!zone.empty() && !parse_offset(zone, "--tz", zone)) tz = date::locate_zone(zone);  // resolve_time checked it
+  if (!tz) return civil(LocalUs((sys + off).time_since_epoch()), off, t.zone);
+  const date::sys_info info = tz->get_info(sys);
+  const auto o = date::floor<minutes>(info.offset);
+  return civil(LocalUs((sys + o).time_since_epoch()), o, zone + " (" + info.abbrev + ")");
+}
+
 std::string format_hours(double hours) {
   long long s = std::llround(hours * 3600.0);
   s = ((s % 86400) + 86400) % 86400;

@@ -27,6 +27,11 @@ struct CivilTime {
 /// The civil time of `time` in `zone` (see the contract above). Throws InputError.
 CivilTime resolve_time(const std::string& time, const std::string& zone);
 
+/// The civil time in `zone` of an event given as local hours of `t`'s date at `t`'s offset (as
+/// SPA's sunrise/transit/sunset are): an event across a daylight-saving change gets the offset in
+/// force at its own instant. `zone` as for resolve_time(); a fixed or empty zone keeps the offset.
+CivilTime event_time(const CivilTime& t, double local_hours, const std::string& zone);
+
 /// Local hours [0, 24) as "HH:MM:SS" (rounded to the second).
 std::string format_hours(double hours);
 
