@@ -53,14 +53,11 @@ class Rationals {
   }
 
  private:
+  // sqrt(q) when rational: ExactArea::rational of a unit planar area (kernel.cpp's test).
   static bool root_of(const mpq_class& q, mpq_class& root) {
-    if (q < 0 || !mpz_perfect_square_p(q.get_num().get_mpz_t()) || !mpz_perfect_square_p(q.get_den().get_mpz_t()))
-      return false;
-    mpz_class n, d;
-    mpz_sqrt(n.get_mpz_t(), q.get_num().get_mpz_t());
-    mpz_sqrt(d.get_mpz_t(), q.get_den().get_mpz_t());
-    root = mpq_class(n, d);
-    root.canonicalize();
+    FT r;
+    if (!ExactArea{FT(1), FT(q)}.rational(r)) return false;
+    root = CGAL::exact(r);
     return true;
   }
   bool have_ = false, ok_ = false;
