@@ -184,6 +184,36 @@ BOOST_AUTO_TEST_CASE(progress_counts_every_receiver_once) {
   BOOST_CHECK_EQUAL(calls_at_total, 1);
 }
 
+// The heaviest receivers stay in this process (light_pass.cpp: a ground under a city, whose
+// result is the costliest to send): a worker that met the ground would die here, so the pass
+// succeeding says the ground was done in this process; the map is the one of a single process
+// and progress still counts every receiver once.
+BOOST_AUTO_TEST_CASE(the_ground_under_a_city_stays_in_this_process) {
+  Scene s = random_city(320, 4);
+  s.lights.push_back(sun_from_direction({0.4, -0.6, 0.7}));
+  int ground = -1;
+  for (std::size_t i = 0; i < s.faces.size(); ++i)
+    if (s.meshes[s.faces[i].mesh_id].name == "ground") ground = static_cast<int>(i);
+  BOOST_REQUIRE_GE(ground, 0);
+  OcclusionOptions o = with_jobs(2);
+  o.worker_hook = [ground](int, int face) {
+    if (face == ground) raise(SIGKILL);
+  };
+  long long last = 0, total_seen = -1;
+  o.progress = [&](long long done, long long total) {
+    last = done;
+    total_seen = total;
+  };
+  const OcclusionMap two = compute_shadows(s, 0, o);
+  BOOST_CHECK_EQUAL(two.stats.jobs, 2);
+  BOOST_CHECK_EQUAL(last, two.stats.receivers);
+  BOOST_CHECK_EQUAL(total_seen, two.stats.receivers);
+  const OcclusionMap one = compute_shadows(s, 0, with_jobs(1));
+  BOOST_CHECK_GT(one.faces[ground].hidden.size(), 0u);
+  check_same_map(one, two);
+  check_no_children();
+}
+
 BOOST_AUTO_TEST_CASE(a_killed_worker_is_an_error_naming_the_signal) {
   Scene s = random_city(40, 5);
   s.lights.push_back(sun_from_direction({1, 2, 3}));

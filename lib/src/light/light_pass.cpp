@@ -117,20 +117,33 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
 // the others in `jobs` workers.
 void occlude_receivers_in_workers(const PassInputs& in, const std::vector<int>& receivers,
                                   const std::vector<std::vector<int>>& cand, int jobs, OcclusionMap& map) {
-  std::vector<int> busy;
+  std::vector<int> busy, heavy;
   ReceiverCounts sum;
+  long long pairs = 0;
   for (int i : receivers) {
     if (cand[i].empty()) sum += occlude_receiver(in, i, cand[i], map.faces[i]);
     else busy.push_back(i);
+    pairs += static_cast<long long>(cand[i].size());
   }
-  const long long total = static_cast<long long>(receivers.size()), here = total - static_cast<long long>(busy.size());
+  // Receivers with more candidates than a worker's fair share of a chunk stay here (a ground
+  // under a city): their results, with a hole per building, are the costliest to send — on
+  // 4,000 realistic sites the workers spent 1.5 s encoding, most of it the ground's lit piece.
+  const long long heavy_min = std::max<long long>(256, pairs / (16LL * jobs));
+  std::vector<int> rest;
+  for (int i : busy) {
+    const bool is_heavy = static_cast<long long>(cand[i].size()) >= heavy_min && heavy.size() < 8;
+    (is_heavy ? heavy : rest).push_back(i);
+  }
+  busy.swap(rest);
+  const long long total = static_cast<long long>(receivers.size());
+  const long long here = total - static_cast<long long>(busy.size() + heavy.size());
   std::function<void(long long, long long)> progress;
   if (in.opt.progress) progress = [&](long long done, long long) { in.opt.progress(here + done, total); };
   const detail::WorkerRun run = detail::run_workers(
       busy, jobs, [&](int i, FaceOcclusion& out) { return occlude_receiver(in, i, cand[i], out); }, map.faces,
-      progress, in.opt.worker_hook);
+      progress, in.opt.worker_hook, heavy);
   sum += run.counts;
-  if (in.opt.progress && busy.empty() && total > 0) in.opt.progress(total, total);
+  if (in.opt.progress && busy.empty() && heavy.empty() && total > 0) in.opt.progress(total, total);
   OcclusionStats& st = map.stats;
   st.exact_pairs = sum.exact_pairs;
   st.no_candidates = sum.no_candidates;

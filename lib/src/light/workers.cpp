@@ -562,7 +562,7 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
                       const std::function<ReceiverCounts(int, FaceOcclusion&)>& work,
                       std::vector<FaceOcclusion>& faces,
                       const std::function<void(long long, long long)>& progress,
-                      const std::function<void(int, int)>& hook) {
+                      const std::function<void(int, int)>& hook, const std::vector<int>& here_first) {
   WorkerRun run;
   Crew crew;
   crew.shared = mmap(nullptr, sizeof(Schedule), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
@@ -600,17 +600,26 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
   // This process works too, and collects between its receivers (at most every millisecond).
   Collector col(crew, faces, run);
   const long long total = static_cast<long long>(receivers.size());
-  const long long step = std::max<long long>(1, total / 100);
+  const long long all = total + static_cast<long long>(here_first.size());
+  const long long step = std::max<long long>(1, all / 100);
   long long here = 0, reported = 0;
   auto report = [&] {
     const long long done = here + col.received;
-    if (progress && done > reported && (done / step > reported / step || done == total)) {
-      progress(done, total);
+    if (progress && done > reported && (done / step > reported / step || done == all)) {
+      progress(done, all);
       reported = done;
     }
   };
   long long b = 0, en = 0;
   auto last = Clock::now();
+  for (const int i : here_first) {
+    if (col.failed >= 0) break;
+    run.counts += work(i, faces[static_cast<std::size_t>(i)]);
+    ++here;
+    col.drain(0);
+    last = Clock::now();
+    report();
+  }
   while (col.failed < 0 && next_chunk(sched, total, jobs, b, en)) {
     for (long long r = b; r < en && col.failed < 0; ++r) {
       const int i = receivers[static_cast<std::size_t>(r)];
@@ -638,8 +647,8 @@ WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
       throw std::runtime_error(describe(x, static_cast<int>(k), jobs));
   }
   report();
-  if (here + col.received != total)
-    throw std::runtime_error("light pass: " + std::to_string(here + col.received) + " of " + std::to_string(total) +
+  if (here + col.received != all)
+    throw std::runtime_error("light pass: " + std::to_string(here + col.received) + " of " + std::to_string(all) +
                              " receivers done");
   return run;
 }

@@ -60,11 +60,14 @@ struct WorkerRun {
 /// each forked worker (1 … jobs − 1) at its start (face −1) and before each of its receivers
 /// (tests inject failures). \throws std::runtime_error when a worker dies (naming the signal),
 /// exits early or throws (its message); no worker is left running or unreaped.
+/// `here_first`: receivers (not in `receivers`) this process does itself, first, while the
+/// workers start on the others — the heaviest, whose results would cost the most to send (a
+/// ground under a city: thousands of holes, each vertex evaluated exactly to be encoded).
 /// \pre jobs >= 2; this process runs one thread.
 WorkerRun run_workers(const std::vector<int>& receivers, int jobs,
                       const std::function<ReceiverCounts(int, FaceOcclusion&)>& work,
                       std::vector<FaceOcclusion>& faces,
                       const std::function<void(long long, long long)>& progress,
-                      const std::function<void(int, int)>& hook);
+                      const std::function<void(int, int)>& hook, const std::vector<int>& here_first = {});
 
 }  // namespace sciagraph::detail
