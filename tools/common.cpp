@@ -39,7 +39,8 @@ void make_output_dir(const std::string& dir) {
 
 void add_jobs_option(CLI::App* sub, int& jobs) {
   sub->add_option("-j,--jobs", jobs,
-                  "processes for the light pass's exact work (0 = every core; small scenes use one)")
+                  "processes for the light pass's exact work and for writing the outputs side by side "
+                  "(0 = every core; small scenes use one for the pass)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
 }
