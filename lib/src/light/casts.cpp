@@ -166,6 +166,11 @@ const std::vector<Plane3>& Receiver::pyramid() const {
   return pyramid_;
 }
 
+Point3 Receiver::crossing(const Point3& a, const Point3& b) const {
+  const FT ha = height(a), hb = height(b);
+  return a + (ha / (ha - hb)) * (b - a);
+}
+
 Point2 Receiver::project_vertex(const Point3& q) const {
   // Faces share their mesh's vertex objects: one projection per vertex and receiver, so that the
   // casts of neighbouring faces share their corners' exact values (computed at most once).
@@ -175,12 +180,12 @@ Point2 Receiver::project_vertex(const Point3& q) const {
   return projected_.emplace(key, project(q)).first->second;
 }
 
-void Receiver::cast_piece(std::vector<Point3> piece, bool vertices, bool clip_q, CGAL::Sign orient,
-                          std::vector<Polygon2>& casts, bool& any) const {
+void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign orient, std::vector<Polygon2>& casts,
+                          bool& any) const {
+  if (orient == CGAL::ZERO) return;  // edge-on to the light (or a degenerate triangle): no area
   if (clip_q) {
     // Parts at or above the light's level: keep only what lies in the pyramid over the receiver,
     // where the light's level is reached at the light alone (see docs/pipeline.md).
-    vertices = false;
     for (const auto& pl : pyramid()) {
       piece = clip(piece, pl);
       if (piece.size() < 3) return;
@@ -208,20 +213,16 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool vertices, bool clip_q,
     const std::size_t k = (i + 1) % n;
     const Point3& a = piece[i];
     if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) proj.push_back(R_.chart(a));
-    else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(vertices ? project_vertex(a) : project(a));
+    else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(clip_q ? project(a) : project_vertex(a));
     if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
-        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE)) {
-      const Point3& b = piece[k];
-      const FT ha = height(a), hb = height(b);
-      proj.push_back(R_.chart(a + (ha / (ha - hb)) * (b - a)));  // on P: its own projection
-    }
+        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE))
+      proj.push_back(R_.chart(crossing(a, piece[k])));  // on P: its own projection
   }
   if (proj.size() < 3) return;
   // The projection is injective on the piece's plane (the occluder is not edge-on: orient != 0)
   // and keeps convexity, so the projected loop is the cast, in the orientation given by the
   // facing signs of occluder and receiver (docs/pipeline.md, "casts"): no hull, no predicate on
   // the projected points.
-  if (orient == CGAL::ZERO) return;  // edge-on to the light: a segment, no area
   if (orient == CGAL::NEGATIVE) std::reverse(proj.begin(), proj.end());
   Polygon2 cast(proj.begin(), proj.end());
   if (!overlaps(cast)) return;
@@ -255,11 +256,11 @@ void Receiver::cast_face(int j, const Face& F, CGAL::Sign facing, std::vector<Po
   const CGAL::Sign orient = back_ ? -facing : facing;
   bool any = false;
   if (F.convex) {
-    cast_piece(F.vertices, true, q_nonpos, orient, casts, any);
+    cast_piece(F.vertices, q_nonpos, orient, casts, any);
   } else {
     for (const auto& t : F.triangles) {
       const CGAL::Orientation o = CGAL::orientation(F.chart_corner(t[0]), F.chart_corner(t[1]), F.chart_corner(t[2]));
-      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, true, q_nonpos, orient * o, casts, any);
+      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, q_nonpos, orient * o, casts, any);
     }
   }
   if (any) occ.push_back(j);
@@ -275,11 +276,7 @@ std::vector<Receiver::Crossing> Receiver::crossing_points(const Solid& S, const 
     if (!cross) return;
     for (const auto& c : crossings)
       if (c.first == std::make_pair(a, b)) return;
-    const Point3& pa = S.vertices[a];
-    const Point3& pb = S.vertices[b];
-    const FT ha = height(pa), hb = height(pb);
-    const Point3 x = pa + (ha / (ha - hb)) * (pb - pa);  // on P: its projection is itself
-    crossings.push_back({{a, b}, R_.chart(x)});
+    crossings.push_back({{a, b}, R_.chart(crossing(S.vertices[a], S.vertices[b]))});  // on P: its own projection
     pts.push_back(crossings.back().second);
   });
   return crossings;

@@ -49,10 +49,13 @@ class Receiver {
   /// receiver's box?
   bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
   bool overlaps(const Polygon2& convex_cast) const;
-  /// The cast of a convex piece of an occluder face (`vertices`: its points are scene vertices;
-  /// `orient`: the sign of its projection's orientation in the receiver's chart).
-  void cast_piece(std::vector<Point3> piece, bool vertices, bool clip_q, CGAL::Sign orient,
-                  std::vector<Polygon2>& casts, bool& any) const;
+  /// The cast of a convex piece of an occluder face, its points scene vertices (`clip_q`: to be
+  /// clipped by the pyramid and Q first; `orient`: the sign of its projection's orientation in
+  /// the receiver's chart).
+  void cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign orient, std::vector<Polygon2>& casts,
+                  bool& any) const;
+  /// Where segment ab crosses P (a and b strictly on either side).
+  Point3 crossing(const Point3& a, const Point3& b) const;
   const std::vector<Plane3>& pyramid() const;
   /// A convex solid's edges crossing plane(R) (each once, as (a, b) with a < b, indices into
   /// S.vertices) and the crossing points in R's chart, also appended to `pts`.
