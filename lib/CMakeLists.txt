@@ -11,6 +11,8 @@
 #   sciagraph_invariants check/     the exact invariants of a map (invariants.h)    light
 #   sciagraph_check     check/      selftest, accuracy                              io, baselines, invariants
 #   sciagraph_sun       sun/        solar position (NREL SPA), times and zones      core; date-tz
+#   sciagraph_study     study/      sun studies: study files, time steps, exact     light, sun; JSON
+#                                   sun-hours maps, standards
 #   sciagraph::sciagraph            the umbrella (every stage)
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -108,8 +110,12 @@ find_package(date CONFIG REQUIRED)
 sciagraph_stage(sciagraph_sun sun)
 target_link_libraries(sciagraph_sun PUBLIC sciagraph_core PRIVATE date::date-tz)
 
+sciagraph_stage(sciagraph_study study)
+target_link_libraries(sciagraph_study PUBLIC sciagraph_light sciagraph_sun PRIVATE nlohmann_json::nlohmann_json)
+
 add_library(sciagraph INTERFACE)
 add_library(sciagraph::sciagraph ALIAS sciagraph)
 target_link_libraries(sciagraph INTERFACE
   sciagraph_core sciagraph_light sciagraph_view sciagraph_render sciagraph_io
-  sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check sciagraph_sun)
+  sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check sciagraph_sun
+  sciagraph_study)
