@@ -58,6 +58,10 @@ class FaceHoursBuilder {
   std::vector<std::pair<std::vector<PolygonWithHoles2>, long long>> partial_;
 };
 
+/// Fills map.area, each region's area, min_seconds, max_seconds and mean_seconds from the
+/// regions of `face` (sorting them by seconds). \pre map.regions is not empty.
+void summarize_regions(FaceSunHours& map, const Face& face);
+
 /// The seconds of sun at chart point `p` of a face's map: the region containing it; on a boundary
 /// between regions `lo` < `hi` (the regions meeting there), else lo == hi. \returns false when
 /// p is outside the face.
