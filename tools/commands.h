@@ -22,4 +22,10 @@ std::function<int()> add_bench_command(CLI::App& app);
 /// Registers `sciagraph sun` (solar position, sunrise/transit/sunset, the scene's sun direction).
 std::function<int()> add_sun_command(CLI::App& app);
 
+/// Registers `sciagraph sunstudy` (exact sun-hours maps of a study file; --shard k/N).
+std::function<int()> add_sunstudy_command(CLI::App& app);
+
+/// Registers `sciagraph merge` (a sharded study's partial maps summed exactly).
+std::function<int()> add_merge_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   auto run_selftest = sciagraph::tools::add_selftest_command(app);
   auto run_bench = sciagraph::tools::add_bench_command(app);
   auto run_sun = sciagraph::tools::add_sun_command(app);
+  auto run_sunstudy = sciagraph::tools::add_sunstudy_command(app);
+  auto run_merge = sciagraph::tools::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("selftest")) return run_selftest();
     if (app.got_subcommand("bench")) return run_bench();
     if (app.got_subcommand("sun")) return run_sun();
+    if (app.got_subcommand("sunstudy")) return run_sunstudy();
+    if (app.got_subcommand("merge")) return run_merge();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

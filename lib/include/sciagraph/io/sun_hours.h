@@ -1,0 +1,73 @@
+// io/sun_hours.h — a sun study's outputs (docs/sunstudy.md, "Outputs"): sun_hours.json and the
+// CSV tables per face, region and query point; sun_hours.vtp (one polygon cell per hole-free
+// piece of each region, cell data sun_hours and the face and city attributes); the .pvd time
+// series of the steps' shadow maps; the SVG heat maps (plan, and the façades unrolled) with a
+// legend in hours; the shadow-range drawing (the shadows of a period overlaid, one tone per hour).
+//
+// Input: the scene, the study (series.h), its steps and the sun-hours map (sunstudy.h); exact up
+// to here. Hours are written as exact rationals ("13/6") and as doubles; areas as doubles and
+// exact strings (ExactArea). Geometry is converted to double at the end (VTK points, pixels).
+// Every writer throws InputError(path, "", "cannot write") on an unwritable path.
+#pragma once
+
+#include "sciagraph/light/occlusion.h"
+#include "sciagraph/study/sunstudy.h"
+
+#include <string>
+#include <vector>
+
+namespace sciagraph::io {
+
+/// What the JSON and CSV writers report besides the map.
+struct SunStudyReport {
+  const study::Study* study = nullptr;        ///< may be null (merge without a study)
+  const std::vector<study::Step>* steps = nullptr;
+  const std::vector<study::PointHours>* points = nullptr;
+  const study::StudyStats* stats = nullptr;   ///< may be null
+  std::string standards_json;                 ///< the standards' verdicts as JSON text ("" = none)
+};
+
+/// sun_hours.json: the study, the steps (time, duration, sun position, direction and its exact
+/// rationals, skipped and why), per face (and its city attributes) the hours min / max / mean and
+/// its regions (hours, area), the query points, the statistics.
+void write_sun_hours_json(const std::string& path, const Scene& scene, const study::SunHoursMap& map,
+                          const SunStudyReport& report);
+
+/// Three CSV tables: `<prefix>faces.csv`, `<prefix>regions.csv`, `<prefix>points.csv`.
+/// \returns the paths written.
+std::vector<std::string> write_sun_hours_csv(const std::string& prefix, const Scene& scene,
+                                             const study::SunHoursMap& map,
+                                             const std::vector<study::PointHours>& points);
+
+/// sun_hours.vtp: cell data sun_hours (double hours), sun_seconds, region (index within its
+/// face), the face arrays (face_id, part, mesh_id, object, semantic) and the city tables.
+void write_sun_hours_vtp(const std::string& path, const Scene& scene, const study::SunHoursMap& map);
+
+/// A ParaView collection: one DataSet per (time in hours, file relative to the .pvd's folder).
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& entries);
+
+struct HeatMapOptions {
+  int width = 1200;             ///< pixels of the drawing (fitted)
+  std::string title = "sun hours";
+  double max_hours = 0;         ///< top of the colour scale; 0 = the map's lit hours
+};
+
+/// The plan heat map: every face drawn in plan (view from above) back to front, receivers in the
+/// colour of their regions' hours, the others grey; a legend in hours. \returns regions drawn.
+long long write_sun_hours_plan_svg(const std::string& path, const Scene& scene, const study::SunHoursMap& map,
+                                   const HeatMapOptions& opt = {});
+
+/// The façades unrolled: every vertical receiver face in elevation (seen from the front, its
+/// horizontal direction to the right, up = +z), one row per mesh (building), walls side by side
+/// in the order of their outward azimuth from north (N, E, S, W), each labelled with its azimuth;
+/// the same colour scale and legend. \returns the walls drawn.
+long long write_sun_hours_facades_svg(const std::string& path, const Scene& scene, const study::SunHoursMap& map,
+                                      const HeatMapOptions& opt = {});
+
+/// The architects' shadow-range drawing: in plan, the shadow (hidden parts) on every face seen
+/// from above at each of the given times, overlaid, one tone per time, outlined, with a legend of
+/// the times (`labels`, parallel to `maps`).
+void write_shadow_range_svg(const std::string& path, const Scene& scene, const std::vector<OcclusionMap>& maps,
+                            const std::vector<std::string>& labels, const HeatMapOptions& opt = {});
+
+}  // namespace sciagraph::io
