@@ -255,7 +255,7 @@ SolarPosition solar_position(const SpaInput& in) {
   const double jd = julian_day(in.year, in.month, in.day, in.hour, in.minute, in.second, in.delta_ut1, in.timezone);
   geocentric(jd, in.delta_t, s);
   topocentric(in, s);
-  s.day = day_events(in);
+  if (in.day_events) s.day = day_events(in);
   return s;
 }
 

@@ -150,6 +150,51 @@ CivilTime event_time(const CivilTime& t, double local_hours, const std::string& 
   return civil(LocalUs((sys + o).time_since_epoch()), o, zone + " (" + info.abbrev + ")");
 }
 
+Zone::Zone(const std::string& zone, const std::string& option) {
+  if (zone.empty()) {
+    name_ = "UTC";
+    return;
+  }
+  if (const auto fixed = parse_offset(zone, option, zone)) {
+    offset_minutes_ = fixed->count();
+    name_ = fixed->count() == 0 && (zone == "Z" || zone == "z" || zone == "UTC" || zone == "utc") ? "UTC" : offset_text(*fixed);
+    return;
+  }
+  try {
+    tz_ = date::locate_zone(zone);
+  } catch (const std::exception&) {
+    bad(option, zone, "unknown time zone (expected an IANA name such as Europe/Amsterdam, Z, or +hh:mm)");
+  }
+  name_ = zone;
+}
+
+CivilTime Zone::civil(UtcMicros t) const {
+  const SysUs sys{microseconds(t)};
+  if (!tz_) {
+    const minutes off(offset_minutes_);
+    return sun::civil(LocalUs((sys + off).time_since_epoch()), off, name_);
+  }
+  const date::sys_info info = tz_->get_info(sys);
+  const auto off = date::floor<minutes>(info.offset);
+  return sun::civil(LocalUs((sys + off).time_since_epoch()), off, name_ + " (" + info.abbrev + ")");
+}
+
+UtcMicros Zone::instant(int year, int month, int day, long long micros) const {
+  const date::year_month_day ymd{date::year(year), date::month(unsigned(month)), date::day(unsigned(day))};
+  const LocalUs lt = LocalUs(date::local_days(ymd)) + microseconds(micros);
+  if (!tz_) return (lt.time_since_epoch() - minutes(offset_minutes_)).count();
+  const date::local_info info = tz_->get_info(lt);
+  if (info.result == date::local_info::nonexistent) return SysUs(info.first.end).time_since_epoch().count();
+  return (lt.time_since_epoch() - info.first.offset).count();
+}
+
+UtcMicros utc_instant(const CivilTime& t) {
+  const date::year_month_day ymd{date::year(t.year), date::month(unsigned(t.month)), date::day(unsigned(t.day))};
+  const long long midnight = std::chrono::duration_cast<microseconds>(date::sys_days(ymd).time_since_epoch()).count();
+  return midnight + (t.hour * 3600LL + t.minute * 60LL) * 1000000LL + std::llround(t.second * 1e6) -
+         std::llround(t.utc_offset_hours * 60) * 60000000LL;
+}
+
 std::string format_hours(double hours) {
   long long s = std::llround(hours * 3600.0);
   s = ((s % 86400) + 86400) % 86400;

@@ -41,6 +41,8 @@ struct SpaInput {
   double atmos_refract = kStandardRefractionDeg;  ///< refraction at the horizon, degrees
   double slope = 0;                     ///< ω, surface slope from the horizontal, degrees (3.16)
   double azm_rotation = 0;              ///< γ, surface azimuth rotation from south, westward, degrees
+  bool day_events = true;               ///< false: SolarPosition::day is left default (A.2 costs
+                                        ///< four more geocentric evaluations; a time series needs none)
 };
 
 /// What happens on the day: the sun rises and sets, stays up (polar day), or stays down.
@@ -84,7 +86,7 @@ struct SolarPosition {
 /// [-90, 90]"); the tools turn it into InputError naming their option.
 std::string validate_spa_input(const SpaInput& in);
 
-/// The sun's position at the input's instant and the events of its local date.
+/// The sun's position at the input's instant and (unless !in.day_events) the events of its local date.
 /// \pre validate_spa_input(in).empty()
 SolarPosition solar_position(const SpaInput& in);
 

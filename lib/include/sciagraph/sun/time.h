@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace date {
+class time_zone;
+}
+
 namespace sciagraph::sun {
 
 struct CivilTime {
@@ -31,6 +35,36 @@ CivilTime resolve_time(const std::string& time, const std::string& zone);
 /// SPA's sunrise/transit/sunset are): an event across a daylight-saving change gets the offset in
 /// force at its own instant. `zone` as for resolve_time(); a fixed or empty zone keeps the offset.
 CivilTime event_time(const CivilTime& t, double local_hours, const std::string& zone);
+
+/// Microseconds since 1970-01-01T00:00:00Z (POSIX time: no leap seconds), the instants a study
+/// walks (study/series.h).
+using UtcMicros = long long;
+
+/// A zone resolved once, for walking many instants: an IANA zone, a fixed offset or UTC, as
+/// resolve_time() takes it.
+class Zone {
+ public:
+  /// `zone` as for resolve_time() ("" = UTC). \throws InputError("", option + " " + zone, …)
+  /// for an unknown zone.
+  explicit Zone(const std::string& zone, const std::string& option = "--tz");
+  /// The civil time of the instant `t` in this zone, with the offset in force at `t`.
+  CivilTime civil(UtcMicros t) const;
+  /// The instant of the local civil time `micros` after the local midnight of the date (0 ≤
+  /// micros ≤ 24 h; 24 h is the next date's 00:00). A local time in a spring-forward gap maps
+  /// to the gap's end (the instant the clocks jump: an interval starting in the gap starts
+  /// there), an ambiguous one to the earlier instant. \pre a valid date.
+  UtcMicros instant(int year, int month, int day, long long micros) const;
+  /// "Europe/Amsterdam", "+02:00", "UTC".
+  const std::string& name() const { return name_; }
+
+ private:
+  const date::time_zone* tz_ = nullptr;
+  long long offset_minutes_ = 0;  ///< fixed zones
+  std::string name_;
+};
+
+/// The instant of a civil time (its fields at its utc_offset_hours).
+UtcMicros utc_instant(const CivilTime& t);
 
 /// Local hours [0, 24) as "HH:MM:SS" (rounded to the second).
 std::string format_hours(double hours);
