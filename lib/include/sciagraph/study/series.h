@@ -7,8 +7,11 @@
 // minimum sun altitude, the receivers, query points, standards and outputs. Output: the Study and
 // its Steps, in time order. Each step stands for the interval [start, start + seconds) of civil
 // time; its sun position is evaluated at the interval's centre (default, the midpoint rule) or at
-// its start (`"sample": "start"`). Days are walked in UTC instants from local midnight to the next
-// local midnight, so a spring-forward day has one hour of steps less and an autumn day one more.
+// its start (`"sample": "start"`); an instant of a list stands for the interval of its
+// duration centred on it (or starting at it), so its sun is always the instant's. Days are walked in UTC instants from local midnight to the next
+// local midnight, so a spring-forward day has one hour of steps less and an autumn day one more;
+// a daily window [day_start, day_end) is walked the same way from its start, the last step cut
+// at its end (so the durations sum to the window's length exactly).
 // A step whose sun is below the horizon (the apparent, refraction-corrected elevation <= 0) or
 // below the minimum altitude is kept in the list, marked skipped with its reason, and casts no
 // light pass. Each lit step's direction toward the sun is made exact once (exact_direction.h):
@@ -45,6 +48,7 @@ struct TimeSeries {
   int year = 0;                       ///< Year
   long long step_seconds = 3600;      ///< Day, Range, Year: the step; Instants: each one's duration
   std::string day_start = "00:00", day_end = "24:00";  ///< local window within each day
+  long long day_start_seconds = 0, day_end_seconds = 86400;  ///< the same, seconds after local midnight
   bool sample_centre = true;          ///< sun at the interval's centre (false: at its start)
 };
 
@@ -73,6 +77,7 @@ struct Step {
   sun::CivilTime start;           ///< the interval's start, local civil time
   sun::CivilTime sample;          ///< where the sun was evaluated
   long long seconds = 0;          ///< the interval's duration
+  sun::UtcMicros start_utc = 0, sample_utc = 0;  ///< the same instants, UTC (time.h)
   double zenith = 0, azimuth = 0, elevation = 0;  ///< SPA, degrees; azimuth from north, eastward
   std::array<double, 3> direction{};  ///< toward the sun, scene coordinates (doubles)
   Vector3 exact{0, 0, 1};        ///< the same, exact (valid when !skipped)
