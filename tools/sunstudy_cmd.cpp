@@ -61,13 +61,6 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The study's scene path: relative paths are relative to the study file's folder.
-std::string scene_path(const study::Study& s) {
-  const fs::path p(s.scene);
-  if (p.is_absolute()) return s.scene;
-  return (fs::path(s.path).parent_path() / p).lexically_normal().string();
-}
-
 /// What ties partial maps to their study: the study file's bytes, the scene's faces, the receivers.
 std::string fingerprint(const study::Study& s, const Scene& scene, const std::vector<char>& receivers) {
   std::ifstream in(s.path, std::ios::binary);
@@ -101,7 +94,7 @@ Loaded load(const std::string& path, const std::string& receivers_override, bool
   Loaded L;
   L.study = study::read_study(path);
   L.steps = study::expand_steps(L.study);
-  L.sf = load_input(scene_path(L.study));
+  L.sf = load_input(L.study.scene);  // read_study resolved it from the study's folder
   for (const auto& d : L.sf.scene.diagnostics)
     if (!quiet) std::cerr << "note: " << d.where << ": " << d.what << "\n";
   const std::string sel = receivers_override.empty() ? L.study.receivers : receivers_override;
@@ -131,6 +124,7 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
                 << L.study.point_snap << ")\n";
   io::HeatMapOptions ho;
   ho.title = fs::path(L.study.path).filename().string();
+  ho.north_deg = L.study.site.north_deg;
   std::vector<OutputTask> tasks;
   std::vector<std::string> wrote;
   io::SunStudyReport rep;

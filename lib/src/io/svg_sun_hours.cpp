@@ -185,7 +185,7 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
     const Face& face = scene.faces[f];
     if (!CGAL::is_zero(face.normal.z())) continue;
     const double nx = to_double(face.normal.x()), ny = to_double(face.normal.y()), len = std::hypot(nx, ny);
-    Wall w{f, std::fmod(std::atan2(nx, ny) * 180 / M_PI + 360, 360), -ny / len, nx / len, 1e300, -1e300, 1e300, -1e300};
+    Wall w{f, std::fmod(std::atan2(nx, ny) * 180 / M_PI + opt.north_deg + 720, 360), -ny / len, nx / len, 1e300, -1e300, 1e300, -1e300};
     for (const Point3& p : face.vertices) {
       const double u = w.rx * to_double(p.x()) + w.ry * to_double(p.y()), z = to_double(p.z());
       w.umin = std::min(w.umin, u);
@@ -201,11 +201,13 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
   const double gap = 1.0;
   for (auto& [mesh, walls] : rows) {
     std::stable_sort(walls.begin(), walls.end(), [](const Wall& a, const Wall& b) { return a.azimuth < b.azimuth - 1e-9; });
-    double w = 0, h = 0;
+    double w = 0, zlo = 1e300, zhi = -1e300;
     for (const Wall& x : walls) {
       w += (x.umax - x.umin) + gap;
-      h = std::max(h, x.zmax - x.zmin);
+      zlo = std::min(zlo, x.zmin);
+      zhi = std::max(zhi, x.zmax);
     }
+    const double h = zhi - zlo;
     width_units = std::max(width_units, w);
     height_units += h + 2 * gap;
   }
@@ -220,10 +222,12 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
   double y0 = margin;
   long long walls_drawn = 0;
   for (const auto& [mesh, walls] : rows) {
-    double rowh = 0;
-    for (const Wall& x : walls) rowh = std::max(rowh, x.zmax - x.zmin);
-    double zbase = 1e300;
-    for (const Wall& x : walls) zbase = std::min(zbase, x.zmin);
+    double zbase = 1e300, ztop = -1e300;
+    for (const Wall& x : walls) {
+      zbase = std::min(zbase, x.zmin);
+      ztop = std::max(ztop, x.zmax);
+    }
+    const double rowh = ztop - zbase;
     o << "<g class=\"building\" data-mesh=\"" << xml_escape(scene.meshes[static_cast<std::size_t>(mesh)].name) << "\">\n";
     o << "<text x=\"" << num(margin) << "\" y=\"" << num(y0 + 10) << "\" font-weight=\"bold\">"
       << xml_escape(scene.meshes[static_cast<std::size_t>(mesh)].name) << "</text>\n";
@@ -260,7 +264,7 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
   legend_bar(o, opt.width + 10, 50, std::min(300.0, H - 90), top, "sun hours");
   o << "<text x=\"" << num(margin) << "\" y=\"" << num(H - 6) << "\" font-family=\"sans-serif\" font-size=\"11\">"
     << xml_escape(opt.title) << ": " << walls_drawn
-    << " façades unrolled (seen from outside; azimuth of the outward normal from the scene's +y)</text>\n</svg>\n";
+    << " façades unrolled (seen from outside; azimuth of the outward normal from north, eastward)</text>\n</svg>\n";
   write_text(path, o.str());
   return walls_drawn;
 }

@@ -50,6 +50,7 @@ struct HeatMapOptions {
   int width = 1200;             ///< pixels of the drawing (fitted)
   std::string title = "sun hours";
   double max_hours = 0;         ///< top of the colour scale; 0 = the map's lit hours
+  double north_deg = 0;         ///< the scene's north: +y turned counter-clockwise (Site::north_deg)
 };
 
 /// The plan heat map: every face drawn in plan (view from above) back to front, receivers in the
@@ -59,7 +60,8 @@ long long write_sun_hours_plan_svg(const std::string& path, const Scene& scene, 
 
 /// The façades unrolled: every vertical receiver face in elevation (seen from the front, its
 /// horizontal direction to the right, up = +z), one row per mesh (building), walls side by side
-/// in the order of their outward azimuth from north (N, E, S, W), each labelled with its azimuth;
+/// in the order of their outward azimuth from north (N, E, S, W; north from opt.north_deg), each
+/// labelled with its compass direction and azimuth;
 /// the same colour scale and legend. \returns the walls drawn.
 long long write_sun_hours_facades_svg(const std::string& path, const Scene& scene, const study::SunHoursMap& map,
                                       const HeatMapOptions& opt = {});
