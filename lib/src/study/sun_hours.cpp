@@ -18,8 +18,9 @@
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 
-#include <climits>
+#include <array>
 #include <deque>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -52,24 +53,64 @@ struct FaceValue {
 using Dcel = CGAL::Arr_face_extended_dcel<Traits, FaceValue>;
 using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
 
-/// The segments of a ring walked with its region on the left (a ccw outer boundary, a cw hole),
-/// each with `jump` signed by its lexicographic direction.
-void add_ring(const Polygon2& ring, const Jump& jump, std::vector<Curve>& out) {
-  const std::size_t n = ring.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % n];
-    const CGAL::Comparison_result c = CGAL::compare_xy(a, b);
-    if (c == CGAL::EQUAL) continue;
-    const Jump j = c == CGAL::SMALLER ? jump : Jump{-jump.inside, -jump.seconds};
-    out.emplace_back(SegmentTraits::Curve_2(a, b), j);
-  }
-}
+/// A point as an exact leaf: its rational coordinates, no construction history (the lit
+/// polygons' vertices are projections and crossings of the light pass; the overlay's own
+/// crossings and its filter failures then evaluate over leaves, not over those DAGs).
+Point2 leaf(const Point2& p) { return Point2(FT(CGAL::exact(p.x())), FT(CGAL::exact(p.y()))); }
 
-void add_region(const PolygonWithHoles2& p, const Jump& jump, std::vector<Curve>& out) {
-  add_ring(p.outer_boundary(), jump, out);
-  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h, jump, out);
-}
+/// A segment's ends in lexicographic order, exactly, as a map key.
+using Key = std::array<mpq_class, 4>;
+
+/// The segments of the overlay, equal segments merged (their jumps summed) before the sweep:
+/// consecutive steps share much of their boundaries (a face's own edges, a footprint, a shadow
+/// that did not move), and the sweep's overlap handling costs more than a lookup.
+class Segments {
+ public:
+  /// The segments of a ring walked with its region on the left (a ccw outer boundary, a cw
+  /// hole), each with `jump` signed by its lexicographic direction.
+  void add_ring(const Polygon2& ring, const Jump& jump) {
+    const std::size_t n = ring.size();
+    std::vector<Point2> pts;
+    pts.reserve(n);
+    for (const Point2& p : ring) pts.push_back(leaf(p));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& a = pts[i];
+      const Point2& b = pts[(i + 1) % n];
+      const CGAL::Comparison_result c = CGAL::compare_xy(a, b);
+      if (c == CGAL::EQUAL) continue;
+      const Point2& lo = c == CGAL::SMALLER ? a : b;
+      const Point2& hi = c == CGAL::SMALLER ? b : a;
+      const Jump j = c == CGAL::SMALLER ? jump : Jump{-jump.inside, -jump.seconds};
+      Key k{CGAL::exact(lo.x()), CGAL::exact(lo.y()), CGAL::exact(hi.x()), CGAL::exact(hi.y())};
+      auto [it, fresh] = index_.emplace(std::move(k), segments_.size());
+      if (fresh) {
+        segments_.push_back({lo, hi});
+        jumps_.push_back(j);
+      } else {
+        Jump& s = jumps_[it->second];
+        s = {s.inside + j.inside, s.seconds + j.seconds};
+      }
+    }
+  }
+  void add_region(const PolygonWithHoles2& p, const Jump& jump) {
+    add_ring(p.outer_boundary(), jump);
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h, jump);
+  }
+  /// The curves with a non-zero jump.
+  std::vector<Curve> curves() const {
+    std::vector<Curve> out;
+    out.reserve(segments_.size());
+    for (std::size_t i = 0; i < segments_.size(); ++i)
+      if (!jumps_[i].zero()) out.emplace_back(SegmentTraits::Curve_2(segments_[i].first, segments_[i].second), jumps_[i]);
+    return out;
+  }
+  std::size_t size() const { return segments_.size(); }
+
+ private:
+  std::map<Key, std::size_t> index_;
+  std::vector<std::pair<Point2, Point2>> segments_;
+  std::vector<Jump> jumps_;
+};
 
 /// value(left of h) − value(right of h).
 Jump jump_of(Arrangement::Halfedge_const_handle h) {
@@ -157,10 +198,11 @@ FaceSunHours FaceHoursBuilder::finish(const Face& face) const {
     out.mean_seconds = exact_seconds(constant_);
     return out;
   }
-  std::vector<Curve> curves;
-  add_region(face.region(), Jump{1, 0}, curves);
+  Segments segments;
+  segments.add_region(face.region(), Jump{1, 0});
   for (const auto& [lit, seconds] : partial_)
-    for (const PolygonWithHoles2& p : lit) add_region(p, Jump{0, seconds}, curves);
+    for (const PolygonWithHoles2& p : lit) segments.add_region(p, Jump{0, seconds});
+  const std::vector<Curve> curves = segments.curves();
   Arrangement all;
   CGAL::insert(all, curves.begin(), curves.end());
   // The edges that separate different values, inserted again: they meet only at their ends now.
