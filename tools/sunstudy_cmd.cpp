@@ -117,7 +117,7 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
                                    const StudyFormats& f, const std::string& out, int jobs, bool quiet) {
   const Scene& scene = L.sf.scene;
   auto path = [&](const std::string& name) { return (fs::path(out) / name).string(); };
-  const std::vector<study::PointHours> points = study::locate_points(scene, map, L.study.points, L.study.point_snap);
+  const std::vector<study::PointHours>& points = map.points;
   for (const auto& p : points)
     if (p.face < 0 && !quiet)
       std::cerr << "note: " << L.study.path << ": point '" << p.point.name << "' is on no receiver face (within "
@@ -192,6 +192,9 @@ int run_sunstudy(const StudyArgs& a) {
   opt.jobs = a.jobs;
   opt.receivers = L.receivers;
   opt.fingerprint = fingerprint(L.study, L.sf.scene, L.receivers);
+  opt.regions = L.study.regions;
+  opt.points = L.study.points;
+  opt.point_snap = L.study.point_snap;
   if (!a.shard.empty()) {
     int k = 0, n = 0;
     char slash = 0;

@@ -27,6 +27,11 @@ PolygonWithHoles2 rect(double x0, double y0, double x1, double y1) {
   return PolygonWithHoles2(p);
 }
 
+/// A step lighting `lit` (inside the face) for `seconds`.
+void add_lit(FaceHoursBuilder& b, const std::vector<PolygonWithHoles2>& lit, long long seconds) {
+  b.add(lit, area(lit), seconds, false);
+}
+
 /// A lit step toward `dir` lasting `seconds`.
 Step step(int index, Vector3 dir, long long seconds) {
   Step s;
@@ -132,10 +137,10 @@ BOOST_AUTO_TEST_CASE(overlapping_strips_give_the_analytic_regions) {
   Scene s;
   add_mesh(s, ground(0, 0, 4, 4));
   FaceHoursBuilder b;
-  b.add({rect(0, 0, 2, 4)}, 100, false);
-  b.add({rect(1, 0, 3, 4)}, 200, false);
-  b.add({}, 50, true);  // a step lighting the whole face
-  b.add({}, 70, false);  // one lighting none of it
+  add_lit(b, {rect(0, 0, 2, 4)}, 100);
+  add_lit(b, {rect(1, 0, 3, 4)}, 200);
+  b.add({}, 0, 50, true);  // a step lighting the whole face
+  b.add({}, 0, 70, false);  // one lighting none of it
   const FaceSunHours h = b.finish(s.faces[0]);
   BOOST_REQUIRE_EQUAL(h.regions.size(), 4u);
   const long long secs[] = {50, 150, 250, 350};
@@ -162,8 +167,8 @@ BOOST_AUTO_TEST_CASE(boundaries_that_cancel_leave_one_region) {
   Scene s;
   add_mesh(s, ground(0, 0, 4, 4));
   FaceHoursBuilder b;
-  b.add({rect(0, 0, 2, 4)}, 100, false);
-  b.add({rect(2, 0, 4, 4)}, 100, false);
+  add_lit(b, {rect(0, 0, 2, 4)}, 100);
+  add_lit(b, {rect(2, 0, 4, 4)}, 100);
   const FaceSunHours h = b.finish(s.faces[0]);
   BOOST_REQUIRE_EQUAL(h.regions.size(), 1u);
   BOOST_CHECK_EQUAL(h.regions[0].seconds, 100);
@@ -179,8 +184,8 @@ BOOST_AUTO_TEST_CASE(a_lit_ring_makes_a_region_with_a_hole) {
   hole.reverse_orientation();
   ring.add_hole(hole);
   FaceHoursBuilder b;
-  b.add({ring}, 3600, false);
-  b.add({rect(5.5, 0, 6, 6)}, 1800, false);
+  add_lit(b, {ring}, 3600);
+  add_lit(b, {rect(5.5, 0, 6, 6)}, 1800);
   const FaceSunHours h = b.finish(s.faces[0]);
   FT sum = 0;
   for (const HoursRegion& r : h.regions) sum += r.area.planar;
@@ -306,6 +311,69 @@ BOOST_AUTO_TEST_CASE(processes_shards_and_the_partial_form_give_the_same_map) {
   SunHoursMap other = parts[1];
   other.fingerprint = "another study";
   BOOST_CHECK_THROW(merge_maps(s, {parts[0], other}, {"a", "b"}), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(totals_and_points_agree_with_the_regions) {
+  // The totals-only map (no overlay) has the regions' exact mean and bounds around their
+  // min and max; the step-by-step point sums equal the overlay's value at interior points and
+  // bracket it on boundaries; both survive shards and the partial form.
+  Scene s = street_canyon();
+  add_mesh(s, box(3, 1, 0, 4, 2, 1, "kiosk"));
+  std::vector<Step> steps;
+  const int dirs[][3] = {{3, -1, 2}, {2, -2, 3}, {1, -3, 4}, {0, -1, 2}, {-1, -3, 4}, {-2, -2, 3}, {-3, -1, 2}};
+  for (int i = 0; i < 7; ++i) steps.push_back(step(i, Vector3(dirs[i][0], dirs[i][1], dirs[i][2]), 600 + 30 * i));
+  StudyOptions opt;
+  opt.jobs = 1;
+  opt.points = {{"street", {5.25, 3.125, 0}}, {"shadow edge", {8, 1, 0}}, {"north wall", {6, 4, 1.5}},
+                {"kiosk roof", {3.5, 1.5, 1}}, {"nowhere", {50, 50, 50}}};
+  const StudyRun full = run_study(s, steps, opt);
+  StudyOptions tot = opt;
+  tot.regions = false;
+  const StudyRun totals = run_study(s, steps, tot);
+  const auto located = locate_points(s, full.map, opt.points, opt.point_snap);
+  for (std::size_t f = 0; f < s.faces.size(); ++f) {
+    const FaceSunHours &r = full.map.faces[f], &t = totals.map.faces[f];
+    BOOST_REQUIRE(r.computed && t.computed && r.has_regions && !t.has_regions);
+    BOOST_CHECK(t.regions.empty());
+    BOOST_CHECK(r.mean_seconds == t.mean_seconds);
+    BOOST_CHECK(t.min_seconds <= r.min_seconds && r.max_seconds <= t.max_seconds);
+  }
+  BOOST_REQUIRE_EQUAL(full.map.points.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const PointHours &a = full.map.points[i], &b = totals.map.points[i], &c = located[i];
+    BOOST_CHECK_EQUAL(a.face, c.face);
+    BOOST_CHECK(a.lo == b.lo && a.hi == b.hi);
+    BOOST_CHECK(a.lo <= c.lo && c.hi <= a.hi);
+    if (c.lo == c.hi && i != 1) BOOST_CHECK_EQUAL(a.lo, c.lo);
+  }
+  BOOST_CHECK_EQUAL(full.map.points[0].face, 0);           // the street
+  BOOST_CHECK(full.map.points[0].lo == full.map.points[0].hi);
+  // y = 1 is the south building's shadow edge for the three suns with tan(elevation)/|dy| = 2
+  // (steps 0, 3, 6: 600 + 690 + 780 s), inside its shadow for the others
+  BOOST_CHECK_EQUAL(full.map.points[1].lo, 0);
+  BOOST_CHECK_EQUAL(full.map.points[1].hi, 2070);
+  BOOST_CHECK_EQUAL(full.map.points[4].face, -1);
+  std::vector<SunHoursMap> parts;
+  for (int k = 0; k < 2; ++k) {
+    StudyOptions sh = tot;
+    sh.shard = k;
+    sh.shards = 2;
+    std::stringstream io;
+    write_partial(io, run_study(s, steps, sh).map);
+    parts.push_back(read_partial(io, "t" + std::to_string(k), s));
+  }
+  const SunHoursMap merged = merge_maps(s, parts, {"t0", "t1"});
+  for (std::size_t f = 0; f < s.faces.size(); ++f) {
+    BOOST_CHECK(merged.faces[f].mean_seconds == totals.map.faces[f].mean_seconds);
+    BOOST_CHECK_EQUAL(merged.faces[f].min_seconds, totals.map.faces[f].min_seconds);
+    BOOST_CHECK_EQUAL(merged.faces[f].max_seconds, totals.map.faces[f].max_seconds);
+  }
+  for (std::size_t i = 0; i < 5; ++i)
+    BOOST_CHECK(merged.points[i].lo == totals.map.points[i].lo && merged.points[i].hi == totals.map.points[i].hi);
+  StudyOptions regions_shard = opt;
+  regions_shard.shard = 1;
+  regions_shard.shards = 2;
+  BOOST_CHECK_THROW(merge_maps(s, {parts[0], run_study(s, steps, regions_shard).map}, {"t0", "r1"}), InputError);
 }
 
 BOOST_AUTO_TEST_CASE(a_broken_partial_file_names_its_line) {

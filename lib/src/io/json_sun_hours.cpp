@@ -56,13 +56,20 @@ Json face_json(const Scene& scene, std::size_t f, const FaceSunHours& h) {
   j["semantic"] = sem ? Json(*sem) : Json();
   j["area"] = h.area.value();
   j["area_exact"] = h.area.exact_string();
-  j["min_hours"] = hours(h.min_seconds);
-  j["max_hours"] = hours(h.max_seconds);
   j["mean_hours"] = to_double(h.mean_seconds) / 3600.0;
-  j["min_hours_exact"] = hours_string(h.min_seconds);
-  j["max_hours_exact"] = hours_string(h.max_seconds);
   j["mean_hours_exact"] = hours_string(h.mean_seconds);
+  // With regions: the least and most sun of any part; totals only: bounds of those.
+  const char* lo = h.has_regions ? "min_hours" : "min_hours_at_least";
+  const char* hi = h.has_regions ? "max_hours" : "max_hours_at_most";
+  j[lo] = hours(h.min_seconds);
+  j[hi] = hours(h.max_seconds);
+  j[std::string(lo) + "_exact"] = hours_string(h.min_seconds);
+  j[std::string(hi) + "_exact"] = hours_string(h.max_seconds);
   j["partial_steps"] = h.partial_steps;
+  if (!h.has_regions) {
+    j["regions"] = nullptr;
+    return j;
+  }
   Json regions = Json::array();
   for (const HoursRegion& r : h.regions) {
     Json rj;
@@ -136,6 +143,7 @@ void write_sun_hours_json(const std::string& path, const Scene& scene, const stu
   }
   j["origin"] = {scene.origin[0], scene.origin[1], scene.origin[2]};
   j["crs"] = scene.crs.empty() ? Json() : Json(scene.crs);
+  j["map"] = map.regions ? "regions" : "totals";
   j["lit_seconds"] = map.lit_seconds;
   j["lit_hours"] = hours(map.lit_seconds);
   j["lit_hours_exact"] = hours_string(map.lit_seconds);

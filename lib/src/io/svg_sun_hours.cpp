@@ -149,6 +149,12 @@ long long write_sun_hours_plan_svg(const std::string& path, const Scene& scene, 
         << "stroke=\"#999\" stroke-width=\"0.5\"/>\n";
     } else {
       const study::FaceSunHours& h = map.faces[f];
+      if (!h.has_regions) {  // totals only: the face in its mean
+        const std::string c = ramp(to_double(h.mean_seconds) / 3600.0 / top);
+        o << "<path class=\"face-mean\" data-mean-hours=\"" << study::hours_string(h.mean_seconds) << "\" d=\""
+          << region_d(frame, face.region(), to_page) << "\" fill=\"" << c << "\" fill-rule=\"evenodd\"/>\n";
+        ++drawn;
+      }
       for (std::size_t k = 0; k < h.regions.size(); ++k) {
         const study::HoursRegion& r = h.regions[k];
         const double hr = static_cast<double>(r.seconds) / 3600.0;
@@ -242,6 +248,11 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
       };
       o << "<g" << face_attrs(scene, w.face) << " class=\"wall\" data-azimuth=\"" << num(w.azimuth) << "\">\n";
       const study::FaceSunHours& h = map.faces[w.face];
+      if (!h.has_regions) {
+        const std::string c = ramp(to_double(h.mean_seconds) / 3600.0 / top);
+        o << "<path class=\"face-mean\" data-mean-hours=\"" << study::hours_string(h.mean_seconds) << "\" d=\""
+          << region_d(frame, face.region(), to_page) << "\" fill=\"" << c << "\" fill-rule=\"evenodd\"/>\n";
+      }
       for (std::size_t k = 0; k < h.regions.size(); ++k) {
         const std::string c = ramp(static_cast<double>(h.regions[k].seconds) / 3600.0 / top);
         o << "<path id=\"face-" << w.face << "-region-" << k << "\" class=\"region\" data-hours=\""

@@ -19,6 +19,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace sciagraph::io {
@@ -40,17 +41,23 @@ void write_sun_hours_vtp(const std::string& path, const Scene& scene, const stud
     if (!h.computed) continue;
     const Face& face = scene.faces[f];
     const detail::LiftFrame frame(face);
-    for (std::size_t k = 0; k < h.regions.size(); ++k) {
-      const study::HoursRegion& r = h.regions[k];
+    // Totals only: the whole face in its mean (region -1, sun_seconds rounded).
+    const std::vector<study::HoursRegion> whole =
+        h.has_regions ? std::vector<study::HoursRegion>{}
+                      : std::vector<study::HoursRegion>{{face.region(), std::llround(to_double(h.mean_seconds)), h.area}};
+    const std::vector<study::HoursRegion>& regions = h.has_regions ? h.regions : whole;
+    for (std::size_t k = 0; k < regions.size(); ++k) {
+      const study::HoursRegion& r = regions[k];
+      const double hr = h.has_regions ? static_cast<double>(r.seconds) / 3600.0 : to_double(h.mean_seconds) / 3600.0;
       parts.clear();
       detail::hole_free_cells(r.polygon, parts);
       for (const Polygon2& q : parts) {
         if (q.size() < 3) continue;
         area->InsertNextValue(detail::add_lifted_cell(points, polys, frame, q));
         faces.add(face);
-        hours->InsertNextValue(static_cast<double>(r.seconds) / 3600.0);
+        hours->InsertNextValue(hr);
         seconds->InsertNextValue(static_cast<int>(r.seconds));
-        region->InsertNextValue(static_cast<int>(k));
+        region->InsertNextValue(h.has_regions ? static_cast<int>(k) : -1);
       }
     }
   }

@@ -244,7 +244,7 @@ Study read_study(const std::string& path) {
   const Access a{path};
   a.object(root, "");
   a.known_keys(root, "", {"comment", "scene", "site", "times", "min_altitude_deg", "receivers", "points",
-                          "point_snap", "formats", "standards"});
+                          "point_snap", "formats", "standards", "map"});
   Study s;
   s.path = path;
   if (root.contains("comment")) a.string(root["comment"], "comment");
@@ -268,6 +268,12 @@ Study read_study(const std::string& path) {
   if (root.contains("formats")) {
     const json& f = a.array(root["formats"], "formats");
     for (std::size_t i = 0; i < f.size(); ++i) s.formats.push_back(a.string(f[i], detail::index_path("formats", i)));
+  }
+  if (root.contains("map")) {
+    const std::string m = a.string(root["map"], "map");
+    if (m != "regions" && m != "totals")
+      a.fail("map", "expected \"regions\" (the exact regions of constant sun hours) or \"totals\" (per face and point only), got \"" + m + "\"");
+    s.regions = m == "regions";
   }
   if (root.contains("standards")) s.raw_json = a.object(root["standards"], "standards").dump();
   return s;

@@ -172,22 +172,40 @@ Polygon2 ring_of(Arrangement::Ccb_halfedge_const_circulator c) {
 
 }  // namespace
 
-void FaceHoursBuilder::add(const std::vector<PolygonWithHoles2>& lit, long long seconds, bool whole) {
+void FaceHoursBuilder::add(const std::vector<PolygonWithHoles2>& lit, const FT& lit_planar, long long seconds,
+                           bool whole, bool keep) {
   if (seconds == 0) return;
   if (whole) {
     constant_ += seconds;
     return;
   }
   if (lit.empty()) return;
-  partial_.emplace_back(lit, seconds);
+  ++partial_count_;
+  partial_seconds_ += seconds;
+  lit_area_seconds_.push_back(lit_planar * exact_seconds(seconds));
+  if (keep) partial_.emplace_back(lit, seconds);
 }
 
-FaceSunHours FaceHoursBuilder::finish(const Face& face) const {
+void FaceHoursBuilder::add_totals(const FaceSunHours& part) {
+  constant_ += part.constant_seconds;
+  partial_count_ += part.partial_steps;
+  partial_seconds_ += part.max_seconds - part.constant_seconds;
+  lit_area_seconds_.push_back((part.mean_seconds - exact_seconds(part.constant_seconds)) * part.area.planar);
+}
+
+FaceSunHours FaceHoursBuilder::finish(const Face& face, bool with_regions) const {
   FaceSunHours out;
   out.computed = true;
   out.area = face.area();
   out.constant_seconds = constant_;
-  out.partial_steps = static_cast<int>(partial_.size());
+  out.partial_steps = partial_count_;
+  if (!with_regions) {
+    out.min_seconds = constant_;
+    out.max_seconds = constant_ + partial_seconds_;
+    out.mean_seconds = exact_seconds(constant_) + pairwise_sum(lit_area_seconds_) / out.area.planar;
+    return out;
+  }
+  out.has_regions = true;
   if (partial_.empty()) {
     HoursRegion r;
     r.polygon = face.region();
@@ -232,6 +250,7 @@ FaceSunHours FaceHoursBuilder::finish(const Face& face) const {
 void summarize_regions(FaceSunHours& map, const Face& face) {
   const FT scale_sq = face.area_scale_sq();
   map.area = face.area();
+  map.has_regions = true;
   std::vector<FT> weighted;
   for (HoursRegion& r : map.regions) {
     r.area = exact_area_of({r.polygon}, scale_sq);

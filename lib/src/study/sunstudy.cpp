@@ -51,6 +51,8 @@ SunHoursMap run_block(const Scene& scene, const std::vector<Step>& steps, const 
   map.faces.resize(nf);
   map.total_steps = static_cast<int>(steps.size());
   map.fingerprint = opt.fingerprint;
+  map.regions = opt.regions;
+  map.points = resolve_points(scene, opt.receivers, opt.points, opt.point_snap);
   auto t0 = std::chrono::steady_clock::now();
   for (int i : block) {
     const Step& s = steps[static_cast<std::size_t>(i)];
@@ -64,8 +66,16 @@ SunHoursMap run_block(const Scene& scene, const std::vector<Step>& steps, const 
       const FaceOcclusion& fo = m.faces[f];
       if (fo.state != FaceState::Facing || fo.exposed.empty()) continue;
       const bool whole = fo.hidden.empty();
-      builders[f].add(fo.exposed, s.seconds, whole);
+      builders[f].add(fo.exposed, fo.exposed_area.planar, s.seconds, whole, opt.regions);
       ++(whole ? st.whole_face_steps : st.partial_face_steps);
+    }
+    for (PointHours& p : map.points) {
+      if (p.face < 0) continue;
+      const FaceOcclusion& fo = m.faces[static_cast<std::size_t>(p.face)];
+      if (fo.state != FaceState::Facing || fo.exposed.empty()) continue;
+      const int where = fo.hidden.empty() ? 1 : locate(fo.exposed, p.chart);
+      if (where >= 0) p.hi += s.seconds;
+      if (where > 0) p.lo += s.seconds;
     }
     if (opt.on_step) opt.on_step(s, m);
     map.steps.push_back(i);
@@ -76,7 +86,7 @@ SunHoursMap run_block(const Scene& scene, const std::vector<Step>& steps, const 
   st.seconds_light += since(t0);
   t0 = std::chrono::steady_clock::now();
   for (std::size_t f = 0; f < nf; ++f)
-    if (is_receiver(opt, static_cast<int>(f))) map.faces[f] = builders[f].finish(scene.faces[f]);
+    if (is_receiver(opt, static_cast<int>(f))) map.faces[f] = builders[f].finish(scene.faces[f], opt.regions);
   st.seconds_overlay += since(t0);
   return map;
 }
@@ -274,6 +284,11 @@ SunHoursMap merge_maps(const Scene& scene, const std::vector<SunHoursMap>& parts
   }
   for (int i = 0; i < out.total_steps; ++i)
     if (owner[static_cast<std::size_t>(i)] >= 0) out.steps.push_back(i);
+  out.regions = parts[0].regions;
+  for (std::size_t k = 1; k < parts.size(); ++k)
+    if (parts[k].regions != out.regions)
+      throw InputError(names[k], "map", std::string("a map of ") + (parts[k].regions ? "regions" : "totals") + ", " +
+                                            names[0] + " one of " + (out.regions ? "regions" : "totals"));
   for (std::size_t f = 0; f < nf; ++f) {
     FaceHoursBuilder b;
     bool computed = false;
@@ -281,13 +296,27 @@ SunHoursMap merge_maps(const Scene& scene, const std::vector<SunHoursMap>& parts
       const FaceSunHours& h = p.faces[f];
       if (!h.computed) continue;
       computed = true;
-      if (h.regions.size() == 1) {
-        b.add({}, h.regions[0].seconds, true);
+      if (!out.regions) {
+        b.add_totals(h);
         continue;
       }
-      for (const HoursRegion& r : h.regions) b.add({r.polygon}, r.seconds, false);
+      if (h.regions.size() == 1) {
+        b.add({}, h.regions[0].area.planar, h.regions[0].seconds, true);
+        continue;
+      }
+      for (const HoursRegion& r : h.regions) b.add({r.polygon}, r.area.planar, r.seconds, false);
     }
-    if (computed) out.faces[f] = b.finish(scene.faces[f]);
+    if (computed) out.faces[f] = b.finish(scene.faces[f], out.regions);
+  }
+  out.points = parts[0].points;
+  for (std::size_t k = 1; k < parts.size(); ++k) {
+    if (parts[k].points.size() != out.points.size())
+      throw InputError(names[k], "points", "has " + std::to_string(parts[k].points.size()) + " query points, " +
+                                               names[0] + " " + std::to_string(out.points.size()));
+    for (std::size_t i = 0; i < out.points.size(); ++i) {
+      out.points[i].lo += parts[k].points[i].lo;
+      out.points[i].hi += parts[k].points[i].hi;
+    }
   }
   return out;
 }
@@ -299,9 +328,17 @@ void write_partial(std::ostream& out, const SunHoursMap& map) {
   out << "steps " << map.steps.size();
   for (int i : map.steps) out << ' ' << i;
   out << '\n';
+  out << "map " << (map.regions ? "regions" : "totals") << '\n';
+  out << "points " << map.points.size() << '\n';
+  for (const PointHours& p : map.points) out << "point " << p.lo << ' ' << p.hi << '\n';
   for (std::size_t f = 0; f < map.faces.size(); ++f) {
     const FaceSunHours& h = map.faces[f];
     if (!h.computed) continue;
+    if (!map.regions) {
+      out << "face " << f << " totals " << h.constant_seconds << ' ' << h.max_seconds << ' ' << h.partial_steps << ' '
+          << q_string(h.mean_seconds) << '\n';
+      continue;
+    }
     out << "face " << f << " regions " << h.regions.size() << '\n';
     for (const HoursRegion& r : h.regions) {
       out << "region " << r.seconds << " holes " << r.polygon.number_of_holes() << '\n';
@@ -344,6 +381,22 @@ SunHoursMap read_partial(std::istream& in, const std::string& path, const Scene&
   r.expect("steps");
   const auto ns = r.number<std::size_t>("the number of steps");
   for (std::size_t i = 0; i < ns; ++i) map.steps.push_back(r.number<int>("a step index"));
+  r.next("the map kind");
+  r.expect("map");
+  const std::string kind = r.number<std::string>("regions or totals");
+  if (kind != "regions" && kind != "totals") r.fail("expected 'regions' or 'totals', got '" + kind + "'");
+  map.regions = kind == "regions";
+  r.next("the points");
+  r.expect("points");
+  const auto np = r.number<std::size_t>("the number of points");
+  for (std::size_t i = 0; i < np; ++i) {
+    r.next("a point");
+    r.expect("point");
+    PointHours p;
+    p.lo = r.number<long long>("the point's seconds");
+    p.hi = r.number<long long>("the point's seconds on boundaries");
+    map.points.push_back(p);
+  }
   for (;;) {
     auto& l = r.next("'end'");
     std::string word;
@@ -352,6 +405,17 @@ SunHoursMap read_partial(std::istream& in, const std::string& path, const Scene&
     if (word != "face") r.fail("expected 'face' or 'end'");
     const auto f = r.number<std::size_t>("a face index");
     if (f >= nf) r.fail("face " + std::to_string(f) + " outside the scene");
+    if (!map.regions) {
+      r.expect("totals");
+      FaceSunHours& h = map.faces[f];
+      h.computed = true;
+      h.area = scene.faces[f].area();
+      h.constant_seconds = h.min_seconds = r.number<long long>("the whole-face seconds");
+      h.max_seconds = r.number<long long>("the most seconds");
+      h.partial_steps = r.number<int>("the partial steps");
+      h.mean_seconds = parse_q(r.number<std::string>("the mean seconds"), path, r.line);
+      continue;
+    }
     r.expect("regions");
     const auto nr = r.number<std::size_t>("the number of regions");
     if (nr == 0) r.fail("a face without regions");
@@ -385,16 +449,16 @@ SunHoursMap read_partial(std::istream& in, const std::string& path, const Scene&
   return map;
 }
 
-std::vector<PointHours> locate_points(const Scene& scene, const SunHoursMap& map, const std::vector<QueryPoint>& points,
-                                      double snap) {
+std::vector<PointHours> resolve_points(const Scene& scene, const std::vector<char>& receivers,
+                                       const std::vector<QueryPoint>& points, double snap) {
   std::vector<PointHours> out;
   for (const QueryPoint& q : points) {
     PointHours ph;
     ph.point = q;
     const Point3 p(exact(q.position[0]), exact(q.position[1]), exact(q.position[2]));
     double best = snap;
-    for (std::size_t f = 0; f < scene.faces.size() && f < map.faces.size(); ++f) {
-      if (!map.faces[f].computed) continue;
+    for (std::size_t f = 0; f < scene.faces.size(); ++f) {
+      if (!receivers.empty() && !receivers[f]) continue;
       const Face& face = scene.faces[f];
       const Plane3& pl = face.plane;
       const double a = to_double(pl.a()), b = to_double(pl.b()), c = to_double(pl.c()), d = to_double(pl.d());
@@ -407,9 +471,18 @@ std::vector<PointHours> locate_points(const Scene& scene, const SunHoursMap& map
       ph.distance = dist;
       ph.chart = chart;
     }
-    if (ph.face >= 0) seconds_at(map.faces[static_cast<std::size_t>(ph.face)], ph.chart, ph.lo, ph.hi);
     out.push_back(std::move(ph));
   }
+  return out;
+}
+
+std::vector<PointHours> locate_points(const Scene& scene, const SunHoursMap& map, const std::vector<QueryPoint>& points,
+                                      double snap) {
+  std::vector<char> receivers(scene.faces.size(), 0);
+  for (std::size_t f = 0; f < scene.faces.size() && f < map.faces.size(); ++f) receivers[f] = map.faces[f].computed;
+  std::vector<PointHours> out = resolve_points(scene, receivers, points, snap);
+  for (PointHours& ph : out)
+    if (ph.face >= 0) seconds_at(map.faces[static_cast<std::size_t>(ph.face)], ph.chart, ph.lo, ph.hi);
   return out;
 }
 

@@ -69,6 +69,7 @@ struct Study {
   std::vector<QueryPoint> points;
   double point_snap = 0.01;         ///< scene units: how far a query point may be from its face's plane
   std::vector<std::string> formats; ///< outputs to write; empty = the defaults
+  bool regions = true;              ///< "map": "regions" (the exact overlay) or "totals" (per face and point only)
   std::string raw_json;             ///< the file's "standards" object as JSON text ("" = none), read by standards.h
 };
 

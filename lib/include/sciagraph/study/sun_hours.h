@@ -34,10 +34,13 @@ struct HoursRegion {
 /// The sun-hours map of one face.
 struct FaceSunHours {
   bool computed = false;          ///< false: not a receiver of the study
+  bool has_regions = false;       ///< the overlay was made (false: totals only, see FaceHoursBuilder)
   std::vector<HoursRegion> regions;  ///< ascending seconds; disjoint interiors, union = the face
   ExactArea area;                 ///< the face's
+  /// With regions: the least and most sun of any region. Totals only: bounds, the seconds of
+  /// the steps lighting the whole face and those plus the steps lighting part of it.
   long long min_seconds = 0, max_seconds = 0;
-  FT mean_seconds = 0;            ///< Σ area(region)·seconds / area(face), exact
+  FT mean_seconds = 0;            ///< Σ area(lit)·seconds / area(face) over the steps, exact
   int partial_steps = 0;          ///< steps that lit part of the face (the overlay's inputs)
   long long constant_seconds = 0; ///< seconds of the steps that lit the whole face
 };
@@ -46,15 +49,22 @@ struct FaceSunHours {
 class FaceHoursBuilder {
  public:
   FaceHoursBuilder() = default;
-  /// A step (or a shard's region) lighting `lit` (chart polygons inside the face) for `seconds`.
-  /// An empty `lit` adds nothing; `whole` says it is the whole face (then `lit` is not used).
-  void add(const std::vector<PolygonWithHoles2>& lit, long long seconds, bool whole);
-  /// The map of `face` from what was added (see the contract).
-  FaceSunHours finish(const Face& face) const;
-  int partial_count() const { return static_cast<int>(partial_.size()); }
+  /// A step (or a shard's region) lighting `lit` (chart polygons inside the face, of planar
+  /// area `lit_planar`) for `seconds`. An empty `lit` adds nothing; `whole` says it is the whole
+  /// face (then `lit` is not used). `keep`: keep the polygons for the overlay (false: totals only).
+  void add(const std::vector<PolygonWithHoles2>& lit, const FT& lit_planar, long long seconds, bool whole,
+           bool keep = true);
+  /// Adds a partial map's totals (a shard's face without regions).
+  void add_totals(const FaceSunHours& part);
+  /// The map of `face` from what was added (see the contract); the overlay only if `regions`
+  /// (and then every add() must have kept its polygons).
+  FaceSunHours finish(const Face& face, bool regions = true) const;
+  int partial_count() const { return partial_count_; }
 
  private:
-  long long constant_ = 0;
+  long long constant_ = 0, partial_seconds_ = 0;
+  int partial_count_ = 0;
+  std::vector<FT> lit_area_seconds_;  ///< planar lit area × seconds of each partial step
   std::vector<std::pair<std::vector<PolygonWithHoles2>, long long>> partial_;
 };
 

@@ -28,12 +28,24 @@
 
 namespace sciagraph::study {
 
+/// A query point of the study: the receiver face whose plane passes nearest it (within
+/// `snap`, the point's chart projection inside the face), and its sun there, summed
+/// step by step (an exact point-in-polygon test of each step's lit part; independent of the overlay).
+struct PointHours {
+  QueryPoint point;
+  int face = -1;                    ///< -1: no receiver within the snap distance
+  double distance = 0;              ///< from the face's plane
+  Point2 chart;                     ///< the point in the face's chart
+  long long lo = 0, hi = 0;         ///< seconds; lo < hi on a boundary between regions
+};
 struct SunHoursMap {
   std::vector<FaceSunHours> faces;  ///< parallel to Scene::faces (computed = receiver)
   std::vector<int> steps;           ///< indices of the lit steps summed in, ascending
   long long lit_seconds = 0;        ///< their durations summed: an unobstructed face's sun
   int total_steps = 0;              ///< steps of the whole study (lit or not)
   std::string fingerprint;          ///< the scene and study this map belongs to (partials must agree)
+  bool regions = true;              ///< the overlay was made (false: per-face totals only)
+  std::vector<PointHours> points;   ///< the study's query points, in its order
 };
 
 struct StudyOptions {
@@ -45,6 +57,12 @@ struct StudyOptions {
   /// Progress: (lit steps done, lit steps total) over every process, called in this one.
   std::function<void(long long, long long)> progress;
   std::string fingerprint;          ///< copied into the map (see SunHoursMap)
+  /// true: the exact regions of constant sun hours (the overlay; its size grows with the square
+  /// of the steps that light part of a face: docs/sunstudy.md). false: per face only the exact
+  /// mean and bounds, per query point the exact hours — linear in the steps (year-long studies).
+  bool regions = true;
+  std::vector<QueryPoint> points;   ///< query points (see PointHours)
+  double point_snap = 0.01;
 };
 
 struct StudyStats {
@@ -78,15 +96,11 @@ void write_partial(std::ostream& out, const SunHoursMap& map);
 /// recomputed from the scene's faces. \throws InputError naming the path and the line.
 SunHoursMap read_partial(std::istream& in, const std::string& path, const Scene& scene);
 
-/// A query point located in the map: the receiver face whose plane passes nearest it (within
-/// `snap`, the point's chart projection inside the face), and its sun there.
-struct PointHours {
-  QueryPoint point;
-  int face = -1;                    ///< -1: no receiver within the snap distance
-  double distance = 0;              ///< from the face's plane
-  Point2 chart;                     ///< the point in the face's chart
-  long long lo = 0, hi = 0;         ///< seconds; lo < hi on a boundary between regions
-};
+/// The points on the receivers (mask over Scene::faces; empty = every face), their hours zero.
+std::vector<PointHours> resolve_points(const Scene& scene, const std::vector<char>& receivers,
+                                       const std::vector<QueryPoint>& points, double snap);
+/// The points located in a map with regions (FaceSunHours::regions, seconds_at): on a boundary
+/// between regions lo < hi. Tests compare it with the step-by-step sums.
 std::vector<PointHours> locate_points(const Scene& scene, const SunHoursMap& map,
                                       const std::vector<QueryPoint>& points, double snap);
 
