@@ -1,9 +1,11 @@
 // Tests of io/mesh.h and io/scene_json.h: suites mesh_io, scene_json; and bad_input, the
-// catalogue data/bad/ through every reader (mesh files, scene files, CityJSON, GeoJSON).
+// catalogue data/bad/ through every reader (mesh files, scene files, CityJSON, GeoJSON, study
+// files).
 #include "sciagraph/io/cityjson.h"
 #include "sciagraph/io/geojson.h"
 #include "sciagraph/io/mesh.h"
 #include "sciagraph/io/scene_json.h"
+#include "sciagraph/study/series.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -756,7 +758,8 @@ BOOST_AUTO_TEST_SUITE_END()
 // ============================================================================================
 // bad_input: every file under data/bad/ (or the files given after "--") must be rejected with
 // an InputError whose message contains the one line of its sibling FILE.expected. The reader is
-// chosen as a caller would (data/bad/README.md): CityJSON, GeoJSON, a scene (.json), a mesh.
+// chosen as a caller would (data/bad/README.md): a study file (*.study.json: read and expanded
+// into its steps), CityJSON, GeoJSON, a scene (.json), a mesh.
 BOOST_AUTO_TEST_SUITE(bad_input)
 
 namespace {
@@ -777,12 +780,15 @@ void check_bad_file(const std::string& path) {
     BOOST_REQUIRE_MESSAGE(!expected.empty(), path << ".expected is empty");
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    const bool city = io::is_cityjson(path), geo = io::is_geojson(path);
+    const std::string name = fs::path(path).filename().string();
+    const bool is_study = name.size() > 11 && name.compare(name.size() - 11, 11, ".study.json") == 0;
+    const bool city = !is_study && io::is_cityjson(path), geo = !is_study && io::is_geojson(path);
     BOOST_CHECK_MESSAGE(!(city && geo), path << " is recognised as both CityJSON and GeoJSON");
     std::string msg;
     bool thrown = false;
     try {
-      if (city) io::read_cityjson(path);
+      if (is_study) study::expand_steps(study::read_study(path));
+      else if (city) io::read_cityjson(path);
       else if (geo) io::read_geojson(path);
       else if (ext == ".json") io::read_scene(path);
       else io::read_mesh(path);
@@ -812,7 +818,7 @@ BOOST_AUTO_TEST_CASE(files) {
       paths.push_back(e.path().string());
     }
     std::sort(paths.begin(), paths.end());
-    BOOST_CHECK_GE(paths.size(), 50u);  // 24 mesh and scene files, 26 CityJSON and GeoJSON ones
+    BOOST_CHECK_GE(paths.size(), 56u);  // 24 mesh and scene files, 26 CityJSON and GeoJSON ones, 6+ study files
   }
   for (const auto& p : paths) check_bad_file(p);
 }
