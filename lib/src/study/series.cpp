@@ -15,41 +15,12 @@
 #include "study/study_json.h"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace sciagraph::study {
 
 namespace {
 
 constexpr long long kUs = 1000000;
-
-// Days since 1970-01-01 of a proleptic Gregorian date and back (H. Hinnant's public-domain
-// "chrono-compatible low-level date algorithms"); date arithmetic stays out of the sun stage's
-// interface.
-long long days_from_civil(long long y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const long long era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<long long>(doe) - 719468;
-}
-void civil_from_days(long long z, int& y, int& m, int& d) {
-  z += 719468;
-  const long long era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  d = int(doy - (153 * mp + 2) / 5 + 1);
-  m = int(mp < 10 ? mp + 3 : mp - 9);
-  y = int(yoe + era * 400 + (m <= 2));
-}
-long long days_of(const std::string& iso) {  // "YYYY-MM-DD", checked by read_study
-  int y = 0, m = 0, d = 0;
-  std::sscanf(iso.c_str(), "%d-%d-%d", &y, &m, &d);
-  return days_from_civil(y, unsigned(m), unsigned(d));
-}
 
 /// SPA's input for the site at a civil time.
 sun::SpaInput spa_input(const Site& site, const sun::CivilTime& t) {
@@ -89,6 +60,17 @@ Step make_step(const Study& study, const sun::Zone& zone, sun::UtcMicros start, 
 
 }  // namespace
 
+sun::SolarPosition detail::sun_at(const Site& site, sun::UtcMicros t) {
+  const long long day = (t >= 0 ? t : t - (kMicrosPerDay - 1)) / kMicrosPerDay;
+  const long long us = t - day * kMicrosPerDay;
+  sun::CivilTime c;
+  civil_from_days(day, c.year, c.month, c.day);
+  c.hour = int(us / 3600000000LL);
+  c.minute = int(us / 60000000LL % 60);
+  c.second = double(us % 60000000LL) * 1e-6;
+  return sun::solar_position(spa_input(site, c));
+}
+
 std::vector<Step> expand_steps(const Study& study) {
   const sun::Zone zone = detail::site_zone(study);
   const TimeSeries& t = study.times;
@@ -110,16 +92,16 @@ std::vector<Step> expand_steps(const Study& study) {
   } else {
     long long first = 0, last = 0;
     if (t.kind == TimeSeries::Kind::Year) {
-      first = days_from_civil(t.year, 1, 1);
-      last = days_from_civil(t.year, 12, 31);
+      first = detail::days_from_civil(t.year, 1, 1);
+      last = detail::days_from_civil(t.year, 12, 31);
     } else {
-      first = days_of(t.from);
-      last = t.kind == TimeSeries::Kind::Day ? first : days_of(t.to);
+      first = detail::days_of(t.from);
+      last = t.kind == TimeSeries::Kind::Day ? first : detail::days_of(t.to);
     }
     steps.reserve(std::size_t((last - first + 1) * ((t.day_end_seconds - t.day_start_seconds) / t.step_seconds + 1)));
     for (long long day = first; day <= last; ++day) {
       int y = 0, m = 0, d = 0;
-      civil_from_days(day, y, m, d);
+      detail::civil_from_days(day, y, m, d);
       const sun::UtcMicros begin = zone.instant(y, m, d, t.day_start_seconds * kUs);
       const sun::UtcMicros end = zone.instant(y, m, d, t.day_end_seconds * kUs);
       for (sun::UtcMicros s = begin; s < end; s += step) {

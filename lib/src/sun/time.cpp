@@ -179,6 +179,16 @@ CivilTime Zone::civil(UtcMicros t) const {
   return sun::civil(LocalUs((sys + off).time_since_epoch()), off, name_ + " (" + info.abbrev + ")");
 }
 
+double Zone::standard_offset_hours(UtcMicros t) const {
+  if (!tz_) return double(offset_minutes_) / 60.0;
+  // On the system's zoneinfo (USE_OS_TZDB) sys_info::save is only a flag (1 min while daylight
+  // saving is in force, seen on Europe/Amsterdam: offset 7200 s, save 1 min in June), not the
+  // amount: take the offset of the last period before `t` without it.
+  date::sys_info info = tz_->get_info(SysUs{microseconds(t)});
+  for (int i = 0; i < 8 && info.save != minutes(0); ++i) info = tz_->get_info(info.begin - std::chrono::seconds(1));
+  return double(date::floor<minutes>(info.offset).count()) / 60.0;
+}
+
 UtcMicros Zone::instant(int year, int month, int day, long long micros) const {
   const date::year_month_day ymd{date::year(year), date::month(unsigned(month)), date::day(unsigned(day))};
   const LocalUs lt = LocalUs(date::local_days(ymd)) + microseconds(micros);

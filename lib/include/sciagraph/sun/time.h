@@ -54,6 +54,9 @@ class Zone {
   /// to the gap's end (the instant the clocks jump: an interval starting in the gap starts
   /// there), an ambiguous one to the earlier instant. \pre a valid date.
   UtcMicros instant(int year, int month, int day, long long micros) const;
+  /// The zone's standard offset at `t` (without daylight saving), hours east: what a sun-path
+  /// diagram's hour lines are drawn in.
+  double standard_offset_hours(UtcMicros t) const;
   /// "Europe/Amsterdam", "+02:00", "UTC".
   const std::string& name() const { return name_; }
 
