@@ -5,7 +5,7 @@
 #   sciagraph_light     light/      the occlusion engine and the light pass         core
 #   sciagraph_view      view/       cameras, visibility, window clip, depth order   light
 #   sciagraph_render    render/     2D drawings, rasterizer, shading                view
-#   sciagraph_io        io/         readers and writers, one file per format        render; VTK, PNG, JSON
+#   sciagraph_io        io/         readers and writers, one file per format        render, study; VTK, PNG, JSON
 #   sciagraph_baselines baselines/  floating-point methods for comparison           core; Embree
 #   sciagraph_float_pipeline        the float polygon pipeline (CGAL_DEBUG), its own shared object
 #   sciagraph_invariants check/     the exact invariants of a map (invariants.h)    light
@@ -56,7 +56,7 @@ target_link_libraries(sciagraph_render PUBLIC sciagraph_view)
 
 sciagraph_stage(sciagraph_io io)
 target_link_libraries(sciagraph_io
-  PUBLIC  sciagraph_render
+  PUBLIC  sciagraph_render sciagraph_study
   PRIVATE nlohmann_json::nlohmann_json
           VTK::CommonCore VTK::CommonDataModel VTK::IOXML PNG::PNG)
 
