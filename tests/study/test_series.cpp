@@ -279,6 +279,8 @@ BOOST_AUTO_TEST_CASE(bad_studies) {
   has(input_error(write_study(dir, "b.json", kDelft, R"({"instant": "2026-03-21T12:00", "step_minutes": 10})")),
       "times.step_minutes: only with a series of days");
   has(input_error(write_study(dir, "b.json", kDelft, R"({})")), "times: no times");
+  has(input_error(write_study(dir, "b.json", kDelft, R"({"from": "2020-01-01", "to": "2029-12-31", "step_minutes": 1})")),
+      "times: about 5260320 steps (3653 days of 1440), more than 2000000");
   has(input_error(write_study(dir, "b.json", R"({"latitude": 52, "timezone": "UTC"})", R"({"year": 2026})")),
       "site.longitude: missing");
   has(input_error(write_study(dir, "b.json", kDelft, R"({"year": 2026})", R"("points": [{"name": "a", "position": [1, 2]}])")),

@@ -149,11 +149,13 @@ BOOST_AUTO_TEST_CASE(projection) {
 
 // 21 March: the sun rises near east and sets near west. The rising point is off due east by the
 // declination (≤ 0.5° around 21 March) and by the refraction (0.57° lower horizon), which move it
-// along the horizon by at most (0.5° + 0.57°·sin φ)/cos φ: 0.9° at 0.5° N, 2.5° at Delft.
+// along the horizon by at most (0.5° + 0.57°·sin φ)/cos φ (the diurnal circle meets the
+// horizon at 90° − φ): 0.51° at 0.5° N, 1.54° at Delft.
 BOOST_AUTO_TEST_CASE(equinox_rises_east_sets_west) {
   TempDir dir;
-  const struct { double lat, lon, tol; const char* zone; } sites[] = {{0.5, 0.0, 0.9, "UTC"}, {52.0, 4.36, 2.5, "Europe/Amsterdam"}};
+  const struct { double lat, lon; const char* zone; } sites[] = {{0.5, 0.0, "UTC"}, {52.0, 4.36, "Europe/Amsterdam"}};
   for (const auto& site : sites) {
+    const double phi = site.lat * M_PI / 180, tol = (0.5 + 0.57 * std::sin(phi)) / std::cos(phi);
     BOOST_TEST_CONTEXT("latitude " << site.lat) {
       const Study s = study_at(dir, site.lat, site.lon, site.zone, R"({"date": "2026-03-21", "step_minutes": 30})");
       const SunPathDiagram d = sun_path_diagram(s, expand_steps(s));
@@ -165,8 +167,8 @@ BOOST_AUTO_TEST_CASE(equinox_rises_east_sets_west) {
       const SkyPoint& set = p.runs[0].back();
       BOOST_CHECK_EQUAL(rise.elevation, 0.0);
       BOOST_CHECK_EQUAL(set.elevation, 0.0);
-      BOOST_CHECK_LE(std::fabs(rise.azimuth - 90), site.tol);
-      BOOST_CHECK_LE(std::fabs(set.azimuth - 270), site.tol);
+      BOOST_CHECK_LE(std::fabs(rise.azimuth - 90), tol);
+      BOOST_CHECK_LE(std::fabs(set.azimuth - 270), tol);
       BOOST_CHECK_CLOSE(std::hypot(rise.x, rise.y), 1.0, 1e-9);  // on the horizon circle
       for (const SkyPoint& q : p.runs[0]) BOOST_CHECK_GE(q.elevation, 0.0);
     }

@@ -117,6 +117,9 @@ Site read_site(const Access& a, const json& v) {
   return s;
 }
 
+/// At most this many steps (a year at one-minute steps is 525,600).
+constexpr long long kMaxSteps = 2000000;
+
 /// The keys of `times` that choose its kind, in the order they are named in messages.
 const char* const kTimeKinds[] = {"instant", "instants", "date", "from", "year"};
 
@@ -191,6 +194,15 @@ TimeSeries read_times(const Access& a, const json& v, Study& study) {
     if (s == "centre" || s == "center") t.sample_centre = true;
     else if (s == "start") t.sample_centre = false;
     else a.fail(at("sample"), "\"" + s + "\": expected \"centre\" or \"start\"");
+  }
+  if (!list) {  // a bound on the memory of the steps (a few hundred bytes each)
+    const long long days = t.kind == TimeSeries::Kind::Year ? 366
+                           : t.kind == TimeSeries::Kind::Day ? 1
+                                                             : detail::days_of(t.to) - detail::days_of(t.from) + 1;
+    const long long per_day = (t.day_end_seconds - t.day_start_seconds + t.step_seconds - 1) / t.step_seconds;
+    if (days * per_day > kMaxSteps)
+      a.fail(p, "about " + std::to_string(days * per_day) + " steps (" + std::to_string(days) + " days of " +
+                    std::to_string(per_day) + "), more than " + std::to_string(kMaxSteps) + ": take a longer step or fewer days");
   }
   (void)study;
   return t;
