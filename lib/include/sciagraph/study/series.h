@@ -7,11 +7,11 @@
 // minimum sun altitude, the receivers, query points, standards and outputs. Output: the Study and
 // its Steps, in time order. Each step stands for the interval [start, start + seconds) of civil
 // time; its sun position is evaluated at the interval's centre (default, the midpoint rule) or at
-// its start (`"sample": "start"`); an instant of a list stands for the interval of its
-// duration centred on it (or starting at it), so its sun is always the instant's. Days are walked in UTC instants from local midnight to the next
-// local midnight, so a spring-forward day has one hour of steps less and an autumn day one more;
-// a daily window [day_start, day_end) is walked the same way from its start, the last step cut
-// at its end (so the durations sum to the window's length exactly).
+// its start (`"sample": "start"`); an instant of a list stands for the interval of its duration
+// centred on it (or starting at it), so its sun is always the instant's. Days are walked in UTC
+// instants from local midnight to the next local midnight, so a spring-forward day has one hour
+// of steps less and an autumn day one more; a daily window [day_start, day_end) is walked the
+// same way from its start, the last step cut at its end (the durations sum to its length).
 // A step whose sun is below the horizon (the apparent, refraction-corrected elevation <= 0) or
 // below the minimum altitude is kept in the list, marked skipped with its reason, and casts no
 // light pass. Each lit step's direction toward the sun is made exact once (exact_direction.h):
@@ -61,7 +61,7 @@ struct QueryPoint {
 
 struct Study {
   std::string path;                 ///< the study file, for messages
-  std::string scene;                ///< the scene / mesh / CityJSON file, relative paths from the study's folder
+  std::string scene;                ///< the scene / mesh / CityJSON file (as read: resolved against the study's folder; it exists)
   Site site;
   TimeSeries times;
   double min_altitude_deg = 0;      ///< steps with the sun below it are skipped
