@@ -8,6 +8,8 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/select.h"
 #include "sciagraph/io/sun_hours.h"
+#include "sciagraph/io/svg_sun_path.h"
+#include "sciagraph/study/sun_path.h"
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/study/series.h"
 #include "sciagraph/study/sunstudy.h"
@@ -139,6 +141,10 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
                      [&, p = path("sun_hours_")] { io::write_sun_hours_csv(p, scene, map, points); }, 1});
   if (f.vtp)
     tasks.push_back({path("sun_hours.vtp"), [&, p = path("sun_hours.vtp")] { io::write_sun_hours_vtp(p, scene, map); }, 2});
+  if (f.sunpath)
+    tasks.push_back({path("sun_path.svg"), [&, p = path("sun_path.svg")] {
+                       io::write_sun_path_svg(p, study::sun_path_diagram(L.study, L.steps));
+                     }, 1});
   if (f.svg) {
     tasks.push_back({path("sun_hours_plan.svg"),
                      [&, p = path("sun_hours_plan.svg")] { io::write_sun_hours_plan_svg(p, scene, map, ho); }, 1});
