@@ -294,26 +294,27 @@ void write_shadow_range_svg(const std::string& path, const Scene& scene, const s
   auto tone = [&](std::size_t k) { return ramp(maps.size() > 1 ? static_cast<double>(k) / static_cast<double>(maps.size() - 1) * 0.9 : 0.5); };
   std::ostringstream o;
   o << open(W, H, opt.title);
-  o << "<g id=\"faces\">\n";
+  // Back to front, each face with its shadows at every time, so that a roof hides the ground's
+  // shadows under it; the times are classes (time-K) for selection.
+  o << "<g id=\"faces\" fill-rule=\"evenodd\">\n";
   for (int fi : lay.order) {
-    const Face& face = scene.faces[static_cast<std::size_t>(fi)];
-    o << "<path" << face_attrs(scene, static_cast<std::size_t>(fi)) << " d=\"" << region_d(detail::LiftFrame(face), face.region(), to_page)
-      << "\" fill=\"#f4f4f4\" stroke=\"#888\" stroke-width=\"0.5\" fill-rule=\"evenodd\"/>\n";
-  }
-  o << "</g>\n";
-  for (std::size_t k = 0; k < maps.size(); ++k) {
-    const std::string c = tone(k);
-    o << "<g id=\"time-" << k << "\" class=\"shadow-time\" data-time=\"" << xml_escape(labels[k]) << "\" fill=\"" << c
-      << "\" fill-opacity=\"0.22\" stroke=\"" << c << "\" stroke-width=\"0.8\" fill-rule=\"evenodd\">\n";
-    for (int fi : lay.order) {
-      const std::size_t f = static_cast<std::size_t>(fi);
+    const std::size_t f = static_cast<std::size_t>(fi);
+    const Face& face = scene.faces[f];
+    const detail::LiftFrame frame(face);
+    o << "<g" << face_attrs(scene, f) << ">\n<path d=\"" << region_d(frame, face.region(), to_page)
+      << "\" fill=\"#f4f4f4\" stroke=\"#888\" stroke-width=\"0.5\"/>\n";
+    for (std::size_t k = 0; k < maps.size(); ++k) {
       const FaceOcclusion& fo = maps[k].faces[f];
-      if (fo.state != FaceState::Facing) continue;  // attached shadow: the face is dark at every time
-      const detail::LiftFrame frame(scene.faces[f]);
-      for (const PolygonWithHoles2& p : fo.hidden) o << "<path d=\"" << region_d(frame, p, to_page) << "\"/>\n";
+      if (fo.state != FaceState::Facing || fo.hidden.empty()) continue;  // attached shadow: dark at every time
+      const std::string c = tone(k);
+      for (const PolygonWithHoles2& p : fo.hidden)
+        o << "<path class=\"shadow time-" << k << "\" data-time=\"" << xml_escape(labels[k]) << "\" d=\""
+          << region_d(frame, p, to_page) << "\" fill=\"" << c << "\" fill-opacity=\"0.22\" stroke=\"" << c
+          << "\" stroke-width=\"0.8\"/>\n";
     }
     o << "</g>\n";
   }
+  o << "</g>\n";
   o << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"12\">\n<text x=\"" << num(fit.draw_w + 2 * fit.margin + 10)
     << "\" y=\"30\" font-weight=\"bold\">shadows at</text>\n";
   for (std::size_t k = 0; k < maps.size(); ++k) {
