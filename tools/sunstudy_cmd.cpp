@@ -114,6 +114,32 @@ struct StudyArgs {
   bool quiet = false;
 };
 
+/// The shadow-range drawing: the shadows at each whole hour of the study's first day.
+std::string write_range(const Loaded& L, const std::string& out) {
+  study::Study day = L.study;
+  day.times.kind = study::TimeSeries::Kind::Day;
+  day.times.from = L.steps.empty() ? L.study.times.from : sun::format_civil(L.steps.front().start).substr(0, 10);
+  day.times.step_seconds = 3600;
+  day.times.sample_centre = false;
+  std::vector<OcclusionMap> maps;
+  std::vector<std::string> labels;
+  OcclusionOptions lo;
+  lo.jobs = 1;
+  lo.occluder_lists = false;
+  for (const study::Step& s : study::expand_steps(day)) {
+    if (s.skipped || s.start.minute != 0) continue;
+    Light sun;
+    sun.direction = s.exact;
+    maps.push_back(compute_occlusion(L.sf.scene, sun, lo));
+    labels.push_back(sun::format_civil(s.start).substr(11, 5));
+  }
+  const std::string p = (fs::path(out) / "shadow_range.svg").string();
+  io::HeatMapOptions ho;
+  ho.title = "shadow range, " + day.times.from;
+  io::write_shadow_range_svg(p, L.sf.scene, maps, labels, ho);
+  return p;
+}
+
 /// Writes every output of a finished map; returns the files.
 std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& map, const study::StudyStats* stats,
                                    const StudyFormats& f, const std::string& out, int jobs, bool quiet) {
@@ -141,6 +167,8 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
                      [&, p = path("sun_hours_")] { io::write_sun_hours_csv(p, scene, map, points); }, 1});
   if (f.vtp)
     tasks.push_back({path("sun_hours.vtp"), [&, p = path("sun_hours.vtp")] { io::write_sun_hours_vtp(p, scene, map); }, 2});
+  // The shadow range makes its own light passes (the whole hours of the first day): a task too.
+  if (f.range) tasks.push_back({path("shadow_range.svg"), [&] { write_range(L, out); }, 2});
   if (f.sunpath)
     tasks.push_back({path("sun_path.svg"), [&, p = path("sun_path.svg")] {
                        io::write_sun_path_svg(p, study::sun_path_diagram(L.study, L.steps));
@@ -160,32 +188,6 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
   }
   write_outputs(tasks, jobs);
   return wrote;
-}
-
-/// The shadow-range drawing: the shadows at each whole hour of the study's first day.
-std::string write_range(const Loaded& L, const std::string& out) {
-  study::Study day = L.study;
-  day.times.kind = study::TimeSeries::Kind::Day;
-  day.times.from = L.steps.empty() ? L.study.times.from : sun::format_civil(L.steps.front().start).substr(0, 10);
-  day.times.step_seconds = 3600;
-  day.times.sample_centre = false;
-  std::vector<OcclusionMap> maps;
-  std::vector<std::string> labels;
-  OcclusionOptions lo;
-  lo.jobs = 1;
-  lo.occluder_lists = false;
-  for (const study::Step& s : study::expand_steps(day)) {
-    if (s.skipped || s.start.minute != 0) continue;
-    Light sun;
-    sun.direction = s.exact;
-    maps.push_back(compute_occlusion(L.sf.scene, sun, lo));
-    labels.push_back(sun::format_civil(s.start).substr(11, 5));
-  }
-  const std::string p = (fs::path(out) / "shadow_range.svg").string();
-  io::HeatMapOptions ho;
-  ho.title = "shadow range, " + day.times.from;
-  io::write_shadow_range_svg(p, L.sf.scene, maps, labels, ho);
-  return p;
 }
 
 int run_sunstudy(const StudyArgs& a) {
@@ -250,7 +252,6 @@ int run_sunstudy(const StudyArgs& a) {
       io::write_pvd(p, entries);
       wrote.push_back(p);
     }
-    if (f.range) wrote.push_back(write_range(L, a.out));
   }
   const double writing = since(tw);
   long long regions = 0, receivers = 0;
@@ -303,7 +304,6 @@ int run_merge(const MergeArgs& a) {
   make_output_dir(a.out);
   const auto tw = std::chrono::steady_clock::now();
   std::vector<std::string> wrote = write_all(L, map, nullptr, f, a.out, a.jobs, a.quiet);
-  if (f.range) wrote.push_back(write_range(L, a.out));
   std::cout << "merge: " << parts.size() << " partial maps, " << map.steps.size() << " steps, "
             << study::hours_string(map.lit_seconds) << " h of sun at most; merging " << merging << " s, writing "
             << since(tw) << " s, total " << since(t0) << " s; wrote " << joined(wrote) << "\n";
