@@ -7,9 +7,11 @@
 
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/select.h"
+#include "sciagraph/io/standards.h"
 #include "sciagraph/io/sun_hours.h"
 #include "sciagraph/io/vtk.h"
 #include "sciagraph/study/series.h"
+#include "sciagraph/study/standards.h"
 #include "sciagraph/study/sunstudy.h"
 #include "sciagraph/sun/solar.h"
 
@@ -83,6 +85,7 @@ double hours_since(const study::Step& first, const study::Step& s) {
 
 struct Loaded {
   study::Study study;
+  study::Standards standards;       ///< read with the study: a bad key fails before any light pass
   std::vector<study::Step> steps;
   io::SceneFile sf;
   std::vector<char> receivers;
@@ -94,6 +97,7 @@ Loaded load(const std::string& path, const std::string& receivers_override, bool
   Loaded L;
   L.study = study::read_study(path);
   L.steps = study::expand_steps(L.study);
+  L.standards = study::read_standards(L.study);
   L.sf = load_input(L.study.scene);  // read_study resolved it from the study's folder
   for (const auto& d : L.sf.scene.diagnostics)
     if (!quiet) std::cerr << "note: " << d.where << ": " << d.what << "\n";
@@ -106,6 +110,41 @@ Loaded load(const std::string& path, const std::string& receivers_override, bool
   return L;
 }
 
+/// The study's standards, each on its own exact run (study/standards.h): one line per verdict on
+/// stdout, standards.csv; a fail is a finding, not an error (the exit code stays 0).
+struct StandardsOutcome {
+  study::StandardsReport report;
+  std::string json;
+  std::string csv;  ///< the file written, "" = none
+  double seconds = 0;
+};
+
+StandardsOutcome run_standards(const Loaded& L, const std::string& out, int jobs, bool quiet) {
+  StandardsOutcome o;
+  if (L.standards.empty()) return o;
+  const auto t0 = std::chrono::steady_clock::now();
+  study::StandardsOptions so;
+  so.jobs = jobs;
+  if (!quiet)
+    so.progress = [](const std::string& what, long long done, long long total) {
+      std::cerr << "\r" << what << ": " << done << "/" << total << " lit steps" << std::flush;
+      if (done >= total) std::cerr << "\n";
+    };
+  o.report = study::evaluate_standards(L.sf.scene, L.study, L.standards, so);
+  for (const std::string& line : io::standards_lines(o.report)) std::cout << line << "\n";
+  o.json = io::standards_json(o.report);
+  o.csv = (fs::path(out) / "standards.csv").string();
+  io::write_standards_csv(o.csv, o.report);
+  o.seconds = since(t0);
+  return o;
+}
+
+std::string standards_summary(const StandardsOutcome& o) {
+  if (o.csv.empty()) return "";
+  return "standards: " + std::to_string(o.report.passes()) + " pass, " + std::to_string(o.report.fails()) +
+         " fail (" + std::to_string(o.seconds) + " s); ";
+}
+
 struct StudyArgs {
   std::string study, out = "out", formats, receivers, shard;
   int jobs = 0;
@@ -114,7 +153,8 @@ struct StudyArgs {
 
 /// Writes every output of a finished map; returns the files.
 std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& map, const study::StudyStats* stats,
-                                   const StudyFormats& f, const std::string& out, int jobs, bool quiet) {
+                                   const StudyFormats& f, const std::string& out, int jobs, bool quiet,
+                                   const std::string& standards_json) {
   const Scene& scene = L.sf.scene;
   auto path = [&](const std::string& name) { return (fs::path(out) / name).string(); };
   const std::vector<study::PointHours> points = study::locate_points(scene, map, L.study.points, L.study.point_snap);
@@ -132,6 +172,7 @@ std::vector<std::string> write_all(const Loaded& L, const study::SunHoursMap& ma
   rep.steps = &L.steps;
   rep.points = &points;
   rep.stats = stats;
+  rep.standards_json = standards_json;
   if (f.json)
     tasks.push_back({path("sun_hours.json"), [&, p = path("sun_hours.json")] { io::write_sun_hours_json(p, scene, map, rep); }, 2});
   if (f.csv)
@@ -220,7 +261,10 @@ int run_sunstudy(const StudyArgs& a) {
   const study::StudyRun run = study::run_study(L.sf.scene, L.steps, opt);
   const auto tw = std::chrono::steady_clock::now();
   std::vector<std::string> wrote;
+  StandardsOutcome std_out;
   if (!a.shard.empty()) {
+    if (!L.standards.empty() && !a.quiet)
+      std::cerr << "note: " << a.study << ": standards are evaluated by merge, not by a shard\n";
     const std::string p = (fs::path(a.out) / ("sun_hours." + std::to_string(opt.shard + 1) + "-of-" +
                                              std::to_string(opt.shards) + ".partial")).string();
     std::ofstream out(p);
@@ -229,7 +273,9 @@ int run_sunstudy(const StudyArgs& a) {
     if (!out) throw InputError(p, "", "cannot write");
     wrote.push_back(p);
   } else {
-    wrote = write_all(L, run.map, &run.stats, f, a.out, a.jobs, a.quiet);
+    std_out = run_standards(L, a.out, a.jobs, a.quiet);
+    wrote = write_all(L, run.map, &run.stats, f, a.out, a.jobs, a.quiet, std_out.json);
+    if (!std_out.csv.empty()) wrote.push_back(std_out.csv);
     if (f.pvd) {
       std::vector<std::pair<double, std::string>> entries;
       for (int i : run.map.steps) {
@@ -254,7 +300,7 @@ int run_sunstudy(const StudyArgs& a) {
   std::cout << "sunstudy: " << st.steps << " steps (" << st.lit_steps << " with sun, " << st.skipped_steps << " skipped"
             << (a.shard.empty() ? "" : "; shard " + a.shard + ": " + std::to_string(st.computed_steps) + " steps") << "), "
             << receivers << " receivers, " << regions << " regions, " << study::hours_string(run.map.lit_seconds)
-            << " h of sun at most; reading " << L.reading << " s, light passes " << st.seconds_light << " s, overlay "
+            << " h of sun at most; " << standards_summary(std_out) << "reading " << L.reading << " s, light passes " << st.seconds_light << " s, overlay "
             << st.seconds_overlay + st.seconds_merge << " s (" << st.jobs << (st.jobs == 1 ? " process" : " processes")
             << "), writing " << writing << " s, total " << since(t0) << " s; wrote " << joined(wrote) << "\n";
   return 0;
@@ -293,10 +339,12 @@ int run_merge(const MergeArgs& a) {
                                       " steps with sun are in the partial maps given: a shard is missing");
   make_output_dir(a.out);
   const auto tw = std::chrono::steady_clock::now();
-  std::vector<std::string> wrote = write_all(L, map, nullptr, f, a.out, a.jobs, a.quiet);
+  const StandardsOutcome std_out = run_standards(L, a.out, a.jobs, a.quiet);
+  std::vector<std::string> wrote = write_all(L, map, nullptr, f, a.out, a.jobs, a.quiet, std_out.json);
+  if (!std_out.csv.empty()) wrote.push_back(std_out.csv);
   if (f.range) wrote.push_back(write_range(L, a.out));
   std::cout << "merge: " << parts.size() << " partial maps, " << map.steps.size() << " steps, "
-            << study::hours_string(map.lit_seconds) << " h of sun at most; merging " << merging << " s, writing "
+            << study::hours_string(map.lit_seconds) << " h of sun at most; " << standards_summary(std_out) << "merging " << merging << " s, writing "
             << since(tw) << " s, total " << since(t0) << " s; wrote " << joined(wrote) << "\n";
   return 0;
 }
@@ -306,6 +354,9 @@ int run_merge(const MergeArgs& a) {
 std::function<int()> add_sunstudy_command(CLI::App& app) {
   auto args = std::make_shared<StudyArgs>();
   CLI::App* sub = app.add_subcommand("sunstudy", "exact sun-hours maps of a study file (site, times, receivers)");
+  sub->footer("The study's \"standards\" (EN 17037, BRE 209, APSH; docs/sunstudy.md) are evaluated after the map: one "
+              "line per verdict, standards.csv and sun_hours.json's \"standards\". A fail is a finding, not an error: "
+              "the exit code stays 0 (2 on bad input).");
   sub->add_option("study", args->study, "study file (.json; docs/sunstudy.md)")->required();
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--formats", args->formats,

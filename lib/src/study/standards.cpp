@@ -1,0 +1,239 @@
+// study/standards.cpp — evaluate_*() (standards.h): each standard runs the exact sun study on
+// its own steps (a copy of the Study with the standard's day or year, step and minimum altitude,
+// expand_steps) over its own receivers only (the faces its points snap to, or the garden), then
+// reads the verdict from the map.
+#include "sciagraph/study/standards.h"
+
+#include "sciagraph/core/error.h"
+#include "sciagraph/core/select.h"
+#include "sciagraph/study/sunstudy.h"
+#include "study/study_json.h"
+
+#include <cstdio>
+
+namespace sciagraph::study {
+
+namespace {
+
+/// The study with its times replaced by one whole day at `step` seconds and a minimum altitude.
+Study day_study(const Study& study, const std::string& date, long long step, double min_altitude) {
+  Study d = study;
+  d.times = TimeSeries{};
+  d.times.kind = TimeSeries::Kind::Day;
+  d.times.from = d.times.to = date;
+  d.times.step_seconds = step;
+  d.times.sample_centre = study.times.sample_centre;
+  d.min_altitude_deg = min_altitude;
+  return d;
+}
+
+std::vector<QueryPoint> named_points(const Study& study, const std::vector<std::string>& names) {
+  std::vector<QueryPoint> out;
+  for (const std::string& n : names)
+    for (const QueryPoint& q : study.points)
+      if (q.name == n) out.push_back(q);
+  return out;
+}
+
+/// The face each point snaps to (among every face of the scene), as a receiver mask.
+/// \throws InputError(study, key, …) for a point on no face.
+std::vector<char> point_faces(const Scene& scene, const Study& study, const std::vector<QueryPoint>& pts,
+                              const std::string& key) {
+  SunHoursMap probe;
+  probe.faces.resize(scene.faces.size());
+  for (auto& f : probe.faces) f.computed = true;
+  std::vector<char> mask(scene.faces.size(), 0);
+  const std::vector<PointHours> located = locate_points(scene, probe, pts, study.point_snap);
+  for (const PointHours& p : located) {
+    if (p.face < 0)
+      throw InputError(study.path, key, "point '" + p.point.name + "' is on no face of the scene (within point_snap " +
+                                            detail::fmt(study.point_snap) + ")");
+    mask[static_cast<std::size_t>(p.face)] = 1;
+  }
+  return mask;
+}
+
+StudyOptions run_options(const StandardsOptions& opt, const std::vector<char>& receivers, const std::string& name) {
+  StudyOptions so;
+  so.jobs = opt.jobs;
+  so.receivers = receivers;
+  if (opt.progress) so.progress = [p = opt.progress, name](long long d, long long t) { p(name, d, t); };
+  return so;
+}
+
+}  // namespace
+
+std::string en17037_rating(long long seconds) {
+  if (seconds >= 4 * 3600) return "high";
+  if (seconds >= 3 * 3600) return "medium";
+  if (seconds >= 3 * 1800) return "minimum";
+  return "fail";
+}
+
+En17037Result evaluate_en17037(const Scene& scene, const Study& study, const En17037Spec& spec,
+                               const StandardsOptions& opt) {
+  En17037Result r;
+  r.spec = spec;
+  const std::vector<QueryPoint> pts = named_points(study, spec.points);
+  const std::vector<char> mask = point_faces(scene, study, pts, "standards.en17037.points");
+  const std::vector<Step> steps = expand_steps(day_study(study, spec.date, spec.step_seconds, spec.min_altitude_deg));
+  const StudyRun run = run_study(scene, steps, run_options(opt, mask, "EN 17037"));
+  r.steps = static_cast<int>(steps.size());
+  r.lit_steps = run.stats.lit_steps;
+  r.lit_seconds = run.map.lit_seconds;
+  for (const PointHours& p : locate_points(scene, run.map, pts, study.point_snap)) {
+    En17037Point e;
+    e.name = p.point.name;
+    e.face = p.face;
+    e.seconds = p.lo;
+    e.seconds_hi = p.hi;
+    e.rating = en17037_rating(p.lo);
+    r.points.push_back(std::move(e));
+  }
+  return r;
+}
+
+Bre209Result evaluate_bre209(const Scene& scene, const Study& study, const Bre209Spec& spec,
+                             const StandardsOptions& opt) {
+  const std::string option = study.path + ": standards.bre209.receivers";
+  const std::vector<char> mask = select_faces(scene, parse_face_selectors(spec.receivers, option), option);
+  return bre209_on_steps(scene, expand_steps(day_study(study, spec.date, spec.step_seconds, 0)), mask, spec, opt);
+}
+
+Bre209Result bre209_on_steps(const Scene& scene, const std::vector<Step>& steps, const std::vector<char>& mask,
+                             const Bre209Spec& spec, const StandardsOptions& opt) {
+  Bre209Result r;
+  r.spec = spec;
+  const StudyRun run = run_study(scene, steps, run_options(opt, mask, "BRE 209"));
+  // Per slope (scale_sq) the exact chart areas: the 3D area is planar · sqrt(scale_sq).
+  std::vector<std::pair<FT, std::pair<FT, FT>>> by_slope;  // scale_sq → (area, sunny)
+  for (std::size_t f = 0; f < scene.faces.size(); ++f) {
+    if (!mask[f]) continue;
+    const FaceSunHours& h = run.map.faces[f];
+    ++r.faces;
+    FT sunny = 0;
+    for (const HoursRegion& reg : h.regions)
+      if (reg.seconds >= spec.min_seconds) sunny += reg.area.planar;
+    auto it = by_slope.begin();
+    while (it != by_slope.end() && it->first != h.area.scale_sq) ++it;
+    if (it == by_slope.end()) by_slope.push_back({h.area.scale_sq, {h.area.planar, sunny}});
+    else it->second.first += h.area.planar, it->second.second += sunny;
+  }
+  FT area = 0, sunny = 0;
+  bool rational = true;
+  for (const auto& s : by_slope) {
+    const ExactArea a{s.second.first, s.first}, b{s.second.second, s.first};
+    r.area_double += a.value();
+    r.sunny_area_double += b.value();
+    FT ra, rb;
+    rational = rational && a.rational(ra) && b.rational(rb);
+    if (rational) area += ra, sunny += rb;
+  }
+  if (by_slope.size() == 1) {  // one slope: the factor cancels
+    r.exact = true;
+    r.area = ExactArea{by_slope[0].second.first, by_slope[0].first};
+    r.sunny_area = ExactArea{by_slope[0].second.second, by_slope[0].first};
+    r.fraction = r.sunny_area.planar / r.area.planar;
+  } else if (rational) {
+    r.exact = true;
+    r.area = ExactArea{area, 1};
+    r.sunny_area = ExactArea{sunny, 1};
+    r.fraction = sunny / area;
+  }
+  r.fraction_double = r.exact ? to_double(r.fraction) : r.sunny_area_double / r.area_double;
+  // Faces of several irrational slopes: the comparison is made in doubles (flagged by !exact).
+  auto at_least = [&](const FT& t) { return r.exact ? r.fraction >= t : r.fraction_double >= to_double(t); };
+  if (at_least(spec.min_fraction)) {
+    r.pass = true;
+    r.why = "at least " + rational_string(spec.min_fraction);
+  } else if (spec.before && at_least(spec.before_ratio * *spec.before)) {
+    r.pass = true;
+    r.why = "below " + rational_string(spec.min_fraction) + " but at least " + rational_string(spec.before_ratio) +
+            " of before (" + rational_string(*spec.before) + ")";
+  } else {
+    r.why = "below " + rational_string(spec.min_fraction) +
+            (spec.before ? " and below " + rational_string(spec.before_ratio) + " of before (" +
+                               rational_string(*spec.before) + ")"
+                         : std::string());
+  }
+  return r;
+}
+
+ApshResult evaluate_apsh(const Scene& scene, const Study& study, const ApshSpec& spec, const StandardsOptions& opt) {
+  ApshResult r;
+  r.spec = spec;
+  const std::vector<QueryPoint> pts = named_points(study, spec.points);
+  const std::vector<char> mask = point_faces(scene, study, pts, "standards.apsh.points");
+  Study year = study;
+  year.times = TimeSeries{};
+  year.times.kind = TimeSeries::Kind::Year;
+  year.times.year = spec.year;
+  year.times.step_seconds = 3600;  // the probability file's resolution: hours of local time
+  year.min_altitude_deg = 0;
+  std::vector<Step> steps = expand_steps(year);
+  // Weights: seconds × per mille of the step's (month, local hour); a zero weight casts no pass.
+  // Winter (21 September … 21 March, both included) and the rest run apart: disjoint step sets.
+  std::vector<Step> winter = steps, rest = steps;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Step& s = steps[i];
+    const long long w = s.seconds * spec.permille[std::size_t(s.start.month - 1)][std::size_t(s.start.hour)];
+    const bool is_winter = s.start.month < 3 || (s.start.month == 3 && s.start.day <= 21) || s.start.month > 9 ||
+                           (s.start.month == 9 && s.start.day >= 21);
+    for (Step* t : {&winter[i], &rest[i]}) {
+      t->seconds = w;
+      if (w == 0) t->skipped = true;
+    }
+    (is_winter ? rest[i] : winter[i]).skipped = true;
+  }
+  const StudyRun w = run_study(scene, winter, run_options(opt, mask, "APSH winter"));
+  const StudyRun o = run_study(scene, rest, run_options(opt, mask, "APSH"));
+  r.lit_steps = static_cast<int>(w.map.steps.size() + o.map.steps.size());
+  r.total = w.map.lit_seconds + o.map.lit_seconds;
+  const std::vector<PointHours> pw = locate_points(scene, w.map, pts, study.point_snap);
+  const std::vector<PointHours> po = locate_points(scene, o.map, pts, study.point_snap);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ApshPoint a;
+    a.name = pts[i].name;
+    a.face = pw[i].face;
+    a.winter = pw[i].lo;
+    a.annual = pw[i].lo + po[i].lo;
+    if (r.total > 0) {
+      a.annual_share = FT(static_cast<long>(a.annual)) / FT(static_cast<long>(r.total));
+      a.winter_share = FT(static_cast<long>(a.winter)) / FT(static_cast<long>(r.total));
+    }
+    a.pass = a.annual_share >= spec.annual_min && a.winter_share >= spec.winter_min;
+    r.points.push_back(std::move(a));
+  }
+  return r;
+}
+
+StandardsReport evaluate_standards(const Scene& scene, const Study& study, const Standards& st,
+                                   const StandardsOptions& opt) {
+  StandardsReport r;
+  if (st.en17037) r.en17037 = evaluate_en17037(scene, study, *st.en17037, opt);
+  if (st.bre209) r.bre209 = evaluate_bre209(scene, study, *st.bre209, opt);
+  if (st.apsh) r.apsh = evaluate_apsh(scene, study, *st.apsh, opt);
+  return r;
+}
+
+int StandardsReport::passes() const {
+  int n = 0;
+  if (en17037)
+    for (const auto& p : en17037->points) n += p.pass();
+  if (bre209) n += bre209->pass;
+  if (apsh)
+    for (const auto& p : apsh->points) n += p.pass;
+  return n;
+}
+
+int StandardsReport::fails() const {
+  int n = 0;
+  if (en17037)
+    for (const auto& p : en17037->points) n += !p.pass();
+  if (bre209) n += !bre209->pass;
+  if (apsh)
+    for (const auto& p : apsh->points) n += !p.pass;
+  return n;
+}
+
+}  // namespace sciagraph::study
