@@ -105,4 +105,10 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-21T12:00 --tz Mars/Olympus 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && test \"$out\" = 'sciagraph: error: --tz Mars/Olympus: unknown time zone (expected an IANA name such as Europe/Amsterdam, Z, or +hh:mm)'")
   add_test(NAME cli:sun-bad-input
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 91 --lon 4.36 --time 2026-03-21T12:00 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--lat 91: outside' && out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-29T02:30 --tz Europe/Amsterdam 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'spring-forward gap'")
+  # Standards (docs/sunstudy.md, "Standards"): the example's verdicts, and a fail that is a finding
+  # (exit 0, counted in the summary), not an error.
+  add_test(NAME cli:sunstudy-standards
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sunstudy ${PROJECT_SOURCE_DIR}/data/studies/standards_example.study.json -q --formats json,csv -o ${CMAKE_CURRENT_BINARY_DIR}/cli-standards) && echo \"$out\" && echo \"$out\" | grep -q 'standards: 7 pass, 0 fail' && echo \"$out\" | grep -q '^EN 17037 north block ground floor: 7 h 40 min (23/3 h) of sun on 2026-03-21 above 10°: high$' && test -s ${CMAKE_CURRENT_BINARY_DIR}/cli-standards/standards.csv")
+  add_test(NAME cli:sunstudy-standards-fail
+           COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sunstudy ${PROJECT_SOURCE_DIR}/data/studies/standards_fail.study.json -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli-standards-fail); rc=$?; echo \"$out\"; test $rc -eq 0 && echo \"$out\" | grep -q 'standards: 0 pass, 1 fail' && echo \"$out\" | grep -q '^BRE 209 id:garden: 0.0 % (0) of 400 m² (1 face) gets at least 11 h of sun on 2026-03-21, below 1/2: fail$'")
 endif()

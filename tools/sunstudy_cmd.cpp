@@ -141,8 +141,9 @@ StandardsOutcome run_standards(const Loaded& L, const std::string& out, int jobs
 
 std::string standards_summary(const StandardsOutcome& o) {
   if (o.csv.empty()) return "";
-  return "standards: " + std::to_string(o.report.passes()) + " pass, " + std::to_string(o.report.fails()) +
-         " fail (" + std::to_string(o.seconds) + " s); ";
+  std::ostringstream s;
+  s << "standards: " << o.report.passes() << " pass, " << o.report.fails() << " fail (" << o.seconds << " s); ";
+  return s.str();
 }
 
 struct StudyArgs {
@@ -289,7 +290,7 @@ int run_sunstudy(const StudyArgs& a) {
     }
     if (f.range) wrote.push_back(write_range(L, a.out));
   }
-  const double writing = since(tw);
+  const double writing = since(tw) - std_out.seconds;
   long long regions = 0, receivers = 0;
   for (const auto& h : run.map.faces)
     if (h.computed) {
@@ -338,8 +339,8 @@ int run_merge(const MergeArgs& a) {
     throw InputError("", "merge", std::to_string(map.steps.size()) + " of the study's " + std::to_string(lit) +
                                       " steps with sun are in the partial maps given: a shard is missing");
   make_output_dir(a.out);
-  const auto tw = std::chrono::steady_clock::now();
   const StandardsOutcome std_out = run_standards(L, a.out, a.jobs, a.quiet);
+  const auto tw = std::chrono::steady_clock::now();
   std::vector<std::string> wrote = write_all(L, map, nullptr, f, a.out, a.jobs, a.quiet, std_out.json);
   if (!std_out.csv.empty()) wrote.push_back(std_out.csv);
   if (f.range) wrote.push_back(write_range(L, a.out));

@@ -25,6 +25,15 @@ std::string num(double x, const char* f = "%g") {
   return b;
 }
 
+/// The rational when short, else its size (the digits are in the JSON and the CSV).
+std::string short_rational(const FT& x) {
+  const std::string t = rational_string(x);
+  if (t.size() <= 24) return t;
+  const auto slash = t.find('/');
+  return "exact: a " + std::to_string(slash) + "/" + std::to_string(t.size() - slash - 1) +
+         "-digit rational, in standards.csv";
+}
+
 std::string percent(const FT& share) { return num(100 * to_double(share), "%.1f") + " %"; }
 
 /// APSH weights are second · per mille: probable hours = w / 3600 / 1000.
@@ -120,6 +129,7 @@ Json apsh_json(const study::ApshResult& r) {
     q["annual_exact"] = rational_string(p.annual_share);
     q["winter"] = to_double(p.winter_share);
     q["winter_exact"] = rational_string(p.winter_share);
+    if (p.on_boundary) q["on_boundary"] = true;
     q["pass"] = p.pass;
     pts.push_back(q);
   }
@@ -151,7 +161,7 @@ std::vector<std::string> standards_lines(const study::StandardsReport& rep) {
   }
   if (rep.bre209) {
     const auto& r = *rep.bre209;
-    std::string f = r.exact ? rational_string(r.fraction) + " (" + percent(r.fraction) + ")"
+    std::string f = r.exact ? percent(r.fraction) + " (" + short_rational(r.fraction) + ")"
                             : num(r.fraction_double) + " (" + num(100 * r.fraction_double, "%.1f") +
                                   " %; a double: faces of several slopes)";
     out.push_back("BRE 209 " + r.spec.receivers + ": " + f + " of " + num(r.area_double) + " m² (" +

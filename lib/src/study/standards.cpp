@@ -10,6 +10,7 @@
 #include "study/study_json.h"
 
 #include <cstdio>
+#include <functional>
 
 namespace sciagraph::study {
 
@@ -159,11 +160,46 @@ Bre209Result bre209_on_steps(const Scene& scene, const std::vector<Step>& steps,
   return r;
 }
 
+namespace {
+
+/// Sun of the steps at points, without a map: per lit step the light pass over the points' faces
+/// only, each point located in its face's lit part (inside: lit; on its boundary: only `hi`).
+/// `add(step, point, lit_lo, lit_hi)` is called for every lit step and point.
+void points_pass(const Scene& scene, const std::vector<Step>& steps, const std::vector<PointHours>& located,
+                 const std::vector<char>& mask, const StandardsOptions& opt, const std::string& name,
+                 const std::function<void(const Step&, std::size_t, bool, bool)>& add) {
+  OcclusionOptions lo;
+  lo.jobs = 1;
+  lo.receivers = mask;
+  lo.occluder_lists = false;
+  long long total = 0, done = 0;
+  for (const Step& s : steps) total += !s.skipped;
+  for (const Step& s : steps) {
+    if (s.skipped) continue;
+    Light sun;
+    sun.type = Light::Type::Sun;
+    sun.direction = s.exact;
+    const OcclusionMap m = compute_occlusion(scene, sun, lo);
+    for (std::size_t i = 0; i < located.size(); ++i) {
+      const FaceOcclusion& fo = m.faces[static_cast<std::size_t>(located[i].face)];
+      const int where = fo.state == FaceState::Facing ? locate(fo.exposed, located[i].chart) : -1;
+      add(s, i, where > 0, where >= 0);
+    }
+    if (opt.progress) opt.progress(name, ++done, total);
+  }
+}
+
+}  // namespace
+
 ApshResult evaluate_apsh(const Scene& scene, const Study& study, const ApshSpec& spec, const StandardsOptions& opt) {
   ApshResult r;
   r.spec = spec;
   const std::vector<QueryPoint> pts = named_points(study, spec.points);
   const std::vector<char> mask = point_faces(scene, study, pts, "standards.apsh.points");
+  SunHoursMap probe;  // the points' faces and charts
+  probe.faces.resize(scene.faces.size());
+  for (std::size_t f = 0; f < mask.size(); ++f) probe.faces[f].computed = mask[f] != 0;
+  const std::vector<PointHours> located = locate_points(scene, probe, pts, study.point_snap);
   Study year = study;
   year.times = TimeSeries{};
   year.times.kind = TimeSeries::Kind::Year;
@@ -172,37 +208,31 @@ ApshResult evaluate_apsh(const Scene& scene, const Study& study, const ApshSpec&
   year.min_altitude_deg = 0;
   std::vector<Step> steps = expand_steps(year);
   // Weights: seconds × per mille of the step's (month, local hour); a zero weight casts no pass.
-  // Winter (21 September … 21 March, both included) and the rest run apart: disjoint step sets.
-  std::vector<Step> winter = steps, rest = steps;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const Step& s = steps[i];
-    const long long w = s.seconds * spec.permille[std::size_t(s.start.month - 1)][std::size_t(s.start.hour)];
-    const bool is_winter = s.start.month < 3 || (s.start.month == 3 && s.start.day <= 21) || s.start.month > 9 ||
-                           (s.start.month == 9 && s.start.day >= 21);
-    for (Step* t : {&winter[i], &rest[i]}) {
-      t->seconds = w;
-      if (w == 0) t->skipped = true;
-    }
-    (is_winter ? rest[i] : winter[i]).skipped = true;
+  for (Step& s : steps) {
+    s.seconds *= spec.permille[std::size_t(s.start.month - 1)][std::size_t(s.start.hour)];
+    if (s.seconds == 0) s.skipped = true;
+    if (!s.skipped) r.total += s.seconds, ++r.lit_steps;
   }
-  const StudyRun w = run_study(scene, winter, run_options(opt, mask, "APSH winter"));
-  const StudyRun o = run_study(scene, rest, run_options(opt, mask, "APSH"));
-  r.lit_steps = static_cast<int>(w.map.steps.size() + o.map.steps.size());
-  r.total = w.map.lit_seconds + o.map.lit_seconds;
-  const std::vector<PointHours> pw = locate_points(scene, w.map, pts, study.point_snap);
-  const std::vector<PointHours> po = locate_points(scene, o.map, pts, study.point_snap);
+  r.points.resize(pts.size());
+  std::vector<long long> annual_hi(pts.size(), 0), winter_hi(pts.size(), 0);
+  points_pass(scene, steps, located, mask, opt, "APSH", [&](const Step& s, std::size_t i, bool lo, bool hi) {
+    // Winter: 21 September … 21 March, both included (local dates).
+    const int m = s.start.month, d = s.start.day;
+    const bool winter = m < 3 || (m == 3 && d <= 21) || m > 9 || (m == 9 && d >= 21);
+    ApshPoint& a = r.points[i];
+    if (lo) a.annual += s.seconds, a.winter += winter ? s.seconds : 0;
+    if (hi) annual_hi[i] += s.seconds, winter_hi[i] += winter ? s.seconds : 0;
+  });
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    ApshPoint a;
+    ApshPoint& a = r.points[i];
     a.name = pts[i].name;
-    a.face = pw[i].face;
-    a.winter = pw[i].lo;
-    a.annual = pw[i].lo + po[i].lo;
+    a.face = located[i].face;
+    a.on_boundary = annual_hi[i] != a.annual;
     if (r.total > 0) {
       a.annual_share = FT(static_cast<long>(a.annual)) / FT(static_cast<long>(r.total));
       a.winter_share = FT(static_cast<long>(a.winter)) / FT(static_cast<long>(r.total));
     }
     a.pass = a.annual_share >= spec.annual_min && a.winter_share >= spec.winter_min;
-    r.points.push_back(std::move(a));
   }
   return r;
 }

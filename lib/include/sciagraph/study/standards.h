@@ -16,7 +16,9 @@
 //   the probability of sunshine of its (month, local hour) from a CSV file; at each window point
 //   the weighted sun as a share of the weighted sun of an unobstructed horizontal plane (the
 //   year's total); pass when the annual share >= 25 % and the winter one (21 September to
-//   21 March, of the same annual total) >= 5 %.
+//   21 March, of the same annual total) >= 5 %. Only the points are needed: each step's light
+//   pass over the points' faces, the point located in the lit part (no map: a year's overlay of
+//   a whole façade's shadow edges costs minutes where the passes cost a second).
 // Exact: every run is the exact sun-hours map (sunstudy.h); hours are whole seconds, APSH weights
 // are whole numbers (a step's seconds times its probability in per mille), the BRE area fraction
 // is an exact rational when the chosen faces' areas are rational or share one slope, and every
@@ -72,7 +74,8 @@ struct Standards {
   bool empty() const { return !en17037 && !bre209 && !apsh; }
 };
 
-/// Reads `study.raw_json` (empty: no standards) and the APSH probability file.
+/// Reads `study.raw_json` (empty: no standards) and the APSH probability file; read_study calls
+/// it too, so a study whose standards are bad does not read.
 /// \throws InputError naming the study file and the key, or the CSV file and its line.
 Standards read_standards(const Study& study);
 
@@ -114,6 +117,7 @@ struct ApshPoint {
   std::string name;
   int face = -1;
   long long annual = 0, winter = 0;       ///< weighted seconds (second · per mille)
+  bool on_boundary = false;               ///< some step's shadow edge passes through the point (counted unlit)
   FT annual_share = 0, winter_share = 0;  ///< of ApshResult::total
   bool pass = false;
 };
