@@ -315,4 +315,56 @@ BOOST_AUTO_TEST_CASE(bad_probability_files_name_the_line) {
   BOOST_CHECK_EQUAL(error(""), p + ": empty probability file (expected the header \"month,hour,probability\")");
 }
 
+BOOST_AUTO_TEST_CASE(the_report_carries_the_exact_figures) {
+  Scene s;
+  add_mesh(s, ground(0, 0, 10, 10));
+  add_mesh(s, box(0, -1, 0, 10, 0, 3, "wall"));
+  std::vector<char> garden(s.faces.size(), 0);
+  garden[0] = 1;
+  Bre209Spec spec;
+  spec.date = "2026-03-21";
+  spec.receivers = "id:ground";
+  StandardsReport rep;
+  rep.bre209 = bre209_on_steps(s, {step(0, Vector3(0, -1, 1), 3 * 3600), step(1, Vector3(0, -1, 2), 3600)}, garden, spec);
+  // y < 1.5 gets nothing, 1.5 < y < 3 gets 1 h, the rest 4 h: 70 of 100 get 2 h.
+  BOOST_CHECK(rep.bre209->fraction == FT(7) / 10);
+  const std::string j = io::standards_json(rep);
+  BOOST_CHECK(j.find("\"fraction_exact\":\"7/10\"") != std::string::npos);
+  BOOST_CHECK(j.find("\"pass\":1,\"fail\":0") != std::string::npos);
+  const std::vector<std::string> lines = io::standards_lines(rep);
+  BOOST_REQUIRE_EQUAL(lines.size(), 1u);
+  BOOST_CHECK_EQUAL(lines[0], "BRE 209 id:ground: 70.0 % (7/10) of 100 m² (1 face) gets at least 2 h of sun on "
+                              "2026-03-21, at least 1/2: pass");
+  test::TempDir dir("standards_csv");
+  io::write_standards_csv(dir.file("standards.csv"), rep);
+  std::ifstream in(dir.file("standards.csv"));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  BOOST_CHECK_EQUAL(header, "standard,subject,face,measure,exact,value,threshold,verdict");
+  BOOST_CHECK_EQUAL(row, "BRE 209,id:ground,,area fraction with at least 2 h on 2026-03-21,7/10,0.69999999999999996,1/2,pass");
+}
+
+BOOST_AUTO_TEST_CASE(points_and_receivers_that_match_nothing_are_named) {
+  Scene s;
+  add_mesh(s, box(0, 0, 0, 10, 10, 10, "house"));
+  const Study study = delft({{"in the air", {5, -3, 5}}});
+  En17037Spec en;
+  en.date = "2026-03-21";
+  en.min_altitude_deg = 10;
+  en.step_seconds = 3600;
+  en.points = {"in the air"};
+  BOOST_CHECK_EXCEPTION(evaluate_en17037(s, study, en), InputError, [](const InputError& e) {
+    return std::string(e.what()) == "test.study.json: standards.en17037.points: point 'in the air' is on no face of "
+                                    "the scene (within point_snap 0.01)";
+  });
+  Bre209Spec bre;
+  bre.date = "2026-03-21";
+  bre.receivers = "id:garden";
+  bre.step_seconds = 3600;
+  BOOST_CHECK_EXCEPTION(evaluate_bre209(s, study, bre), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("standards.bre209.receivers") != std::string::npos;
+  });
+}
+
 BOOST_AUTO_TEST_SUITE_END()
