@@ -2,7 +2,6 @@
 // key is checked when read (type, range, unknown siblings), and so are the zone and the instants
 // (a time in a spring-forward gap), so that a study that reads expands without an error.
 #include "sciagraph/study/series.h"
-#include "sciagraph/study/standards.h"
 
 #include "study/series_detail.h"
 #include "study/study_json.h"
@@ -270,10 +269,7 @@ Study read_study(const std::string& path) {
     const json& f = a.array(root["formats"], "formats");
     for (std::size_t i = 0; i < f.size(); ++i) s.formats.push_back(a.string(f[i], detail::index_path("formats", i)));
   }
-  if (root.contains("standards")) {
-    s.raw_json = a.object(root["standards"], "standards").dump();
-    read_standards(s);  // checked now (keys, dates, points, the probability file), read again when evaluated
-  }
+  if (root.contains("standards")) s.raw_json = a.object(root["standards"], "standards").dump();
   return s;
 }
 

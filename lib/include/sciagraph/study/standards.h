@@ -74,8 +74,8 @@ struct Standards {
   bool empty() const { return !en17037 && !bre209 && !apsh; }
 };
 
-/// Reads `study.raw_json` (empty: no standards) and the APSH probability file; read_study calls
-/// it too, so a study whose standards are bad does not read.
+/// Reads `study.raw_json` (empty: no standards) and the APSH probability file. read_study keeps
+/// the object as text; the commands call this right after it, before any light pass.
 /// \throws InputError naming the study file and the key, or the CSV file and its line.
 Standards read_standards(const Study& study);
 
