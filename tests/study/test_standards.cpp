@@ -238,6 +238,8 @@ BOOST_AUTO_TEST_CASE(apsh_on_a_south_wall_is_the_weighted_share_of_the_year) {
   BOOST_CHECK_EQUAL(r.points[0].winter, winter);
   BOOST_CHECK(r.points[0].annual_share == FT(static_cast<long>(annual)) / FT(static_cast<long>(total)));
   BOOST_CHECK(r.points[0].pass);
+  BOOST_CHECK_SMALL(r.points[0].facing_deg - 180, 1e-9);  // the wall y = 0 faces -y: due south (a double)
+  BOOST_CHECK_EQUAL(r.points[1].facing_deg, 0);
   BOOST_CHECK_EQUAL(r.points[1].annual, north);  // summer mornings and evenings only
   BOOST_CHECK_EQUAL(r.points[1].winter, north_winter);
   BOOST_CHECK(north_winter < north / 10);

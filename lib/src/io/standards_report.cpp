@@ -130,6 +130,8 @@ Json apsh_json(const study::ApshResult& r) {
     q["winter"] = to_double(p.winter_share);
     q["winter_exact"] = rational_string(p.winter_share);
     if (p.on_boundary) q["on_boundary"] = true;
+    q["facing_deg"] = p.facing_deg < 0 ? Json() : Json(p.facing_deg);
+    q["faces_within_90_of_south"] = p.facing_deg >= 90 && p.facing_deg <= 270;
     q["pass"] = p.pass;
     pts.push_back(q);
   }
@@ -172,7 +174,7 @@ std::vector<std::string> standards_lines(const study::StandardsReport& rep) {
   if (rep.apsh) {
     const auto& r = *rep.apsh;
     for (const auto& p : r.points)
-      out.push_back("APSH " + p.name + ": " + percent(p.annual_share) + " annual, " + percent(p.winter_share) +
+      out.push_back("APSH " + p.name + (p.facing_deg < 0 ? std::string(" (horizontal)") : " (facing " + num(p.facing_deg, "%.0f") + "°)") + ": " + percent(p.annual_share) + " annual, " + percent(p.winter_share) +
                     " in winter of " + num(probable_hours(r.total), "%.1f") + " probable sunlight hours in " +
                     std::to_string(r.spec.year) + " (at least " + percent(r.spec.annual_min) + " and " +
                     percent(r.spec.winter_min) + "): " + (p.pass ? "pass" : "fail"));

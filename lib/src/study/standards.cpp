@@ -9,6 +9,7 @@
 #include "sciagraph/study/sunstudy.h"
 #include "study/study_json.h"
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -189,6 +190,17 @@ void points_pass(const Scene& scene, const std::vector<Step>& steps, const std::
   }
 }
 
+/// A face's outward azimuth from north (eastward, degrees), north = +y turned `north_deg`
+/// counter-clockwise (solar.h); -1 when its normal is within about 0.1° of vertical.
+double facing_azimuth(const Face& f, double north_deg) {
+  const double nx = to_double(f.normal.x()), ny = to_double(f.normal.y()), nz = to_double(f.normal.z());
+  if (std::hypot(nx, ny) < 2e-3 * std::abs(nz)) return -1;
+  const double t = north_deg * M_PI / 180;
+  const double north = -std::sin(t) * nx + std::cos(t) * ny, east = std::cos(t) * nx + std::sin(t) * ny;
+  const double az = std::atan2(east, north) * 180 / M_PI;
+  return az < 0 ? az + 360 : az;
+}
+
 }  // namespace
 
 ApshResult evaluate_apsh(const Scene& scene, const Study& study, const ApshSpec& spec, const StandardsOptions& opt) {
@@ -228,6 +240,7 @@ ApshResult evaluate_apsh(const Scene& scene, const Study& study, const ApshSpec&
     a.name = pts[i].name;
     a.face = located[i].face;
     a.on_boundary = annual_hi[i] != a.annual;
+    a.facing_deg = facing_azimuth(scene.faces[static_cast<std::size_t>(a.face)], study.site.north_deg);
     if (r.total > 0) {
       a.annual_share = FT(static_cast<long>(a.annual)) / FT(static_cast<long>(r.total));
       a.winter_share = FT(static_cast<long>(a.winter)) / FT(static_cast<long>(r.total));

@@ -118,6 +118,9 @@ struct ApshPoint {
   int face = -1;
   long long annual = 0, winter = 0;       ///< weighted seconds (second · per mille)
   bool on_boundary = false;               ///< some step's shadow edge passes through the point (counted unlit)
+  /// The face's outward azimuth from the site's north (degrees, eastward; -1: a horizontal face).
+  /// BR 209 applies APSH to windows facing within 90° of due south: reported, not enforced.
+  double facing_deg = -1;
   FT annual_share = 0, winter_share = 0;  ///< of ApshResult::total
   bool pass = false;
 };
