@@ -79,11 +79,16 @@ En17037Result evaluate_en17037(const Scene& scene, const Study& study, const En1
   const std::vector<QueryPoint> pts = named_points(study, spec.points);
   const std::vector<char> mask = point_faces(scene, study, pts, "standards.en17037.points");
   const std::vector<Step> steps = expand_steps(day_study(study, spec.date, spec.step_seconds, spec.min_altitude_deg));
-  const StudyRun run = run_study(scene, steps, run_options(opt, mask, "EN 17037"));
+  // Only the points are needed: their sun summed step by step (no overlay, linear in the steps).
+  StudyOptions so = run_options(opt, mask, "EN 17037");
+  so.regions = false;
+  so.points = pts;
+  so.point_snap = study.point_snap;
+  const StudyRun run = run_study(scene, steps, so);
   r.steps = static_cast<int>(steps.size());
   r.lit_steps = run.stats.lit_steps;
   r.lit_seconds = run.map.lit_seconds;
-  for (const PointHours& p : locate_points(scene, run.map, pts, study.point_snap)) {
+  for (const PointHours& p : run.map.points) {
     En17037Point e;
     e.name = p.point.name;
     e.face = p.face;

@@ -117,6 +117,9 @@ Site read_site(const Access& a, const json& v) {
   return s;
 }
 
+/// At most this many steps (a year at one-minute steps is 525,600).
+constexpr long long kMaxSteps = 2000000;
+
 /// The keys of `times` that choose its kind, in the order they are named in messages.
 const char* const kTimeKinds[] = {"instant", "instants", "date", "from", "year"};
 
@@ -192,6 +195,15 @@ TimeSeries read_times(const Access& a, const json& v, Study& study) {
     else if (s == "start") t.sample_centre = false;
     else a.fail(at("sample"), "\"" + s + "\": expected \"centre\" or \"start\"");
   }
+  if (!list) {  // a bound on the memory of the steps (a few hundred bytes each)
+    const long long days = t.kind == TimeSeries::Kind::Year ? 366
+                           : t.kind == TimeSeries::Kind::Day ? 1
+                                                             : detail::days_of(t.to) - detail::days_of(t.from) + 1;
+    const long long per_day = (t.day_end_seconds - t.day_start_seconds + t.step_seconds - 1) / t.step_seconds;
+    if (days * per_day > kMaxSteps)
+      a.fail(p, "about " + std::to_string(days * per_day) + " steps (" + std::to_string(days) + " days of " +
+                    std::to_string(per_day) + "), more than " + std::to_string(kMaxSteps) + ": take a longer step or fewer days");
+  }
   (void)study;
   return t;
 }
@@ -244,7 +256,7 @@ Study read_study(const std::string& path) {
   const Access a{path};
   a.object(root, "");
   a.known_keys(root, "", {"comment", "scene", "site", "times", "min_altitude_deg", "receivers", "points",
-                          "point_snap", "formats", "standards"});
+                          "point_snap", "formats", "standards", "map"});
   Study s;
   s.path = path;
   if (root.contains("comment")) a.string(root["comment"], "comment");
@@ -268,6 +280,12 @@ Study read_study(const std::string& path) {
   if (root.contains("formats")) {
     const json& f = a.array(root["formats"], "formats");
     for (std::size_t i = 0; i < f.size(); ++i) s.formats.push_back(a.string(f[i], detail::index_path("formats", i)));
+  }
+  if (root.contains("map")) {
+    const std::string m = a.string(root["map"], "map");
+    if (m != "regions" && m != "totals")
+      a.fail("map", "expected \"regions\" (the exact regions of constant sun hours) or \"totals\" (per face and point only), got \"" + m + "\"");
+    s.regions = m == "regions";
   }
   if (root.contains("standards")) s.raw_json = a.object(root["standards"], "standards").dump();
   return s;

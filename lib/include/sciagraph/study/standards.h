@@ -19,7 +19,7 @@
 //   21 March, of the same annual total) >= 5 %. Only the points are needed: each step's light
 //   pass over the points' faces, the point located in the lit part (no map: a year's overlay of
 //   a whole façade's shadow edges costs minutes where the passes cost a second).
-// Exact: every run is the exact sun-hours map (sunstudy.h); hours are whole seconds, APSH weights
+// Exact: every run is the exact sun study (sunstudy.h; EN 17037 and APSH at the points only); hours are whole seconds, APSH weights
 // are whole numbers (a step's seconds times its probability in per mille), the BRE area fraction
 // is an exact rational when the chosen faces' areas are rational or share one slope, and every
 // threshold is the rational of the decimal written. Approximate: the sun positions (SPA, each
