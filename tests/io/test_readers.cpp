@@ -6,6 +6,7 @@
 #include "sciagraph/io/mesh.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/study/series.h"
+#include "sciagraph/study/standards.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -787,7 +788,12 @@ void check_bad_file(const std::string& path) {
     std::string msg;
     bool thrown = false;
     try {
-      if (is_study) study::expand_steps(study::read_study(path));
+      if (is_study) {
+        // As the commands load a study: read, its standards checked, expanded.
+        const study::Study st = study::read_study(path);
+        study::read_standards(st);
+        study::expand_steps(st);
+      }
       else if (city) io::read_cityjson(path);
       else if (geo) io::read_geojson(path);
       else if (ext == ".json") io::read_scene(path);
