@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Install the Debian packages sciagraph needs (idempotent, --no-install-recommends), then
 # configure (Ninja, ccache) and build into ./build. Usage: scripts/setup.sh [build-dir]
+# python3-distributed and shellcheck: the sharded-run examples (examples/dask_sunstudy.py, run by
+# /usr/bin/python3; examples/slurm_sunstudy.sh) and their tests (ctest -R cli:sunstudy).
 # `scripts/setup.sh --packages-only [EXTRA_PACKAGE...]` installs the packages (and the extra ones,
 # e.g. clang for scripts/fuzz.sh) and stops: the checked builds reuse this list.
 set -euo pipefail
@@ -16,6 +18,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libopenmesh-dev
   libvtk9-dev libboost-test-dev nlohmann-json3-dev libcli11-dev libpng-dev libtbb-dev
   libgoogle-perftools-dev libembree-dev libhowardhinnant-date-dev
+  python3-distributed shellcheck
 )
 missing=()
 for p in "${packages[@]}" ${extra[@]+"${extra[@]}"}; do

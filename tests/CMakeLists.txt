@@ -105,4 +105,15 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-21T12:00 --tz Mars/Olympus 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && test \"$out\" = 'sciagraph: error: --tz Mars/Olympus: unknown time zone (expected an IANA name such as Europe/Amsterdam, Z, or +hh:mm)'")
   add_test(NAME cli:sun-bad-input
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sun --lat 91 --lon 4.36 --time 2026-03-21T12:00 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--lat 91: outside' && out=$($<TARGET_FILE:sciagraph_cli> sun --lat 52 --lon 4.36 --time 2026-03-29T02:30 --tz Europe/Amsterdam 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'spring-forward gap'")
+  # Sharded sun studies (docs/sunstudy.md, "Sharded runs") on data/studies/shards.study.json:
+  # 3 shards merged, --jobs 2, the dask and Slurm examples each give the whole run's map
+  # (sun_hours.json but "stats", the CSVs byte for byte); merge refuses a missing, a duplicated
+  # and a foreign shard, --shard refuses k outside 1..N; the comparison itself detects a change.
+  foreach(case shards-merge jobs dask slurm-local slurm-submit slurm-lint merge-missing merge-duplicate merge-foreign
+          shard-range compare-detects)
+    add_test(NAME cli:sunstudy-${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_sunstudy.sh ${case} $<TARGET_FILE:sciagraph_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli-sunstudy)
+    set_tests_properties(cli:sunstudy-${case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
