@@ -111,6 +111,9 @@ void check_same(const SunHoursMap& a, const SunHoursMap& b) {
       BOOST_CHECK(symmetric_difference_area({x.regions[k].polygon}, {y.regions[k].polygon}) == 0);
     }
     BOOST_CHECK(x.mean_seconds == y.mean_seconds);
+    // the steps behind the map, not the partials' regions (sun_hours.json's "partial_steps")
+    BOOST_CHECK_EQUAL(x.partial_steps, y.partial_steps);
+    BOOST_CHECK_EQUAL(x.constant_seconds, y.constant_seconds);
   }
 }
 

@@ -287,7 +287,15 @@ SunHoursMap merge_maps(const Scene& scene, const std::vector<SunHoursMap>& parts
       }
       for (const HoursRegion& r : h.regions) b.add({r.polygon}, r.seconds, false);
     }
-    if (computed) out.faces[f] = b.finish(scene.faces[f]);
+    if (!computed) continue;
+    FaceSunHours& m = out.faces[f] = b.finish(scene.faces[f]);
+    // The overlay counted the partials' regions; the map counts the steps behind them.
+    m.partial_steps = 0;
+    m.constant_seconds = 0;
+    for (const SunHoursMap& p : parts) {
+      m.partial_steps += p.faces[f].partial_steps;
+      m.constant_seconds += p.faces[f].constant_seconds;
+    }
   }
   return out;
 }
@@ -302,7 +310,8 @@ void write_partial(std::ostream& out, const SunHoursMap& map) {
   for (std::size_t f = 0; f < map.faces.size(); ++f) {
     const FaceSunHours& h = map.faces[f];
     if (!h.computed) continue;
-    out << "face " << f << " regions " << h.regions.size() << '\n';
+    out << "face " << f << " regions " << h.regions.size() << " partial_steps " << h.partial_steps
+        << " constant_seconds " << h.constant_seconds << '\n';
     for (const HoursRegion& r : h.regions) {
       out << "region " << r.seconds << " holes " << r.polygon.number_of_holes() << '\n';
       write_ring(out, r.polygon.outer_boundary());
@@ -357,6 +366,10 @@ SunHoursMap read_partial(std::istream& in, const std::string& path, const Scene&
     if (nr == 0) r.fail("a face without regions");
     FaceSunHours& h = map.faces[f];
     h.computed = true;
+    r.expect("partial_steps");
+    h.partial_steps = r.number<int>("the number of steps that lit part of the face");
+    r.expect("constant_seconds");
+    h.constant_seconds = r.number<long long>("the seconds of the steps that lit the whole face");
     for (std::size_t k = 0; k < nr; ++k) {
       r.next("a region");
       r.expect("region");
