@@ -13,6 +13,7 @@
 #include "sciagraph/study/sunstudy.h"
 #include "sciagraph/sun/solar.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -61,13 +62,25 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// What ties partial maps to their study: the study file's bytes, the scene's faces, the receivers.
+/// What ties partial maps to their study: the study file's bytes, the scene's faces (their
+/// vertices: the study file names its scene by path, and the scene may change under the same
+/// name — a partial of another scene with as many faces must not merge), the receivers.
 std::string fingerprint(const study::Study& s, const Scene& scene, const std::vector<char>& receivers) {
   std::ifstream in(s.path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   std::size_t h = std::hash<std::string>{}(text.str());
-  h ^= std::hash<std::string>{}(std::string(receivers.begin(), receivers.end())) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
+  mix(std::hash<std::string>{}(std::string(receivers.begin(), receivers.end())));
+  auto mix_ring = [&](const std::vector<Point3>& ring) {
+    mix(ring.size());
+    for (const Point3& p : ring)
+      for (int i = 0; i < 3; ++i) mix(std::hash<double>{}(to_double(p[i])));
+  };
+  for (const Face& f : scene.faces) {
+    mix_ring(f.vertices);
+    for (const auto& hole : f.holes) mix_ring(hole);
+  }
   std::ostringstream o;
   o << fs::path(s.path).filename().string() << " faces=" << scene.faces.size() << " hash=" << std::hex << h;
   return o.str();
@@ -287,10 +300,21 @@ int run_merge(const MergeArgs& a) {
   const study::SunHoursMap map = study::merge_maps(L.sf.scene, parts, a.parts);
   const double merging = since(tm);
   int lit = 0;
-  for (const auto& s : L.steps) lit += !s.skipped;
-  if (static_cast<int>(map.steps.size()) != lit)
+  std::vector<int> missing;  // lit steps no partial map holds (map.steps is ascending)
+  for (const auto& s : L.steps) {
+    if (s.skipped) continue;
+    ++lit;
+    if (!std::binary_search(map.steps.begin(), map.steps.end(), s.index)) missing.push_back(s.index);
+  }
+  if (!missing.empty())
     throw InputError("", "merge", std::to_string(map.steps.size()) + " of the study's " + std::to_string(lit) +
-                                      " steps with sun are in the partial maps given: a shard is missing");
+                                      " steps with sun are in the partial maps given: " +
+                                      std::to_string(missing.size()) + " missing (steps " +
+                                      std::to_string(missing.front()) + " to " + std::to_string(missing.back()) +
+                                      "): a shard is missing");
+  if (static_cast<int>(map.steps.size()) != lit)
+    throw InputError("", "merge", "the partial maps hold " + std::to_string(map.steps.size()) +
+                                      " steps, the study has " + std::to_string(lit) + " with sun");
   make_output_dir(a.out);
   const auto tw = std::chrono::steady_clock::now();
   std::vector<std::string> wrote = write_all(L, map, nullptr, f, a.out, a.jobs, a.quiet);
