@@ -108,9 +108,9 @@ if(TARGET sciagraph_cli)
   # Sharded sun studies (docs/sunstudy.md, "Sharded runs") on data/studies/shards.study.json:
   # 3 shards merged, --jobs 2, the dask and Slurm examples each give the whole run's map
   # (sun_hours.json but "stats", the CSVs byte for byte); merge refuses a missing, a duplicated
-  # and a foreign shard, --shard refuses k outside 1..N; the comparison itself detects a change.
+  # and a foreign shard (another study file, or the same one beside another scene), --shard refuses k outside 1..N; the comparison itself detects a change.
   foreach(case shards-merge jobs dask slurm-local slurm-submit slurm-lint merge-missing merge-duplicate merge-foreign
-          shard-range compare-detects)
+          merge-foreign-scene shard-range compare-detects)
     add_test(NAME cli:sunstudy-${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_sunstudy.sh ${case} $<TARGET_FILE:sciagraph_cli>
                      ${CMAKE_CURRENT_BINARY_DIR}/cli-sunstudy)

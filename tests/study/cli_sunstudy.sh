@@ -2,7 +2,7 @@
 # The sharded sun study end to end (ctest -R cli:sunstudy; tests/CMakeLists.txt):
 #   tests/study/cli_sunstudy.sh CASE SCIAGRAPH WORK_DIR
 # CASE: shards-merge, jobs, dask, slurm-local, slurm-submit, slurm-lint, merge-missing, merge-duplicate,
-# merge-foreign, shard-range, compare-detects. The study is data/studies/shards.study.json.
+# merge-foreign, merge-foreign-scene, shard-range, compare-detects. The study is data/studies/shards.study.json.
 # Each case runs in WORK_DIR/CASE (removed first) and exits non-zero with a line saying what
 # failed; 77 (ctest: skipped) when dask.distributed is not installed for the dask case.
 set -euo pipefail
@@ -97,8 +97,8 @@ case $case_ in
     ;;
   merge-missing)
     shards3
-    # The lecture study's midsummer day: 72 steps, 49 with sun (17 + 16 + 16 in the shards).
-    refused "merge: 33 of the study's 49 steps with sun are in the partial maps given: 16 missing \(steps [0-9]+ to [0-9]+\)" \
+    # The lecture study's midsummer day: 72 steps, 50 with sun (16 + 17 + 17 in the shards).
+    refused "merge: 33 of the study's 50 steps with sun are in the partial maps given: 17 missing \(steps [0-9]+ to [0-9]+\)" \
       "$sciagraph" merge "$study" shard-1/sun_hours.1-of-3.partial shard-3/sun_hours.3-of-3.partial -o m -q
     test ! -e m || fail "the refused merge wrote outputs"
     ;;
@@ -115,6 +115,20 @@ case $case_ in
     "$sciagraph" sunstudy other.study.json --shard 1/3 -o other -q --jobs 1
     shards3
     refused "other/sun_hours.1-of-3.partial: fingerprint: is a partial map of 'other.study.json .*', not of shards.study.json" \
+      "$sciagraph" merge "$study" other/sun_hours.1-of-3.partial shard-2/sun_hours.2-of-3.partial \
+      shard-3/sun_hours.3-of-3.partial -o m -q
+    test ! -e m || fail "the refused merge wrote outputs"
+    ;;
+  merge-foreign-scene)
+    # The same study file (name and bytes) beside another scene of as many faces (the ground a
+    # unit longer): its shard 1 does not belong with ours either.
+    mkdir -p x/studies x/scenes
+    cp "$study" x/studies/
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d["meshes"][0]["vertices"][1][0] += 1; json.dump(d, open(sys.argv[2], "w"))' \
+      "$src/data/scenes/lecture.json" x/scenes/lecture.json
+    "$sciagraph" sunstudy x/studies/shards.study.json --shard 1/3 -o other -q --jobs 1
+    shards3
+    refused "other/sun_hours.1-of-3.partial: fingerprint: is a partial map of 'shards.study.json faces=[0-9]+ hash=[0-9a-f]+', not of shards.study.json" \
       "$sciagraph" merge "$study" other/sun_hours.1-of-3.partial shard-2/sun_hours.2-of-3.partial \
       shard-3/sun_hours.3-of-3.partial -o m -q
     test ! -e m || fail "the refused merge wrote outputs"
