@@ -14,8 +14,8 @@ Why the bytes come back rather than a path: the workers then need no output dire
 with the client (only the binary, the study file and its scene at the same paths, read-only), a
 worker's scratch space is freed as soon as its task ends, and a task that dask re-runs on another
 worker (a lost worker, --retries) cannot leave a half-written partial where the merge looks.
-A partial is small next to the work (the lecture study's are a few kB; a day of a city district
-a few MB), so the copy through the scheduler costs little.
+A partial is small next to the work (a day of the lecture study or of the DH_01 district: 70-300
+kB per shard), so the copy through the scheduler costs little.
 
 --workers W starts a LocalCluster of W worker processes with one thread each (each task is one
 single-threaded sciagraph process); --scheduler ADDRESS (tcp://host:8786) uses a running cluster.
@@ -82,7 +82,10 @@ def parse_args(argv):
     a.sciagraph = os.path.abspath(a.sciagraph)
     if not os.access(a.sciagraph, os.X_OK):
         ap.error(f"--sciagraph {a.sciagraph}: not an executable (build it: ninja -C build tools/sciagraph)")
-    a.study = os.path.abspath(a.study)  # the workers may run in other directories
+    # The workers may run in other directories: they get the absolute path. The merge runs here
+    # with the path as given, which sun_hours.json records ("study"), as one run would.
+    a.study_given = a.study
+    a.study = os.path.abspath(a.study)
     return a
 
 
@@ -135,7 +138,7 @@ def main(argv=None):
             cluster.close()
     t_shards = time.monotonic() - t0
     parts = [results[k][0] for k in range(1, n + 1)]
-    cmd = [a.sciagraph, "merge", a.study, *parts, "-o", a.out, "-q"]
+    cmd = [a.sciagraph, "merge", a.study_given, *parts, "-o", a.out, "-q"]
     if a.formats:
         cmd += ["--formats", a.formats]
     tm = time.monotonic()

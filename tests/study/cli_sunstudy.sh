@@ -16,16 +16,21 @@ cd "$work"
 
 fail() { echo "cli_sunstudy $case_: FAILED: $*" >&2; exit 1; }
 
-# The reference: the whole study in one process.
-whole() { "$sciagraph" sunstudy "$study" -o whole -q --jobs 1 --formats json,csv; }
+# The reference: the whole study in one process, every output but the .pvd.
+whole() { "$sciagraph" sunstudy "$study" -o whole -q --jobs 1; }
 
-# A run's outputs against the whole run's: sun_hours.json but its "stats", and the CSVs byte for byte.
+# A run's outputs against the whole run's: sun_hours.json but its "stats"; every other file
+# (CSVs, VTP, SVGs) byte for byte.
 same_as_whole() {
+  local f n=0
   python3 "$compare" whole/sun_hours.json "$1/sun_hours.json" || fail "$1/sun_hours.json differs from the whole run's"
-  for f in sun_hours_regions.csv sun_hours_faces.csv sun_hours_points.csv; do
-    cmp "whole/$f" "$1/$f" || fail "$1/$f differs from the whole run's"
+  for f in whole/*; do
+    if [ ! -f "$f" ] || [ "${f##*/}" = sun_hours.json ]; then continue; fi
+    cmp "$f" "$1/${f##*/}" || fail "$1/${f##*/} differs from the whole run's"
+    n=$((n + 1))
   done
-  echo "cli_sunstudy $case_: $1 is the whole run's map"
+  [ "$n" -ge 7 ] || fail "only $n outputs besides sun_hours.json"
+  echo "cli_sunstudy $case_: $1 is the whole run's map (sun_hours.json and $n files the same)"
 }
 
 shards3() {  # shards 1..3 of 3 into shard-k/
@@ -50,12 +55,12 @@ case $case_ in
     shards3
     for k in 1 2 3; do test -s "shard-$k/sun_hours.$k-of-3.partial" || fail "no partial of shard $k"; done
     "$sciagraph" merge "$study" shard-3/sun_hours.3-of-3.partial shard-1/sun_hours.1-of-3.partial \
-      shard-2/sun_hours.2-of-3.partial -o merged --formats json,csv
+      shard-2/sun_hours.2-of-3.partial -o merged
     same_as_whole merged
     ;;
   jobs)
     whole
-    "$sciagraph" sunstudy "$study" -o jobs2 -q --jobs 2 --formats json,csv
+    "$sciagraph" sunstudy "$study" -o jobs2 -q --jobs 2
     same_as_whole jobs2
     ;;
   dask)
@@ -65,8 +70,7 @@ case $case_ in
     done
     [ -n "$py" ] || { echo "cli_sunstudy dask: skipped: no python3 with dask.distributed (apt-get install python3-distributed)"; exit 77; }
     whole
-    out=$("$py" "$src/examples/dask_sunstudy.py" "$study" dask --shards 3 --workers 2 --sciagraph "$sciagraph" \
-          --formats json,csv)
+    out=$("$py" "$src/examples/dask_sunstudy.py" "$study" dask --shards 3 --workers 2 --sciagraph "$sciagraph")
     echo "$out"
     [ "$(echo "$out" | grep -c '^dask_sunstudy: shard [123]/3 done')" = 3 ] || fail "not 3 shards reported"
     echo "$out" | tail -n 1 | grep -q '^dask_sunstudy: shards.study.json in 3 shards on a LocalCluster of 2 workers: .*wrote dask' ||
