@@ -43,24 +43,39 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
 // Measured (perf, .vtp of a one-mesh city of 10,000 boxes): Face::lift and the exact chart area
 // per cell built lazy constructions only to convert them to doubles — 40 % of the writer. The
 // same enclosures in interval arithmetic, without the construction DAG.
+// The intervals are the tightest around the exact values (the plane's, the points'), not the
+// lazy approximations: those are tighter or wider depending on what forced the exact value
+// before (a light pass does for the faces' planes, a merge of shards' partial maps does not), and
+// the same exact map must give the same doubles (sun_hours.vtp of a merge and of one run).
 LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
-  const auto& pl = CGAL::approx(f.plane);
-  a_[0] = pl.a();
-  a_[1] = pl.b();
-  a_[2] = pl.c();
-  d_ = pl.d();
-  scale_ = std::sqrt(CGAL::to_double(f.area_scale_sq()));
+  const auto& pl = CGAL::exact(f.plane);
+  a_[0] = CGAL::to_interval(pl.a());
+  a_[1] = CGAL::to_interval(pl.b());
+  a_[2] = CGAL::to_interval(pl.c());
+  d_ = CGAL::to_interval(pl.d());
+  scale_ = std::sqrt(CGAL::to_double(CGAL::exact(f.area_scale_sq())));
 }
+
+namespace {
+
+/// Coordinate i of p as the tightest interval around its exact value (see LiftFrame's comment).
+CGAL::Interval_nt<false> exact_interval(const Point2& p, int i) {
+  const auto& e = CGAL::exact(p);  // no lazy node per coordinate (p.x() would make one)
+  return CGAL::to_interval(i == 0 ? e.x() : e.y());
+}
+
+}  // namespace
 
 std::array<double, 3> LiftFrame::lift(const Point2& p) const {
   using I = CGAL::Interval_nt<false>;
-  const auto& q = CGAL::approx(p);  // no lazy node per coordinate (p.x() would make one)
-  const I u = q.x(), v = q.y();
+  const I u = exact_interval(p, 0), v = exact_interval(p, 1);
   I x[3];
   x[ua_] = u;
   x[ub_] = v;
   x[axis_] = -(a_[ua_] * u + a_[ub_] * v + d_) / a_[axis_];
-  return {CGAL::to_double(x[0]), CGAL::to_double(x[1]), CGAL::to_double(x[2])};
+  // + 0.0: an exact 0 comes out as -0.0 or 0.0 depending on the signs of the terms' intervals
+  // (the plane z = 0: -(0·u + 0·v + 0)/c); -0.0 + 0.0 is 0.0.
+  return {CGAL::to_double(x[0]) + 0.0, CGAL::to_double(x[1]) + 0.0, CGAL::to_double(x[2]) + 0.0};
 }
 
 double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f, const Polygon2& ring) {
@@ -71,8 +86,8 @@ double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& 
   for (std::size_t k = 0; k < n; ++k) {
     const std::array<double, 3> p = f.lift(ring[k]);
     ids[k] = points->InsertNextPoint(p[0], p[1], p[2]);
-    u[k] = CGAL::approx(ring[k]).x();
-    v[k] = CGAL::approx(ring[k]).y();
+    u[k] = exact_interval(ring[k], 0);
+    v[k] = exact_interval(ring[k], 1);
   }
   polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
   I twice(0);  // relative to the first vertex: less cancellation far from the origin

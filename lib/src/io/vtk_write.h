@@ -31,7 +31,9 @@ class LiftFrame {
  public:
   explicit LiftFrame(const Face& f);
   /// The 3D point of f's plane above chart point p, as doubles (inside the interval enclosure
-  /// of Face::lift(p), which is exact).
+  /// of Face::lift(p), which is exact), from the tightest intervals around p's exact value —
+  /// evaluated if p is still lazy — so that the same exact point gives the same doubles however
+  /// it was computed (a merged sun-hours map and one run's; zeros without sign).
   std::array<double, 3> lift(const Point2& p) const;
   double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) as a double
 
