@@ -149,8 +149,8 @@ def main(argv=None):
     t_merge = time.monotonic() - tm
     secs = [results[k][1]["seconds"] for k in range(1, n + 1)]
     print(f"dask_sunstudy: {os.path.basename(a.study)} in {n} shards on {described}: shards "
-          f"{min(secs):.2f}-{max(secs):.2f} s each (sum {sum(secs):.2f} s, {t_shards:.2f} s wall with the cluster's "
-          f"start), merge {t_merge:.2f} s, total {time.monotonic() - t0:.2f} s; wrote {a.out} "
+          f"{min(secs):.2f}-{max(secs):.2f} s each (sum {sum(secs):.2f} s, {t_shards:.2f} s wall"
+          f"{' with the cluster' + chr(39) + 's start' if cluster is not None else ''}), merge {t_merge:.2f} s, total {time.monotonic() - t0:.2f} s; wrote {a.out} "
           f"(merge: {p.stdout.strip().split('; wrote ')[0].removeprefix('merge: ')})")
     return 0
 
