@@ -111,4 +111,15 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sunstudy ${PROJECT_SOURCE_DIR}/data/studies/standards_example.study.json -q --formats json,csv -o ${CMAKE_CURRENT_BINARY_DIR}/cli-standards) && echo \"$out\" && echo \"$out\" | grep -q 'standards: 7 pass, 0 fail' && echo \"$out\" | grep -q '^EN 17037 north block ground floor: 7 h 40 min (23/3 h) of sun on 2026-03-21 above 10°: high$' && test -s ${CMAKE_CURRENT_BINARY_DIR}/cli-standards/standards.csv")
   add_test(NAME cli:sunstudy-standards-fail
            COMMAND sh -c "out=$($<TARGET_FILE:sciagraph_cli> sunstudy ${PROJECT_SOURCE_DIR}/data/studies/standards_fail.study.json -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli-standards-fail); rc=$?; echo \"$out\"; test $rc -eq 0 && echo \"$out\" | grep -q 'standards: 0 pass, 1 fail' && echo \"$out\" | grep -q '^BRE 209 id:garden: 0.0 % (0) of 400 m² (1 face) gets at least 11 h of sun on 2026-03-21, below 1/2: fail$'")
+  # Sharded sun studies (docs/sunstudy.md, "Sharded runs") on data/studies/shards.study.json:
+  # 3 shards merged, --jobs 2, the dask and Slurm examples each give the whole run's map
+  # (sun_hours.json but "stats", the CSVs byte for byte); merge refuses a missing, a duplicated
+  # and a foreign shard (another study file, or the same one beside another scene), --shard refuses k outside 1..N; the comparison itself detects a change.
+  foreach(case shards-merge jobs dask slurm-local slurm-submit slurm-lint merge-missing merge-duplicate merge-foreign
+          merge-foreign-scene shard-range compare-detects)
+    add_test(NAME cli:sunstudy-${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_sunstudy.sh ${case} $<TARGET_FILE:sciagraph_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli-sunstudy)
+    set_tests_properties(cli:sunstudy-${case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
