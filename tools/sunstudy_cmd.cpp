@@ -354,7 +354,18 @@ int run_merge(const MergeArgs& a) {
     if (parts[k].fingerprint != fp)
       throw InputError(a.parts[k], "fingerprint", "is a partial map of '" + parts[k].fingerprint + "', not of " + fp);
   const auto tm = std::chrono::steady_clock::now();
-  const study::SunHoursMap map = study::merge_maps(L.sf.scene, parts, a.parts);
+  study::SunHoursMap map = study::merge_maps(L.sf.scene, parts, a.parts);
+  // The partial form keeps each point's seconds, the study its name and place.
+  std::vector<study::PointHours> points =
+      study::resolve_points(L.sf.scene, L.receivers, L.study.points, L.study.point_snap);
+  if (points.size() != map.points.size())
+    throw InputError(a.parts[0], "points", "has " + std::to_string(map.points.size()) + " query points, the study " +
+                                               std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    points[i].lo = map.points[i].lo;
+    points[i].hi = map.points[i].hi;
+  }
+  map.points = std::move(points);
   const double merging = since(tm);
   int lit = 0;
   std::vector<int> missing;  // lit steps no partial map holds (map.steps is ascending)
