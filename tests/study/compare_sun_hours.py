@@ -77,7 +77,7 @@ def main():
               f"{json.dumps(x)[:200]} vs {json.dumps(y)[:200]}", file=sys.stderr)
         return 1
     print(f"compare_sun_hours: equal but the timings ({len(a['faces'])} faces, "
-          f"{sum(len(f.get('regions', [])) for f in a['faces'])} regions)")
+          f"{sum(len(f.get('regions') or []) for f in a['faces'])} regions)")
     return 0
 
 
