@@ -7,6 +7,7 @@
 #include "sciagraph/study/standards.h"
 #include "sciagraph/study/sunstudy.h"
 #include "support.h"
+#include "study/study_steps.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -43,14 +44,7 @@ long long south_wall_seconds(const std::vector<Step>& steps, double min_alt) {
   return s;
 }
 
-Step step(int index, Vector3 dir, long long seconds) {
-  Step s;
-  s.index = index;
-  s.seconds = seconds;
-  s.exact = dir;
-  s.direction = {to_double(dir.x()), to_double(dir.y()), to_double(dir.z())};
-  return s;
-}
+Step step(int index, Vector3 dir, long long seconds) { return test::lit_step(index, dir, seconds); }
 
 /// Writes `text` to `dir/name`, returns the path.
 std::string write(const test::TempDir& dir, const std::string& name, const std::string& text) {

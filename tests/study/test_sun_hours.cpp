@@ -6,6 +6,7 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/study/sunstudy.h"
 #include "support.h"
+#include "study/study_steps.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -32,15 +33,7 @@ void add_lit(FaceHoursBuilder& b, const std::vector<PolygonWithHoles2>& lit, lon
   b.add(lit, area(lit), seconds, false);
 }
 
-/// A lit step toward `dir` lasting `seconds`.
-Step step(int index, Vector3 dir, long long seconds) {
-  Step s;
-  s.index = index;
-  s.seconds = seconds;
-  s.exact = dir;
-  s.direction = {to_double(dir.x()), to_double(dir.y()), to_double(dir.z())};
-  return s;
-}
+Step step(int index, Vector3 dir, long long seconds) { return test::lit_step(index, dir, seconds); }
 
 /// Points strictly inside a region: the centroids of (up to `k`) triangles of its triangulation.
 std::vector<Point2> interior_points(const PolygonWithHoles2& p, std::size_t k) {

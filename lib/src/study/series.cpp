@@ -91,13 +91,7 @@ std::vector<Step> expand_steps(const Study& study) {
     }
   } else {
     long long first = 0, last = 0;
-    if (t.kind == TimeSeries::Kind::Year) {
-      first = detail::days_from_civil(t.year, 1, 1);
-      last = detail::days_from_civil(t.year, 12, 31);
-    } else {
-      first = detail::days_of(t.from);
-      last = t.kind == TimeSeries::Kind::Day ? first : detail::days_of(t.to);
-    }
+    detail::day_range(t, first, last);
     steps.reserve(std::size_t((last - first + 1) * ((t.day_end_seconds - t.day_start_seconds) / t.step_seconds + 1)));
     for (long long day = first; day <= last; ++day) {
       int y = 0, m = 0, d = 0;

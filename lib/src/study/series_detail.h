@@ -53,4 +53,15 @@ inline constexpr long long kMicrosPerDay = 86400LL * 1000000LL;
 /// SPA's position of the sun at the site at the UTC instant `t` (the day's events not computed).
 sun::SolarPosition sun_at(const Site& site, sun::UtcMicros t);
 
+/// The first and last day (days_from_civil) of a Day, Range or Year series.
+inline void day_range(const TimeSeries& t, long long& first, long long& last) {
+  if (t.kind == TimeSeries::Kind::Year) {
+    first = days_from_civil(t.year, 1, 1);
+    last = days_from_civil(t.year, 12, 31);
+  } else {
+    first = days_of(t.from);
+    last = t.kind == TimeSeries::Kind::Day ? first : days_of(t.to);
+  }
+}
+
 }  // namespace sciagraph::study::detail

@@ -39,13 +39,7 @@ std::vector<long long> study_days(const Study& study, const std::vector<Step>& s
     all.assign(s.begin(), s.end());
   } else {
     long long first = 0, last = 0;
-    if (t.kind == TimeSeries::Kind::Year) {
-      first = detail::days_from_civil(t.year, 1, 1);
-      last = detail::days_from_civil(t.year, 12, 31);
-    } else {
-      first = detail::days_of(t.from);
-      last = t.kind == TimeSeries::Kind::Day ? first : detail::days_of(t.to);
-    }
+    detail::day_range(t, first, last);
     for (long long d = first; d <= last; ++d) all.push_back(d);
   }
   if (int(all.size()) <= max_days) return all;
