@@ -114,6 +114,14 @@ Loaded load(const std::string& path, const std::string& receivers_override, bool
   L.steps = study::expand_steps(L.study);
   L.standards = study::read_standards(L.study);
   L.sf = load_input(L.study.scene);  // read_study resolved it from the study's folder
+  if (L.study.site.north_from_crs) {  // "north_deg": "crs": the steps' directions need the scene's north
+    L.study.site.north_deg = study::grid_convergence(L.sf.scene.crs, L.study.site.latitude, L.study.site.longitude,
+                                                     path, "site.north_deg");
+    L.steps = study::expand_steps(L.study);
+    if (!quiet)
+      std::cerr << "note: " << path << ": site.north_deg from the scene's CRS " << L.sf.scene.crs << ": "
+                << L.study.site.north_deg << " deg\n";
+  }
   for (const auto& d : L.sf.scene.diagnostics)
     if (!quiet) std::cerr << "note: " << d.where << ": " << d.what << "\n";
   const std::string sel = receivers_override.empty() ? L.study.receivers : receivers_override;

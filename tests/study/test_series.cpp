@@ -10,6 +10,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -307,6 +308,35 @@ BOOST_AUTO_TEST_CASE(bad_studies) {
   BOOST_CHECK_EQUAL(s.points[0].position[1], 2.5);
   BOOST_CHECK_EQUAL(s.raw_json, R"({"bre209":{"area":"garden"}})");
   BOOST_CHECK_EQUAL(s.scene, kData + "/scenes/lecture.json");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(study_crs_north)
+
+// The grid convergence: RD New at Delft (the examples' hand value, −0.81°), at Amersfoort (0),
+// UTM 31N east of its central meridian 3° E (positive: true north counter-clockwise of grid
+// north), 32N west of 9° E (negative), the southern zones' sign flips with sin φ; others refused.
+BOOST_AUTO_TEST_CASE(meridian_convergence_of_known_crs) {
+  using sciagraph::study::grid_convergence;
+  const double rd = grid_convergence("https://www.opengis.net/def/crs/EPSG/0/7415", 52.0, 4.36, "s.json", "site.north_deg");
+  BOOST_CHECK_CLOSE(rd, (4.36 - 5.38720621) * std::sin(52.0 * M_PI / 180), 1e-9);
+  BOOST_CHECK(rd < -0.80 && rd > -0.82);
+  BOOST_CHECK_SMALL(grid_convergence("EPSG:28992", 52.155, 5.38720621, "s.json", "x"), 1e-9);
+  const double u31 = grid_convergence("EPSG:32631", 52.0, 4.36, "s.json", "x");
+  BOOST_CHECK_CLOSE(u31, std::atan(std::tan(1.36 * M_PI / 180) * std::sin(52.0 * M_PI / 180)) * 180 / M_PI, 1e-9);
+  BOOST_CHECK(u31 > 1.07 && u31 < 1.08);
+  BOOST_CHECK(grid_convergence("EPSG:25832", 52.0, 8.0, "s.json", "x") < 0);
+  BOOST_CHECK(grid_convergence("EPSG:32733", -33.9, 18.4, "s.json", "x") < 0);  // Cape Town, 15° E
+  try {
+    grid_convergence("EPSG:4326", 52, 4, "s.json", "site.north_deg");
+    BOOST_ERROR("EPSG:4326 accepted");
+  } catch (const sciagraph::InputError& e) {
+    const std::string m = e.what();
+    BOOST_CHECK_MESSAGE(m.find("s.json") != std::string::npos && m.find("site.north_deg") != std::string::npos &&
+                            m.find("EPSG:4326") != std::string::npos, m);
+  }
+  BOOST_CHECK_THROW(grid_convergence("", 52, 4, "s.json", "site.north_deg"), sciagraph::InputError);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -105,7 +105,12 @@ Site read_site(const Access& a, const json& v) {
                     at("timezone"));
   if (s.zone.empty()) a.fail(at("timezone"), "empty (an IANA zone such as Europe/Amsterdam, UTC, or +hh:mm)");
   if (v.contains("elevation")) s.elevation = a.number_in(v["elevation"], at("elevation"), -6500000, 1e8);
-  if (v.contains("north_deg")) s.north_deg = a.number_in(v["north_deg"], at("north_deg"), -360, 360);
+  if (v.contains("north_deg")) {
+    if (v["north_deg"].is_string() && v["north_deg"].get<std::string>() == "crs")
+      s.north_from_crs = true;  // the command sets it from the scene's CRS (grid_convergence)
+    else
+      s.north_deg = a.number_in(v["north_deg"], at("north_deg"), -360, 360);
+  }
   if (v.contains("pressure")) {
     s.pressure = a.number_in(v["pressure"], at("pressure"), 0, 5000);
     if (s.pressure == 0) a.fail(at("pressure"), "value 0 out of range (0, 5000] mbar");
@@ -250,6 +255,28 @@ void check_instants(const Study& s) {
 }
 
 }  // namespace
+
+double grid_convergence(const std::string& crs, double latitude, double longitude, const std::string& path,
+                        const std::string& element) {
+  std::size_t end = crs.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(crs[end - 1]))) --end;
+  std::size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(crs[begin - 1]))) --begin;
+  const long code = begin < end ? std::stol(crs.substr(begin, end - begin)) : -1;
+  constexpr double deg = 3.14159265358979323846 / 180;
+  if (code == 28992 || code == 7415) return (longitude - 5.38720621) * std::sin(latitude * deg);
+  const bool utm = (code > 32600 && code <= 32660) || (code > 32700 && code <= 32760) || (code > 25800 && code <= 25860);
+  if (utm) {
+    const double lambda0 = 6.0 * static_cast<double>(code % 100) - 183;
+    return std::atan(std::tan((longitude - lambda0) * deg) * std::sin(latitude * deg)) / deg;
+  }
+  if (crs.empty())
+    throw InputError(path, element, "\"crs\": the scene has no CRS (its file names none); give north_deg in degrees");
+  throw InputError(path, element,
+                   "\"crs\": the scene's CRS \"" + crs +
+                       "\" is not one whose grid convergence sciagraph knows (EPSG 28992 / 7415 RD New, UTM 326zz, "
+                       "327zz, 258zz); give north_deg in degrees");
+}
 
 Study read_study(const std::string& path) {
   const json root = detail::parse_file(path);

@@ -35,6 +35,7 @@ struct Site {
   double elevation = 0;                ///< metres above sea level
   std::string zone;                    ///< IANA name, fixed offset "+01:00", "UTC" (time.h)
   double north_deg = 0;                ///< the scene's north: +y turned counter-clockwise (solar.h)
+  bool north_from_crs = false;         ///< "north_deg": "crs": north_deg from the scene's CRS (grid_convergence)
   double pressure = 1013.25, temperature = 12;  ///< mbar, °C (refraction)
   bool refraction = true;
   double delta_t = 69.2, delta_ut1 = 0;         ///< seconds
@@ -85,6 +86,17 @@ struct Step {
   bool skipped = false;
   std::string skip_reason;        ///< "sun below the horizon", "sun below the minimum altitude 10°"
 };
+
+/// The angle from a projected CRS's grid north to true north at a site, counter-clockwise seen
+/// from above (as Site::north_deg): the meridian convergence. Known CRSs (the code taken from
+/// the CRS's last number, "…/EPSG/0/7415" or "EPSG:28992"): Dutch RD New (28992, and the
+/// compound 7415 with NAP heights), γ = (λ − 5.38720621°)·sin φ (its oblique stereographic
+/// projection about Amersfoort, to about 0.01° over the Netherlands); UTM north and south zones
+/// (WGS 84: 326zz / 327zz; ETRS89: 258zz), γ = atan(tan(λ − λ0)·sin φ), λ0 = 6°·zz − 183°
+/// (the transverse Mercator's convergence on the sphere; within 0.01° of the ellipsoid's in a
+/// zone). \throws InputError(study path, `element`) naming the CRS when it is none of these.
+double grid_convergence(const std::string& crs, double latitude, double longitude, const std::string& path,
+                        const std::string& element);
 
 /// Reads a study file (see the contract). \throws InputError naming the file and the key.
 Study read_study(const std::string& path);
