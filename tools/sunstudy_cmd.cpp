@@ -331,7 +331,9 @@ int run_sunstudy(const StudyArgs& a) {
   const study::StudyStats& st = run.stats;
   std::cout << "sunstudy: " << st.steps << " steps (" << st.lit_steps << " with sun, " << st.skipped_steps << " skipped"
             << (a.shard.empty() ? "" : "; shard " + a.shard + ": " + std::to_string(st.computed_steps) + " steps") << "), "
-            << receivers << " receivers, " << regions << " regions, " << study::hours_string(run.map.lit_seconds)
+            << receivers << " receivers, "
+            << (run.map.regions ? std::to_string(regions) + " regions" : std::string("totals only (\"map\": \"totals\")"))
+            << ", " << study::hours_string(run.map.lit_seconds)
             << " h of sun at most; " << standards_summary(std_out) << "reading " << L.reading << " s, light passes " << st.seconds_light << " s, overlay "
             << st.seconds_overlay + st.seconds_merge << " s (" << st.jobs << (st.jobs == 1 ? " process" : " processes")
             << "), writing " << writing << " s, total " << since(t0) << " s; wrote " << joined(wrote) << "\n";
