@@ -180,6 +180,8 @@ void write_sun_hours_json(const std::string& path, const Scene& scene, const stu
                   {"whole_face_steps", st.whole_face_steps},
                   {"jobs", st.jobs},
                   {"seconds_light", st.seconds_light},
+                  {"seconds_broad_phase", st.seconds_broad},
+                  {"seconds_casts_booleans", st.seconds_exact},
                   {"seconds_overlay", st.seconds_overlay},
                   {"seconds_merge", st.seconds_merge},
                   {"seconds_total", st.seconds_total}};

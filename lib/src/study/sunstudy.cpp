@@ -61,6 +61,8 @@ SunHoursMap run_block(const Scene& scene, const std::vector<Step>& steps, const 
     sun.name = "step" + std::to_string(s.index);
     sun.direction = s.exact;
     const OcclusionMap m = compute_occlusion(scene, sun, lo);
+    st.seconds_broad += m.stats.seconds_broad;
+    st.seconds_exact += m.stats.seconds_exact;
     for (std::size_t f = 0; f < nf; ++f) {
       if (!is_receiver(opt, static_cast<int>(f))) continue;
       const FaceOcclusion& fo = m.faces[f];

@@ -72,6 +72,10 @@ struct StudyStats {
   long long whole_face_steps = 0;   ///< (face, step) pairs that lit a whole face
   int jobs = 1;
   double seconds_light = 0, seconds_overlay = 0, seconds_merge = 0, seconds_total = 0;
+  /// Of seconds_light, the light passes' broad phases (candidate pairs): the most that reusing
+  /// candidates between consecutive steps could save (this process).
+  double seconds_broad = 0;
+  double seconds_exact = 0;  ///< of seconds_light, the casts and Booleans (the rest: classification, units)
 };
 
 struct StudyRun {
