@@ -185,7 +185,10 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
     std::size_t face;
     double azimuth, rx, ry, umin, umax, zmin, zmax;
   };
-  std::map<int, std::vector<Wall>> rows;
+  // One row per building: a mesh's root parent (a CityJSON BuildingPart's Building), else the mesh;
+  // rows in the order of their first face.
+  std::vector<std::pair<std::string, std::vector<Wall>>> rows;
+  std::map<std::string, std::size_t> row_of;
   for (std::size_t f = 0; f < map.faces.size() && f < scene.faces.size(); ++f) {
     if (!map.faces[f].computed) continue;
     const Face& face = scene.faces[f];
@@ -199,7 +202,11 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
       w.zmin = std::min(w.zmin, z);
       w.zmax = std::max(w.zmax, z);
     }
-    rows[face.mesh_id].push_back(w);
+    const Mesh& mesh = scene.meshes[static_cast<std::size_t>(face.mesh_id)];
+    const std::string& key = mesh.parents.empty() ? mesh.name : mesh.parents.back();
+    auto [it, fresh] = row_of.emplace(key, rows.size());
+    if (fresh) rows.emplace_back(key, std::vector<Wall>{});
+    rows[it->second].second.push_back(w);
   }
   // Layout in scene units: walls side by side with a gap, rows stacked.
   double width_units = 0, height_units = 0;
@@ -234,9 +241,9 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
       ztop = std::max(ztop, x.zmax);
     }
     const double rowh = ztop - zbase;
-    o << "<g class=\"building\" data-mesh=\"" << xml_escape(scene.meshes[static_cast<std::size_t>(mesh)].name) << "\">\n";
+    o << "<g class=\"building\" data-building=\"" << xml_escape(mesh) << "\">\n";
     o << "<text x=\"" << num(margin) << "\" y=\"" << num(y0 + 10) << "\" font-weight=\"bold\">"
-      << xml_escape(scene.meshes[static_cast<std::size_t>(mesh)].name) << "</text>\n";
+      << xml_escape(mesh) << "</text>\n";
     const double ytop = y0 + 14;
     double x0 = margin;
     for (const Wall& w : walls) {
@@ -263,8 +270,12 @@ long long write_sun_hours_facades_svg(const std::string& path, const Scene& scen
         << "\" fill=\"none\" stroke=\"#222\" stroke-width=\"0.6\"/>\n";
       static const char* compass[] = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
       const int octant = static_cast<int>(std::lround(w.azimuth / 45)) % 8;
-      o << "<text x=\"" << num(x0) << "\" y=\"" << num(ytop + rowh * scale + 12) << "\">" << compass[octant] << ' '
-        << static_cast<int>(std::lround(w.azimuth)) << "°</text>\n</g>\n";
+      // The label under the wall when it fits (a narrow wall keeps it as its tooltip only).
+      o << "<title>" << compass[octant] << ' ' << static_cast<int>(std::lround(w.azimuth)) << "°</title>\n";
+      if ((w.umax - w.umin) * scale >= 34)
+        o << "<text x=\"" << num(x0) << "\" y=\"" << num(ytop + rowh * scale + 12) << "\">" << compass[octant] << ' '
+          << static_cast<int>(std::lround(w.azimuth)) << "°</text>\n";
+      o << "</g>\n";
       x0 += (w.umax - w.umin + gap) * scale;
       ++walls_drawn;
     }

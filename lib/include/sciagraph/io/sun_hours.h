@@ -59,7 +59,8 @@ long long write_sun_hours_plan_svg(const std::string& path, const Scene& scene, 
                                    const HeatMapOptions& opt = {});
 
 /// The façades unrolled: every vertical receiver face in elevation (seen from the front, its
-/// horizontal direction to the right, up = +z), one row per mesh (building), walls side by side
+/// horizontal direction to the right, up = +z), one row per building (a mesh's root parent
+/// CityObject — a BuildingPart's Building — else the mesh), walls side by side
 /// in the order of their outward azimuth from north (N, E, S, W; north from opt.north_deg), each
 /// labelled with its compass direction and azimuth;
 /// the same colour scale and legend. \returns the walls drawn.
