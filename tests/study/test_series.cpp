@@ -2,6 +2,7 @@
 // against SPA's sunrise and sunset, windows, sample instants, a year's count and its time, the
 // exact direction, the example studies in data/studies/ and the reader's errors.
 #include "sciagraph/core/error.h"
+#include "support.h"
 #include "sciagraph/study/series.h"
 #include "sciagraph/sun/exact_direction.h"
 #include "sciagraph/sun/solar.h"
@@ -25,20 +26,7 @@ namespace {
 
 const std::string kData = SCIAGRAPH_DATA_DIR;
 
-/// A fresh directory under the system temp dir, removed at the end of the test.
-struct TempDir {
-  fs::path dir;
-  explicit TempDir(const std::string& prefix) {
-    std::random_device rd;
-    dir = fs::temp_directory_path() / ("sciagraph_" + prefix + "_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
+using test::TempDir;  // tests/support.h
 
 /// A study file with the given site and times (and extra top-level members), in `dir`.
 std::string write_study(const TempDir& dir, const std::string& name, const std::string& site,

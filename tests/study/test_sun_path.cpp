@@ -3,6 +3,7 @@
 // (south of the zenith in the north, north of it in the south), hour lines, the days shown, and
 // an SVG that is well-formed XML with one path per day.
 #include "sciagraph/core/error.h"
+#include "support.h"
 #include "sciagraph/io/svg_sun_path.h"
 #include "sciagraph/study/series.h"
 #include "sciagraph/study/sun_path.h"
@@ -25,18 +26,7 @@ namespace {
 
 const std::string kData = SCIAGRAPH_DATA_DIR;
 
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    std::random_device rd;
-    dir = fs::temp_directory_path() / ("sciagraph_sunpath_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
+using test::TempDir;  // tests/support.h
 
 Study study_at(const TempDir& dir, double lat, double lon, const std::string& zone, const std::string& times) {
   const std::string path = (dir.dir / "s.study.json").string();
@@ -152,7 +142,7 @@ BOOST_AUTO_TEST_CASE(projection) {
 // along the horizon by at most (0.5° + 0.57°·sin φ)/cos φ (the diurnal circle meets the
 // horizon at 90° − φ): 0.51° at 0.5° N, 1.54° at Delft.
 BOOST_AUTO_TEST_CASE(equinox_rises_east_sets_west) {
-  TempDir dir;
+  TempDir dir("sunpath");
   const struct { double lat, lon; const char* zone; } sites[] = {{0.5, 0.0, "UTC"}, {52.0, 4.36, "Europe/Amsterdam"}};
   for (const auto& site : sites) {
     const double phi = site.lat * M_PI / 180, tol = (0.5 + 0.57 * std::sin(phi)) / std::cos(phi);
@@ -179,7 +169,7 @@ BOOST_AUTO_TEST_CASE(equinox_rises_east_sets_west) {
 // resolution: no farther from it than its neighbour sample), south of the zenith at Delft in
 // June, north of it at Cape Town.
 BOOST_AUTO_TEST_CASE(transit_on_the_meridian) {
-  TempDir dir;
+  TempDir dir("sunpath");
   const struct { double lat, lon; const char* zone; bool south; } sites[] = {{52.0, 4.36, "Europe/Amsterdam", true},
                                                                           {-33.9, 18.4, "Africa/Johannesburg", false}};
   for (const auto& site : sites) {
@@ -212,7 +202,7 @@ BOOST_AUTO_TEST_CASE(transit_on_the_meridian) {
 // with the sun up. At Delft (UTC+01:00) 12:00 is before the solar noon (about 12:43):
 // every point of the 12 o'clock line is east of south.
 BOOST_AUTO_TEST_CASE(hour_lines) {
-  TempDir dir;
+  TempDir dir("sunpath");
   const Study s = study_at(dir, 52.0, 4.36, "Europe/Amsterdam", R"({"date": "2026-06-21"})");
   const SunPathDiagram d = sun_path_diagram(s, expand_steps(s));
   BOOST_CHECK_EQUAL(d.standard_offset_hours, 1.0);
@@ -236,7 +226,7 @@ BOOST_AUTO_TEST_CASE(hour_lines) {
 
 // A year is shown by the 21st of each month (the references among them).
 BOOST_AUTO_TEST_CASE(year_days) {
-  TempDir dir;
+  TempDir dir("sunpath");
   const Study s = study_at(dir, 52.0, 4.36, "Europe/Amsterdam", R"({"year": 2026, "step_minutes": 60})");
   const std::vector<Step> steps = expand_steps(s);
   const SunPathDiagram d = sun_path_diagram(s, steps);
@@ -256,7 +246,7 @@ BOOST_AUTO_TEST_CASE(year_days) {
 // The SVG: well-formed XML, one path per day, one per hour line, one dot per step with the sun
 // up; the file is the text.
 BOOST_AUTO_TEST_CASE(svg) {
-  TempDir dir;
+  TempDir dir("sunpath");
   const std::string path = (dir.dir / "s.study.json").string();
   std::ofstream(path) << "{\"scene\": \"" << kData << "/scenes/lecture.json\", \"site\": {\"latitude\": 52, \"longitude\": 4.36, "
                       << "\"timezone\": \"Europe/Amsterdam\"}, \"times\": {\"from\": \"2026-05-01\", \"to\": \"2026-05-03\", "
