@@ -13,6 +13,8 @@
 #   sciagraph_sun       sun/        solar position (NREL SPA), times and zones      core; date-tz
 #   sciagraph_study     study/      sun studies: study files, time steps, exact     light, sun; JSON
 #                                   sun-hours maps, standards
+#   sciagraph_shade     shade/      the raster back end: lighting models, shading      io; Eigen, OpenMesh
+#                                   methods, textures, antialiased images of the maps
 #   sciagraph::sciagraph            the umbrella (every stage)
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -113,9 +115,14 @@ target_link_libraries(sciagraph_sun PUBLIC sciagraph_core PRIVATE date::date-tz)
 sciagraph_stage(sciagraph_study study)
 target_link_libraries(sciagraph_study PUBLIC sciagraph_light sciagraph_sun PRIVATE nlohmann_json::nlohmann_json)
 
+# The raster back end (issue 12): shades the exact visible-face map in double precision (Eigen);
+# vertex normals through OpenMesh; texture images read by io (PNG).
+sciagraph_stage(sciagraph_shade shade)
+target_link_libraries(sciagraph_shade PUBLIC sciagraph_io Eigen3::Eigen PRIVATE OpenMeshCore)
+
 add_library(sciagraph INTERFACE)
 add_library(sciagraph::sciagraph ALIAS sciagraph)
 target_link_libraries(sciagraph INTERFACE
   sciagraph_core sciagraph_light sciagraph_view sciagraph_render sciagraph_io
   sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check sciagraph_sun
-  sciagraph_study)
+  sciagraph_study sciagraph_shade)

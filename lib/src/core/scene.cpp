@@ -208,6 +208,39 @@ void check_input(const RawMesh& raw, const Transform& xf) {
   for (double a : xf.t)
     if (!std::isfinite(a)) throw InputError(raw.source, "transform", "non-finite translation");
   if (raw.faces.empty()) throw InputError(raw.source, "", "mesh has no faces");
+  for (std::size_t f = 0; f < raw.face_uv.size() && f < raw.faces.size(); ++f) {
+    if (raw.face_uv[f].empty()) continue;
+    if (raw.face_uv[f].size() != raw.faces[f].size())
+      throw InputError(raw.source, where(raw, static_cast<int>(f)),
+                       std::to_string(raw.face_uv[f].size()) + " texture coordinates for " +
+                           std::to_string(raw.faces[f].size()) + " corners");
+    for (const auto& uv : raw.face_uv[f])
+      if (!std::isfinite(uv[0]) || !std::isfinite(uv[1]))
+        throw InputError(raw.source, where(raw, static_cast<int>(f)), "non-finite texture coordinate");
+  }
+  for (std::size_t f = 0; f < raw.face_material.size() && f < raw.faces.size(); ++f)
+    if (raw.face_material[f] < -1 || raw.face_material[f] >= static_cast<int>(raw.materials.size()))
+      throw InputError(raw.source, where(raw, static_cast<int>(f)),
+                       "material index " + std::to_string(raw.face_material[f]) + " out of range");
+}
+
+// Per-face materials and texture coordinates of the kept faces (pieces of a triangulated or split
+// face keep their input face's): a corner's UV is that of the input corner with the same vertex
+// index; a face whose corners are not all found gets none.
+void attach_materials_and_uv(const RawMesh& raw, int first_face_id, int material_base, std::vector<Face>& faces) {
+  for (auto& f : faces) {
+    const std::size_t k = static_cast<std::size_t>(f.face_id - first_face_id);
+    if (k < raw.face_material.size() && raw.face_material[k] >= 0) f.material = material_base + raw.face_material[k];
+    if (k >= raw.face_uv.size() || raw.face_uv[k].empty() || f.vidx.size() != f.vertices.size()) continue;
+    const auto& corners = raw.faces[k];
+    std::vector<std::array<double, 2>> uv;
+    for (const int vi : f.vidx) {
+      const auto it = std::find(corners.begin(), corners.end(), vi);
+      if (it == corners.end()) break;
+      uv.push_back(raw.face_uv[k][static_cast<std::size_t>(it - corners.begin())]);
+    }
+    if (uv.size() == f.vertices.size()) f.uv = std::move(uv);
+  }
 }
 
 // raw's vertices converted exactly and mapped by xf (the identity skips the arithmetic).
@@ -532,6 +565,7 @@ void add_input_face(const InputFace& in, std::vector<Point3>& vertices, Scene& s
 void reverse_face(Face& f) {
   std::reverse(f.vertices.begin(), f.vertices.end());
   std::reverse(f.vidx.begin(), f.vidx.end());
+  std::reverse(f.uv.begin(), f.uv.end());
   for (auto& h : f.holes) std::reverse(h.begin(), h.end());
   for (auto& h : f.hole_vidx) std::reverse(h.begin(), h.end());
   f.triangles.clear();
@@ -689,6 +723,9 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
     f.semantic = static_cast<int>(it - scene.semantics.begin());
     if (it == scene.semantics.end()) scene.semantics.push_back(raw.semantics[k]);
   }
+  const int material_base = static_cast<int>(scene.materials.size());
+  scene.materials.insert(scene.materials.end(), raw.materials.begin(), raw.materials.end());
+  attach_materials_and_uv(raw, mesh.first_face_id, material_base, faces);
   mesh.face_count = static_cast<int>(faces.size());
   orient_faces(raw, material, faces, scene);
   detail::add_solids(scene, mesh, mesh_id, faces);

@@ -39,6 +39,30 @@ namespace sciagraph {
 
 using Vec3d = std::array<double, 3>;
 
+/// A texture χ(u,v) or χ(x,y,z) of a material (shade/texture.h evaluates it): what it drives, where
+/// its values come from and how a surface point finds its coordinates. Read from scene files
+/// (io/scene_json.h) and `.mtl` files (io/mesh.h); the exact pipeline never reads it.
+struct TextureSpec {
+  /// What the texture drives: "color" (multiplies Material::color), "kr", "kz", "kp" (replace the
+  /// coefficient by the texture's luminance times the coefficient), "bump" (a height map: the
+  /// normal is perturbed, Blinn 1978; shading only, never shadows).
+  std::string target = "color";
+  /// An image file (absolute path, PNG), or a procedural texture: "checker", "bricks" (2D), "wood",
+  /// "marble", "noise" (3D solid textures, improved Perlin noise).
+  std::string source;
+  /// How a point gets (u, v): "uv" (the face's vertex UVs, OBJ `vt`), "planar" (x, y), "box"
+  /// (the two axes other than the normal's dominant one), "cylindrical" (around `axis_origin`, +z),
+  /// "spherical" (around `axis_origin`), "solid" (x, y, z; for the 3D textures).
+  std::string mapping = "uv";
+  std::array<double, 2> scale{1, 1};   ///< texture repeats per unit of (u, v) (or of x, y, z)
+  std::array<double, 2> offset{0, 0};  ///< added to (u, v) after scaling
+  Vec3d axis_origin{0, 0, 0};          ///< centre of the cylindrical / spherical mappings
+  Vec3d color_a{0.9, 0.9, 0.9};        ///< procedural textures: first colour (linear RGB)
+  Vec3d color_b{0.1, 0.1, 0.1};        ///< procedural textures: second colour (mortar, dark rings)
+  double strength = 1.0;               ///< bump: height of a texel value of 1, in scene units
+  std::string where;                   ///< where it was declared ("materials.brick.textures[0]")
+};
+
 /// The lecture's material coefficients; shading stages read them, the exact pipeline reads only
 /// `two_sided`.
 struct Material {
@@ -51,6 +75,16 @@ struct Material {
   double refractive_index = 1.0;  ///< for Snell refraction
   Vec3d color{0.8, 0.8, 0.8};     ///< linear RGB in [0,1]
   bool two_sided = false;         ///< a single polygon that receives light on both sides
+  /// The specular term: the lecture's Phong cos^m α, or Torrance–Sparrow microfacets.
+  enum class Specular { Phong, TorranceSparrow };
+  Specular specular = Specular::Phong;
+  /// Phong's k(ψ): constant (= kz), or angle-dependent through the Fresnel equations or Schlick's
+  /// approximation, for refractive_index (dielectric), scaled so that k(0) = kz.
+  enum class KPsi { Constant, Fresnel, Schlick };
+  KPsi k_psi = KPsi::Constant;
+  double roughness = 0.3;         ///< Torrance–Sparrow: rms slope of the Beckmann distribution
+  Vec3d specular_color{1, 1, 1};  ///< colour of the specular term (white for dielectrics)
+  std::vector<TextureSpec> textures;
 };
 
 /// Polygons as read from a file, before exact conversion.
@@ -72,6 +106,13 @@ struct RawMesh {
   std::string object_type;
   std::vector<std::string> parents;
   bool closed = false;                  ///< not read: add_mesh decides Mesh::closed itself.
+  /// Optional, per face: texture coordinates of its corners (face_uv[f][k] for corner k of
+  /// faces[f]); face_uv[f] empty (or face_uv shorter) = none.
+  std::vector<std::vector<std::array<double, 2>>> face_uv;
+  /// Optional, per face: an index into `materials` (-1 or missing = the mesh's material); OBJ
+  /// `usemtl`, scene files' per-face materials.
+  std::vector<int> face_material;
+  std::vector<Material> materials;
   /// Real-world data (CityJSON, GeoJSON): a self-crossing face is taken as its even-odd region
   /// (Diagnostic) instead of an InputError, and a non-planar face that cannot be triangulated is
   /// dropped (Diagnostic), so that one bad ring does not reject a city model.
@@ -103,6 +144,9 @@ struct Face {
   std::vector<std::vector<int>> hole_vidx;  ///< indices of holes' vertices in Mesh::vertices
   std::vector<Polygon2> hole_polygons;      ///< the holes in the chart, clockwise
   int semantic = -1;  ///< index in Scene::semantics ("RoofSurface", …), -1 = none
+  int material = -1;  ///< index in Scene::materials, -1 = the mesh's (Scene::material_of)
+  /// Texture coordinates of `vertices` (same order), empty when the input had none.
+  std::vector<std::array<double, 2>> uv;
   int face_id = 0;   ///< index of the input face across the scene, in input order, 0-based
   int part = 0;      ///< triangle index when a non-planar input face was triangulated, else 0
   int mesh_id = 0;
@@ -238,6 +282,15 @@ struct Scene {
   /// origin, io/cityjson.h); written to the outputs so that results map back. 0 for plain meshes.
   Vec3d origin{0, 0, 0};
   std::string crs;  ///< coordinate reference system as read ("" = unknown)
+  /// Per-face materials (Face::material); meshes keep theirs in Mesh::material.
+  std::vector<Material> materials;
+  /// Shading settings of the scene file (shade/render.h reads them): It, and d0 of (d + d0).
+  double ambient = 1.0;
+  double d0 = 1.0;
+
+  const Material& material_of(const Face& f) const {
+    return f.material >= 0 ? materials[static_cast<std::size_t>(f.material)] : meshes[static_cast<std::size_t>(f.mesh_id)].material;
+  }
 };
 
 /// Convert `raw` exactly, apply `xf`, and append it to `scene` (see the contract above).
