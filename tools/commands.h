@@ -28,4 +28,7 @@ std::function<int()> add_sunstudy_command(CLI::App& app);
 /// Registers `sciagraph merge` (a sharded study's partial maps summed exactly).
 std::function<int()> add_merge_command(CLI::App& app);
 
+/// Registers `sciagraph render` (the raster back end: the exact visible-face map shaded).
+std::function<int()> add_render_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

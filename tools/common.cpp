@@ -3,10 +3,17 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/select.h"
 #include "sciagraph/io/load.h"
+#include "sciagraph/io/png.h"
+#include "sciagraph/shade/texture.h"
+#include "sciagraph/view/camera.h"
+
+#include <cmath>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace sciagraph::tools {
@@ -126,6 +133,133 @@ void add_lights(Scene& scene, const LightArgs& a) {
   n = 0;
   for (const auto& s : a.points)
     scene.lights.push_back(point_light(parse_triple(s, "--point"), 1.0, "point" + std::to_string(n++)));
+}
+
+void add_camera_options(CLI::App* sub, CameraArgs& a) {
+  sub->add_option("--camera", a.camera,
+                  "preset camera fitted to the scene: plan front back left right isometric oblique perspective "
+                  "(default: the scene file's camera, else perspective)");
+  sub->add_option("--eye", a.eye, "perspective: eye X,Y,Z");
+  sub->add_option("--target", a.target, "perspective: point looked at X,Y,Z");
+  sub->add_option("--up", a.up, "up vector X,Y,Z");
+  sub->add_option("--fov", a.fov, "perspective: vertical field of view, degrees")->check(CLI::Range(1e-6, 179.999999));
+  sub->add_option("--parallel", a.parallel, "parallel camera along direction X,Y,Z (fitted to the scene)");
+  sub->add_option("--width", a.width, "image width, pixels")->check(CLI::Range(1, 100000));
+  sub->add_option("--height", a.height, "image height, pixels")->check(CLI::Range(1, 100000));
+}
+
+CameraSpec resolve_camera(const CameraArgs& a, const Scene& scene) {
+  const int w = a.width > 0 ? a.width : 1000, h = a.height > 0 ? a.height : 750;
+  CameraSpec c;
+  if (!a.camera.empty()) {
+    c = camera_preset(a.camera, scene, w, h);
+  } else if (scene.camera) {
+    c = *scene.camera;
+  } else {
+    c = camera_preset("perspective", scene, w, h);
+  }
+  const bool perspective_args = !a.eye.empty() || !a.target.empty() || a.fov != 0;
+  if (perspective_args && a.parallel.empty()) c.type = CameraSpec::Type::Perspective;
+  if (!a.eye.empty()) c.eye = parse_triple(a.eye, "--eye");
+  if (!a.target.empty()) c.target = parse_triple(a.target, "--target");
+  if (a.fov != 0) c.fov_deg = a.fov;
+  if (!a.up.empty()) c.up = parse_triple(a.up, "--up");
+  if (!a.parallel.empty()) {
+    c.type = CameraSpec::Type::Parallel;
+    c.direction = parse_triple(a.parallel, "--parallel");
+    c.image_normal = {0, 0, 0};
+    if (a.up.empty()) {
+      // Keep the up vector unless it is parallel to the direction (a plan view): then north up.
+      const Vec3d& d = c.direction;
+      const Vec3d& u = c.up;
+      const double cx = d[1] * u[2] - d[2] * u[1], cy = d[2] * u[0] - d[0] * u[2], cz = d[0] * u[1] - d[1] * u[0];
+      if (cx == 0 && cy == 0 && cz == 0) c.up = {0, 1, 0};
+    }
+  }
+  if (a.width > 0) c.width = a.width;
+  if (a.height > 0) c.height = a.height;
+  return c;
+}
+
+
+std::function<void(long long, long long)> view_progress(std::size_t nl) {
+  auto pass = std::make_shared<int>(0);
+  return [pass, nl](long long done, long long total) {
+    if (*pass == 0)
+      std::cerr << "\rview pass: " << done << "/" << total << " faces" << std::flush;
+    else
+      std::cerr << "\rlight " << *pass << "/" << nl << " (visible faces): " << done << "/" << total << std::flush;
+    if (done == total) {
+      std::cerr << "\n";
+      ++*pass;
+    }
+  };
+}
+
+void add_render_options(CLI::App* sub, RenderArgs& a) {
+  sub->add_option("--shading", a.shading, "PNG shading: flat, gouraud or phong")->capture_default_str();
+  sub->add_option("--antialias", a.antialias,
+                  "PNG antialiasing: analytic (exact pixel coverage of the regions), none (pixel centres), ss2..ss16 "
+                  "(n x n samples)")
+      ->capture_default_str();
+  sub->add_option("--crease", a.crease, "Gouraud/Phong: edges sharper than this (degrees) stay sharp")
+      ->capture_default_str();
+  sub->add_option("--exposure", a.exposure, "linear scale before the tone map")->capture_default_str();
+  sub->add_option("--tone-map", a.tone_map, "clamp or reinhard")->capture_default_str();
+  sub->add_option("--white", a.white, "Reinhard: the linear value shown as white")->capture_default_str();
+  sub->add_option("--bits", a.bits, "PNG bits per channel: 8 or 16")->capture_default_str();
+  sub->add_flag("--linear", a.linear, "write linear values (no sRGB transfer function)");
+  sub->add_option("--background", a.background, "background colour R,G,B (sRGB bytes)")->capture_default_str();
+  sub->add_flag("--no-textures", a.no_textures, "ignore the materials' textures");
+  sub->add_flag("--no-transparency", a.no_transparency, "draw transparent faces opaque");
+  sub->add_option("--ambient", a.ambient, "It, the ambient intensity (default: the scene file's, else 1)");
+  sub->add_option("--d0", a.d0, "d0 of the point lights' 1/(d + d0) (default: the scene file's, else 1)");
+  sub->add_option("--threads", a.threads, "shading threads (0 = every core)")->capture_default_str();
+}
+
+shade::RenderOptions render_options(const RenderArgs& a) {
+  shade::RenderOptions o;
+  o.shading = shade::parse_shading(a.shading, "--shading");
+  o.antialias = shade::parse_antialias(a.antialias, o.samples, "--antialias");
+  o.tone_map = shade::parse_tone_map(a.tone_map, "--tone-map");
+  o.crease_deg = a.crease;
+  o.exposure = a.exposure;
+  o.white = a.white;
+  o.bits = a.bits;
+  o.srgb = !a.linear;
+  o.textures = !a.no_textures;
+  o.transparency = !a.no_transparency;
+  o.threads = a.threads;
+  if (a.ambient != -1 && !(a.ambient >= 0)) throw InputError("", "--ambient", "must be >= 0");
+  if (a.d0 != -1 && !(a.d0 >= 0)) throw InputError("", "--d0", "must be >= 0");
+  o.ambient = a.ambient;
+  o.d0 = a.d0;
+  const Vec3d bg = parse_triple(a.background, "--background");
+  for (int c = 0; c < 3; ++c) {
+    if (!(bg[c] >= 0 && bg[c] <= 255)) throw InputError("", "--background " + a.background, "components must be in [0, 255]");
+    o.background[c] = static_cast<std::uint8_t>(std::lround(bg[c]));
+  }
+  if (!(o.exposure > 0)) throw InputError("", "--exposure", "must be > 0");
+  if (o.bits != 8 && o.bits != 16) throw InputError("", "--bits", "must be 8 or 16");
+  if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InputError("", "--crease", "must be in [0, 180] degrees");
+  return o;
+}
+
+shade::RenderStats write_render_png(const std::string& path, const Scene& scene, const Camera& camera,
+                                    const VisibleMap& map, const shade::RenderOptions& opt) {
+  bool textured = false;
+  for (const Mesh& m : scene.meshes) textured = textured || shade::Textures::any(m.material);
+  for (const Material& m : scene.materials) textured = textured || shade::Textures::any(m);
+  std::unique_ptr<shade::Textures> tex;
+  if (textured && opt.textures) tex = std::make_unique<shade::Textures>(scene);
+  shade::RenderStats st;
+  const shade::LinearImage img = shade::render(scene, camera, map, opt, tex.get(), &st);
+  const shade::EncodedImage enc = shade::encode(img, opt);
+  if (enc.bits == 16)
+    io::write_png16(path, enc.width, enc.height, enc.samples, opt.srgb);
+  else
+    io::write_png(path, enc.to_image8());
+  return st;
 }
 
 }  // namespace sciagraph::tools

@@ -4,9 +4,11 @@
 
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/core/scene.h"
+#include "sciagraph/shade/render.h"
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,5 +60,39 @@ Formats parse_formats(const std::string& formats);
 
 /// "a, b, c": the files written, for the summary line.
 std::string joined(const std::vector<std::string>& items);
+
+/// The camera options of `view`, `render`: --camera, --eye, --target, --up, --fov, --parallel,
+/// --width, --height.
+struct CameraArgs {
+  std::string camera;  ///< preset name
+  std::string eye, target, up, parallel;
+  double fov = 0;
+  int width = 0, height = 0;  ///< 0: not given
+};
+void add_camera_options(CLI::App* sub, CameraArgs& args);
+/// --camera NAME (a preset fitted to the scene), else the scene file's camera, else the
+/// "perspective" preset; then --eye/--target/--up/--fov/--parallel/--width/--height override it.
+CameraSpec resolve_camera(const CameraArgs& a, const Scene& scene);
+
+/// Progress of the view pass on stderr: the pass from the eye, then one light pass per light.
+std::function<void(long long, long long)> view_progress(std::size_t lights);
+
+/// The raster back end's options (shade/render.h) of `render` and of `view`'s PNG: --shading,
+/// --antialias, --crease, --exposure, --tone-map, --white, --bits, --linear, --background,
+/// --no-textures, --no-transparency, --ambient, --d0, --threads.
+struct RenderArgs {
+  std::string shading = "phong", antialias = "analytic", tone_map = "clamp", background = "255,255,255";
+  double crease = 30, exposure = 1, white = 4, ambient = -1, d0 = -1;
+  int bits = 8, threads = 0;
+  bool linear = false, no_textures = false, no_transparency = false;
+};
+void add_render_options(CLI::App* sub, RenderArgs& args);
+/// \throws InputError naming the option on a bad value.
+shade::RenderOptions render_options(const RenderArgs& a);
+
+/// Shade the visible map (shade/render.h; the scene's textures loaded when any material has one)
+/// and write it to `path` as an 8- or 16-bit PNG. \returns the renderer's figures.
+shade::RenderStats write_render_png(const std::string& path, const Scene& scene, const Camera& camera,
+                                    const VisibleMap& map, const shade::RenderOptions& opt);
 
 }  // namespace sciagraph::tools

@@ -30,10 +30,8 @@ struct ViewArgs {
   InputArgs in;
   std::vector<std::string> receivers;
   std::string out = "out";
-  std::string camera;  ///< preset name
-  std::string eye, target, up, parallel;
-  double fov = 0;
-  int width = 0, height = 0;  ///< 0: not given
+  CameraArgs cam;
+  RenderArgs render;
   LightArgs lights;
   int jobs = 0;  ///< 0: every core
   std::string formats;  ///< --formats, "" = all
@@ -43,44 +41,10 @@ struct ViewArgs {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The camera: --camera NAME (a preset fitted to the scene), else the scene file's camera, else the
-// "perspective" preset; then --eye/--target/--up/--fov/--parallel/--width/--height override it.
-CameraSpec resolve_camera(const ViewArgs& a, const Scene& scene) {
-  const int w = a.width > 0 ? a.width : 1000, h = a.height > 0 ? a.height : 750;
-  CameraSpec c;
-  if (!a.camera.empty()) {
-    c = camera_preset(a.camera, scene, w, h);
-  } else if (scene.camera) {
-    c = *scene.camera;
-  } else {
-    c = camera_preset("perspective", scene, w, h);
-  }
-  const bool perspective_args = !a.eye.empty() || !a.target.empty() || a.fov != 0;
-  if (perspective_args && a.parallel.empty()) c.type = CameraSpec::Type::Perspective;
-  if (!a.eye.empty()) c.eye = parse_triple(a.eye, "--eye");
-  if (!a.target.empty()) c.target = parse_triple(a.target, "--target");
-  if (a.fov != 0) c.fov_deg = a.fov;
-  if (!a.up.empty()) c.up = parse_triple(a.up, "--up");
-  if (!a.parallel.empty()) {
-    c.type = CameraSpec::Type::Parallel;
-    c.direction = parse_triple(a.parallel, "--parallel");
-    c.image_normal = {0, 0, 0};
-    if (a.up.empty()) {
-      // Keep the up vector unless it is parallel to the direction (a plan view): then north up.
-      const Vec3d& d = c.direction;
-      const Vec3d& u = c.up;
-      const double cx = d[1] * u[2] - d[2] * u[1], cy = d[2] * u[0] - d[0] * u[2], cz = d[0] * u[1] - d[1] * u[0];
-      if (cx == 0 && cy == 0 && cz == 0) c.up = {0, 1, 0};
-    }
-  }
-  if (a.width > 0) c.width = a.width;
-  if (a.height > 0) c.height = a.height;
-  return c;
-}
-
 int run(const ViewArgs& a) {
   const auto t0 = Clock::now();
   const Formats formats = parse_formats(a.formats);
+  const shade::RenderOptions ropt = render_options(a.render);
   io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
@@ -89,28 +53,14 @@ int run(const ViewArgs& a) {
   if (!a.quiet && scene.lights.empty())
     std::cerr << "note: no light (--sun, --sun-angles, --point or lights in the scene file): ambient shading only\n";
 
-  const CameraSpec cam_in = resolve_camera(a, scene);
+  const CameraSpec cam_in = resolve_camera(a.cam, scene);
   const Camera camera = make_camera(cam_in, &scene);
 
   ViewOptions opt;
   opt.occlusion.parallel = !a.serial;
   opt.occlusion.jobs = a.serial ? 1 : a.jobs;
   opt.occlusion.receivers = receiver_mask(scene, a.receivers);  // empty: every face
-  if (!a.quiet && scene.faces.size() > 2000) {
-    // The passes report in turn: the view pass from the eye, then one light pass per light.
-    auto pass = std::make_shared<int>(0);
-    const std::size_t nl = scene.lights.size();
-    opt.occlusion.progress = [pass, nl](long long done, long long total) {
-      if (*pass == 0)
-        std::cerr << "\rview pass: " << done << "/" << total << " faces" << std::flush;
-      else
-        std::cerr << "\rlight " << *pass << "/" << nl << " (visible faces): " << done << "/" << total << std::flush;
-      if (done == total) {
-        std::cerr << "\n";
-        ++*pass;
-      }
-    };
-  }
+  if (!a.quiet && scene.faces.size() > 2000) opt.occlusion.progress = view_progress(scene.lights.size());
   const VisibleMap vm = compute_visibility(scene, camera, opt);
   const auto td = Clock::now();
   if (!a.quiet && scene.faces.size() > 2000) std::cerr << "depth order ...\n";
@@ -131,7 +81,7 @@ int run(const ViewArgs& a) {
   if (formats.svg)
     tasks.push_back({path("view.svg"), [&, p = path("view.svg")] { io::write_view_svg(p, scene, camera, vm, so); }, 1});
   if (formats.png)
-    tasks.push_back({path("view.png"), [&, p = path("view.png")] { io::write_png(p, rasterize_view(scene, camera, vm)); }, 1});
+    tasks.push_back({path("view.png"), [&, p = path("view.png")] { write_render_png(p, scene, camera, vm, ropt); }, 1});
   if (formats.vtp)
     tasks.push_back({path("view.vtp"), [&, p = path("view.vtp")] { io::write_view_vtp(p, scene, vm); }, 1});
   if (formats.json)
@@ -174,17 +124,8 @@ std::function<int()> add_view_command(CLI::App& app) {
   add_input_options(sub, args->in);
   add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
-  sub->add_option("--camera", args->camera,
-                  "preset camera fitted to the scene: plan front back left right isometric oblique perspective "
-                  "(default: the scene file's camera, else perspective)");
-  sub->add_option("--eye", args->eye, "perspective: eye X,Y,Z");
-  sub->add_option("--target", args->target, "perspective: point looked at X,Y,Z");
-  sub->add_option("--up", args->up, "up vector X,Y,Z");
-  sub->add_option("--fov", args->fov, "perspective: vertical field of view, degrees")
-      ->check(CLI::Range(1e-6, 179.999999));
-  sub->add_option("--parallel", args->parallel, "parallel camera along direction X,Y,Z (fitted to the scene)");
-  sub->add_option("--width", args->width, "image width, pixels")->check(CLI::Range(1, 100000));
-  sub->add_option("--height", args->height, "image height, pixels")->check(CLI::Range(1, 100000));
+  add_camera_options(sub, args->cam);
+  add_render_options(sub, args->render);
   add_light_options(sub, args->lights);
   add_formats_option(sub, args->formats);
   sub->add_flag("--painter", args->painter,

@@ -5,6 +5,9 @@
 
 #include <png.h>
 
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -31,6 +34,50 @@ void write_png(const std::string& path, const Image& image) {
   const std::string message = img.message;
   png_image_free(&img);
   if (!ok) throw InputError(path, "", "cannot write PNG: " + (message.empty() ? std::string("libpng error") : message));
+}
+
+void write_png16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& rgb, bool srgb) {
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("write_png16: empty image (" + std::to_string(width) + " x " + std::to_string(height) + ")");
+  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
+    throw std::invalid_argument("write_png16: " + std::to_string(rgb.size()) + " samples for a " + std::to_string(width) +
+                                " x " + std::to_string(height) + " RGB image");
+  // The simplified API writes 16-bit only as linear data; the full API writes any samples.
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  if (!fp) throw InputError(path, "", std::string("cannot write PNG: ") + std::strerror(errno));
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, nullptr);
+    std::fclose(fp);
+    throw std::runtime_error("write_png16: out of memory");
+  }
+  std::vector<png_byte> row(static_cast<std::size_t>(width) * 6);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(fp);
+    std::remove(path.c_str());
+    throw InputError(path, "", "cannot write PNG: libpng error");
+  }
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 16, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (srgb)
+    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  else
+    png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) {
+    for (int k = 0; k < width * 3; ++k) {  // PNG samples are big-endian
+      const std::uint16_t v = rgb[static_cast<std::size_t>(y) * width * 3 + k];
+      row[2 * k] = static_cast<png_byte>(v >> 8);
+      row[2 * k + 1] = static_cast<png_byte>(v & 0xff);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(fp) != 0) throw InputError(path, "", std::string("cannot write PNG: ") + std::strerror(errno));
 }
 
 }  // namespace sciagraph::io

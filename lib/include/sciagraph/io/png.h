@@ -8,7 +8,9 @@
 
 #include "sciagraph/render/raster.h"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace sciagraph::io {
 
@@ -16,5 +18,10 @@ namespace sciagraph::io {
 /// file cannot be written; std::invalid_argument when the image is empty or its buffer does not
 /// hold width · height · 3 bytes.
 void write_png(const std::string& path, const Image& image);
+
+/// Write 16-bit RGB samples (width · height · 3, rows top to bottom) to `path` as a 16-bit PNG,
+/// with an sRGB chunk when `srgb` (the samples are sRGB-encoded) or gAMA 1.0 (linear samples).
+/// \throws as write_png.
+void write_png16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& rgb, bool srgb);
 
 }  // namespace sciagraph::io
