@@ -74,7 +74,8 @@ int run(const RenderCmdArgs& a) {
             << ", " << ropt.bits << "-bit " << (ropt.srgb ? "sRGB" : "linear") << ": " << vm.stats.regions
             << " regions, " << st.shaded << " shadings (" << st.flat_regions << " constant regions), "
             << st.texture_lookups << " texture lookups, " << st.composited << " composited; view pass "
-            << sec(t_view) << ", shading " << sec(st.seconds_total) << " (" << st.threads << " threads), writing "
+            << sec(t_view) << ", shading " << sec(st.seconds_total) << " (the map to pixels " << sec(st.seconds_prepare) << ", "
+            << st.threads << " threads), writing "
             << sec(t_render - st.seconds_total) << ", total " << sec(since(t0)) << "; wrote " << path << "\n";
   return 0;
 }

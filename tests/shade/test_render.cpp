@@ -431,6 +431,22 @@ BOOST_AUTO_TEST_CASE(encoding) {
   BOOST_TEST(e.samples[6] < 255);                      // L = 1 → (1 + 1/16)/2 = 0.53125
   BOOST_TEST(e.samples[6] == std::lround(shade::srgb_encode(0.53125) * 255));
   BOOST_TEST(std::abs(shade::srgb_decode(shade::srgb_encode(0.2)) - 0.2) < 1e-12);
+  // The table-driven quantization equals round(top · encode(v)) at 20,001 values, 8 and 16 bits.
+  shade::LinearImage ramp;
+  ramp.width = 20001;
+  ramp.height = 1;
+  for (int k = 0; k < ramp.width; ++k)
+    for (int c = 0; c < 3; ++c) ramp.rgb.push_back(static_cast<float>(k / 20000.0));
+  for (int bits : {8, 16}) {
+    shade::RenderOptions q;
+    q.bits = bits;
+    const shade::EncodedImage r = shade::encode(ramp, q);
+    const double top = bits == 16 ? 65535 : 255;
+    long long differ = 0;
+    for (int k = 0; k < ramp.width; ++k)
+      differ += r.samples[3 * k] != std::lround(shade::srgb_encode(ramp.rgb[3 * k]) * top);
+    BOOST_TEST(differ == 0);
+  }
 
   test::TempDir dir("shade-png16");
   o = shade::RenderOptions{};

@@ -29,6 +29,7 @@ void write_png(const std::string& path, const Image& image) {
   img.width = static_cast<png_uint_32>(image.width);
   img.height = static_cast<png_uint_32>(image.height);
   img.format = PNG_FORMAT_RGB;
+  img.flags = PNG_IMAGE_FLAG_FAST;
   const int ok = png_image_write_to_file(&img, path.c_str(), /*convert_to_8bit=*/0, image.rgb.data(),
                                          /*row_stride=*/0, /*colormap=*/nullptr);
   const std::string message = img.message;

@@ -28,6 +28,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -362,6 +363,13 @@ class Interpolator {
   std::vector<double> cur_, delta_;
 };
 
+// What one shading thread owns: scratch buffers, the scanline interpolator, its counts.
+struct ThreadState {
+  Interpolator interp;
+  std::vector<double> cov;
+  long long shaded = 0, lookups = 0, composited = 0;
+};
+
 double luminance(const Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 struct Renderer {
@@ -378,7 +386,7 @@ struct Renderer {
   std::vector<int> face_slot;  // scene face → index in faces, -1
   std::vector<RegionD> regions, overlays;
   int W = 0, H = 0;
-  std::atomic<long long> shaded{0}, lookups{0}, composited{0};
+  std::atomic<long long> shaded{0}, lookups{0}, composited{0};  // summed once per thread
 
   Renderer(const Scene& s, const Camera& c, const VisibleMap& m, const RenderOptions& o, const Textures* t,
            RenderStats& st, double scale)
@@ -568,7 +576,7 @@ struct Renderer {
   }
 
   // The shade of region rd at pixel point (px, py) (a pixel centre).
-  Rgb shade_at(const RegionD& rd, double px, double py, Interpolator& interp) {
+  Rgb shade_at(const RegionD& rd, double px, double py, ThreadState& ts) {
     if (rd.constant) return rd.colour;
     const FaceD& fd = faces[static_cast<std::size_t>(rd.face)];
     Vec3 o, d;
@@ -576,7 +584,7 @@ struct Renderer {
     const double nd = fd.n.dot(d);
     const double t = nd != 0 ? (fd.plane - fd.n.dot(o)) / nd : 0;
     const Vec3 X = o + t * d;
-    shaded.fetch_add(1, std::memory_order_relaxed);
+    ++ts.shaded;
     const int L = static_cast<int>(rd.factor.size());
     double buf[3 * (1 + 2 * 16)];
     std::vector<double> big;
@@ -586,8 +594,8 @@ struct Renderer {
       v = big.data();
     }
     if (fd.stride > 0) {
-      interp.row(fd, rd.face, py);
-      if (!interp.at(px, v))
+      ts.interp.row(fd, rd.face, py);
+      if (!ts.interp.at(px, v))
         for (int c = 0; c < fd.stride; ++c) v[c] = c < 3 && opt.shading == Shading::Phong ? fd.n[c] : 0;
     }
     Vec3 n = fd.n;
@@ -608,7 +616,7 @@ struct Renderer {
       q.dpdx = ox + tx * dx - X;
       q.dpdy = oy + ty * dy - X;
       textures->apply(*fd.mat, q, s);
-      lookups.fetch_add(1, std::memory_order_relaxed);
+      ++ts.lookups;
     }
     if (opt.shading == Shading::Gouraud) {
       // C·(kt·It + Σ diffuse) + Σ specular from the interpolated corner terms; a textured
@@ -660,8 +668,8 @@ struct Renderer {
     }
   }
 
-  void band(int r0, int r1, std::vector<float>& out, std::vector<float>& covered, std::vector<double>& cov,
-            Interpolator& interp) {
+  void band(int r0, int r1, std::vector<float>& out, std::vector<float>& covered, ThreadState& ts) {
+    std::vector<double>& cov = ts.cov;
     auto pass = [&](const std::vector<RegionD>& list, bool overlay) {
       for (const RegionD& rd : list) {
         const int a = std::max(r0, rd.y0), b = std::min(r1, rd.y1);
@@ -675,7 +683,7 @@ struct Renderer {
             const double c = row[i];
             if (!(c > 1e-12)) continue;
             const int x = rd.x0 + i;
-            const Rgb s = shade_at(rd, x + 0.5, y + 0.5, interp);
+            const Rgb s = shade_at(rd, x + 0.5, y + 0.5, ts);
             const std::size_t p = static_cast<std::size_t>(y) * W + x;
             float* o = out.data() + 3 * p;
             if (!overlay) {
@@ -685,7 +693,7 @@ struct Renderer {
               // I = kp·Ib + (1 − kp)·I0 over the covered part: Ib + c(1 − kp)(I0 − Ib).
               const double w = c * (1 - rd.kp);
               for (int ch = 0; ch < 3; ++ch) o[ch] = static_cast<float>(o[ch] + w * (s[ch] - o[ch]));
-              composited.fetch_add(1, std::memory_order_relaxed);
+              ++ts.composited;
             }
           }
         }
@@ -719,10 +727,12 @@ struct Renderer {
     threads = std::min(threads, std::max(1, bands));
     std::atomic<int> next{0};
     auto worker = [&] {
-      std::vector<double> cov;
-      Interpolator interp;
+      ThreadState ts;
       for (int b = next.fetch_add(1); b < bands; b = next.fetch_add(1))
-        band(b * kBand, std::min(H, (b + 1) * kBand), img.rgb, covered, cov, interp);
+        band(b * kBand, std::min(H, (b + 1) * kBand), img.rgb, covered, ts);
+      shaded += ts.shaded;
+      lookups += ts.lookups;
+      composited += ts.composited;
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
@@ -843,21 +853,52 @@ EncodedImage encode(const LinearImage& img, const RenderOptions& opt) {
   e.width = img.width;
   e.height = img.height;
   e.bits = opt.bits;
-  const double top = opt.bits == 16 ? 65535.0 : 255.0;
+  const int top = opt.bits == 16 ? 65535 : 255;
   e.samples.resize(img.rgb.size());
-  const double w2 = opt.white * opt.white;
-  for (std::size_t p = 0; p + 2 < img.rgb.size(); p += 3) {
-    Rgb c(img.rgb[p] * opt.exposure, img.rgb[p + 1] * opt.exposure, img.rgb[p + 2] * opt.exposure);
-    if (opt.tone_map == ToneMap::Reinhard) {
-      // Reinhard's extended operator on luminance: L' = L (1 + L / white²) / (1 + L).
-      const double L = luminance(c);
-      if (L > 0) c *= (1 + L / w2) / (1 + L);
-    }
-    for (int ch = 0; ch < 3; ++ch) {
-      const double v = opt.srgb ? srgb_encode(c[ch]) : std::clamp(c[ch], 0.0, 1.0);
-      e.samples[p + ch] = static_cast<std::uint16_t>(std::lround((std::isfinite(v) ? v : 0.0) * top));
-    }
+  // The transfer function by its thresholds: the output is the number of k in 1..top with
+  // v >= decode((k − ½)/top), i.e. round(top · encode(v)). A table over 4096 buckets of [0, 1]
+  // gives the count at each bucket's start; a step or two up the thresholds finishes it, instead of
+  // a power per sample.
+  std::vector<double> threshold(static_cast<std::size_t>(top) + 1);
+  for (int k = 1; k <= top; ++k) {
+    const double t = (k - 0.5) / top;
+    threshold[static_cast<std::size_t>(k - 1)] = opt.srgb ? srgb_decode(t) : t;
   }
+  threshold[static_cast<std::size_t>(top)] = std::numeric_limits<double>::infinity();
+  constexpr int kBuckets = 4096;
+  std::vector<std::uint16_t> start(kBuckets + 1);
+  for (int b = 0; b <= kBuckets; ++b)
+    start[static_cast<std::size_t>(b)] = static_cast<std::uint16_t>(
+        std::upper_bound(threshold.begin(), threshold.end() - 1, static_cast<double>(b) / kBuckets) - threshold.begin());
+  auto quantize = [&](double v) -> std::uint16_t {
+    if (!(v > 0)) return 0;
+    if (v >= 1) return static_cast<std::uint16_t>(top);
+    int k = start[static_cast<std::size_t>(v * kBuckets)];
+    while (v >= threshold[static_cast<std::size_t>(k)]) ++k;
+    return static_cast<std::uint16_t>(k);
+  };
+  const double w2 = opt.white * opt.white;
+  auto work = [&](std::size_t p0, std::size_t p1) {
+    for (std::size_t p = p0; p < p1; p += 3) {
+      Rgb c(img.rgb[p] * opt.exposure, img.rgb[p + 1] * opt.exposure, img.rgb[p + 2] * opt.exposure);
+      if (opt.tone_map == ToneMap::Reinhard) {
+        // Reinhard's extended operator on luminance: L' = L (1 + L / white²) / (1 + L).
+        const double L = luminance(c);
+        if (L > 0) c *= (1 + L / w2) / (1 + L);
+      }
+      for (int ch = 0; ch < 3; ++ch) {
+        e.samples[p + ch] = quantize(std::isfinite(c[ch]) ? c[ch] : 0.0);
+      }
+    }
+  };
+  const std::size_t pixels = img.rgb.size() / 3;
+  const int threads = std::max(1, std::min(opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency()),
+                                           static_cast<int>(pixels / 65536 + 1)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(work, 3 * (pixels * t / threads), 3 * (pixels * (t + 1) / threads));
+  work(0, 3 * (pixels / threads));
+  for (auto& t : pool) t.join();
   return e;
 }
 
