@@ -15,8 +15,10 @@
 //   Torrance–Sparrow (Material::Specular::TorranceSparrow): kz·IZ·S·F(β)·D(h)·G/(4·(n·e)) / a,
 //             h = (l + e)/|l + e|, D the Beckmann distribution of microfacet slopes with rms slope
 //             `roughness`, G the masking / shadowing term min(1, 2(n·h)(n·e)/(e·h), 2(n·h)(n·l)/(e·h)),
-//             F the Fresnel reflectance at the angle β between l and h; energy-checked (white
-//             furnace: the hemispherical integral of the BRDF·cos ≤ 1);
+//             F the Fresnel reflectance at the angle β between l and h (per Material::k_psi:
+//             1 for Constant, i.e. ideal mirror facets scaled by kz; exact or Schlick, not divided
+//             by F(0)); energy-checked (white furnace: the hemispherical integral of the BRDF·cos
+//             ≤ 1, docs/lighting.md);
 //   C = Material::color (after textures), S = Material::specular_color. Light terms are zero where
 //   n·l ≤ 0 (the light is behind the surface), so a light adds nothing to a face turned away.
 // Skip what a material does not use: no specular evaluation where kz = 0.
@@ -77,14 +79,28 @@ SurfacePoint surface_from(const Material& mat);
 /// Unpolarized Fresnel reflectance of a dielectric of index `eta` (outside 1) at incidence
 /// cos_i ∈ [0, 1]; 1 under total internal reflection (eta < 1 past the critical angle).
 double fresnel_dielectric(double cos_i, double eta);
+/// The two polarizations apart: Rs (s, perpendicular to the plane of incidence) and Rp (p,
+/// parallel; 0 at Brewster's angle tan i = eta); fresnel_dielectric = (Rs + Rp)/2.
+struct FresnelSP {
+  double rs = 0, rp = 0;
+};
+FresnelSP fresnel_dielectric_sp(double cos_i, double eta);
 /// Schlick's approximation F0 + (1 − F0)(1 − cos_i)^5, F0 = ((eta − 1)/(eta + 1))².
 double fresnel_schlick(double cos_i, double eta);
-/// The lecture's k(ψ) for a material: kz (Constant) or kz·F(ψ)/F(0) (Fresnel / Schlick).
+/// The lecture's k(ψ) for a material: kz (Constant) or kz·F(ψ)/F(0) (Fresnel / Schlick); kz
+/// when F(0) = 0 (refractive_index 1 reflects nothing, so there is no angular shape to scale).
 double k_psi(const SurfacePoint& s, double cos_psi);
 
 /// Beckmann distribution of microfacet normals with rms slope `roughness`, at cos δ = n·h
 /// (normalized: ∫ D(h) (n·h) dω = 1 over the hemisphere).
 double beckmann(double cos_delta, double roughness);
+
+/// The Torrance–Sparrow BRDF kz·F(β)·D(h)·G/(4·(n·l)·(n·e)) for unit l toward the light and the
+/// point's n, e (scalar: without IZ, S, a); 0 where n·l ≤ 0 or n·e ≤ 0. F(β) follows
+/// Material::k_psi: 1 for Constant (ideal mirror facets), fresnel_dielectric or fresnel_schlick
+/// (not divided by F(0), so F ≤ 1 and the white furnace albedo ≤ 1). specular_term of a
+/// TorranceSparrow material is this · (n·l) · IZ · S / a.
+double torrance_sparrow_brdf(const SurfacePoint& s, const Vec3& l);
 
 /// kt·It·C.
 Rgb ambient_term(const SurfacePoint& s, const LightingSettings& set);
