@@ -359,7 +359,8 @@ BOOST_AUTO_TEST_CASE(beckmann_normalization) {
 BOOST_AUTO_TEST_CASE(v_groove_projected_area) {
   // The key step of the furnace bound (docs/lighting.md): for V-grooves the masking
   // G1(o, h) = min(1, 2 (n·h)(n·o)/(o·h)) satisfies ∫ D(h) G1(o, h) max(0, o·h) dω_h = n·o for any
-  // isotropic D — every ray entering a groove's opening hits exactly one of its two facets.
+  // isotropic D: a facet h and its groove's other facet h' = 2(n·h)n − h together contribute
+  // 2(n·h)(n·o) whichever of them faces o — every ray entering the opening hits one of the two.
   // Midpoint rule in (θh, φh) at 200 × 400 and 400 × 800 cells (φh ∈ [0, π], doubled), extrapolated.
   for (double a : {0.1, 0.3, 1.0})
     for (double deg : {0.0, 40.0, 75.0}) {

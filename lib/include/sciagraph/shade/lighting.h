@@ -92,7 +92,8 @@ double fresnel_schlick(double cos_i, double eta);
 double k_psi(const SurfacePoint& s, double cos_psi);
 
 /// Beckmann distribution of microfacet normals with rms slope `roughness`, at cos δ = n·h
-/// (normalized: ∫ D(h) (n·h) dω = 1 over the hemisphere).
+/// (normalized: ∫ D(h) (n·h) dω = 1 over the hemisphere); 0 for cos δ ≤ 0 or roughness ≤ 0
+/// (an ideal mirror's distribution is a Dirac peak, no function).
 double beckmann(double cos_delta, double roughness);
 
 /// The Torrance–Sparrow BRDF kz·F(β)·D(h)·G/(4·(n·l)·(n·e)) for unit l toward the light and the
@@ -107,6 +108,8 @@ Rgb ambient_term(const SurfacePoint& s, const LightingSettings& set);
 /// Diffuse plus specular term of one light (no lit/shadow switch; zero where n·l ≤ 0).
 Rgb light_term(const SurfacePoint& s, const LightSample& light, const LightingSettings& set);
 /// Idem, the diffuse and the specular part apart (Gouraud interpolates both; tests check each).
+/// specular_term is also zero for kz = 0 (returned before any evaluation) and, for
+/// Torrance–Sparrow, where n·e ≤ 0; for Phong where r·e ≤ 0.
 Rgb diffuse_term(const SurfacePoint& s, const LightSample& light, const LightingSettings& set);
 Rgb specular_term(const SurfacePoint& s, const LightSample& light, const LightingSettings& set);
 
