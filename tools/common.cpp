@@ -85,6 +85,18 @@ void add_light_options(CLI::App* sub, LightArgs& a) {
   sub->add_option("--point", a.points, "point light position X,Y,Z (repeatable)");
 }
 
+void add_shading_options(CLI::App* sub, ShadingArgs& a) {
+  sub->add_option("--ambient", a.ambient, "ambient intensity It (default: the scene file's shading.ambient, else 1)")
+      ->check(CLI::Range(0.0, 1e300));
+  sub->add_option("--d0", a.d0, "d0 of the point lights' d + d0 (default: the scene file's shading.d0, else 1)")
+      ->check(CLI::Range(0.0, 1e300));
+}
+
+void apply_shading(Scene& scene, const ShadingArgs& a) {
+  if (a.ambient >= 0) scene.ambient = a.ambient;
+  if (a.d0 >= 0) scene.d0 = a.d0;
+}
+
 void add_formats_option(CLI::App* sub, std::string& formats) {
   sub->add_option("--formats", formats, "outputs to write, comma-separated: svg,png,vtp,json (default all)");
 }

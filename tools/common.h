@@ -41,6 +41,15 @@ void add_light_options(CLI::App* sub, LightArgs& args);
 /// angles), then point lights "point0", … (intensity 1).
 void add_lights(Scene& scene, const LightArgs& args);
 
+/// --ambient It, --d0 D: the shading settings; the scene file's "shading" (Scene::ambient,
+/// Scene::d0) gives the defaults. A negative value = not given.
+struct ShadingArgs {
+  double ambient = -1, d0 = -1;
+};
+void add_shading_options(CLI::App* sub, ShadingArgs& args);
+/// The options given override the scene's ambient / d0.
+void apply_shading(Scene& scene, const ShadingArgs& args);
+
 /// --jobs N: processes for the light pass's exact work (OcclusionOptions::jobs; 0 = every core).
 void add_jobs_option(CLI::App* sub, int& jobs);
 

@@ -26,6 +26,7 @@ struct ShadowsArgs {
   std::string input;
   InputArgs in;
   LightArgs lights;
+  ShadingArgs shading;
   std::vector<std::string> receivers;
   std::string out = "out";
   std::string view;
@@ -43,6 +44,7 @@ int run(const ShadowsArgs& a) {
   const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
+  apply_shading(scene, a.shading);
   if (scene.lights.empty())
     throw InputError(a.input, "lights", "no light: give --sun X,Y,Z, --sun-angles AZ,ALT or --point X,Y,Z, or lights in the scene file");
   for (const auto& d : scene.diagnostics)
@@ -73,6 +75,8 @@ int run(const ShadowsArgs& a) {
   so.scale = a.scale != 0 ? a.scale : sf.output.scale;
   so.width = sf.output.width;
   so.title = std::filesystem::path(a.input).filename().string();
+  so.ambient = scene.ambient;
+  so.d0 = scene.d0;
   // Weights: the share of each writer measured on a one-mesh city of 10,000 boxes (perf).
   std::vector<OutputTask> tasks;
   if (formats.svg)
@@ -82,6 +86,8 @@ int run(const ShadowsArgs& a) {
     ro.view = so.view;
     ro.width = a.png_width > 0 ? a.png_width : so.width;
     ro.scale = a.png_width > 0 ? 0 : so.scale;  // by default the PNG lines up with the SVG
+    ro.ambient = scene.ambient;
+    ro.d0 = scene.d0;
     tasks.push_back({path("shadows.png"),
                      [&, ro, p = path("shadows.png")] { io::write_png(p, rasterize_shadows(scene, maps, ro)); }, 1});
   }
@@ -126,6 +132,7 @@ std::function<int()> add_shadows_command(CLI::App& app) {
       ->required();
   add_input_options(sub, args->in);
   add_light_options(sub, args->lights);
+  add_shading_options(sub, args->shading);
   add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");

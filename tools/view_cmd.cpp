@@ -35,6 +35,7 @@ struct ViewArgs {
   double fov = 0;
   int width = 0, height = 0;  ///< 0: not given
   LightArgs lights;
+  ShadingArgs shading;
   int jobs = 0;  ///< 0: every core
   std::string formats;  ///< --formats, "" = all
   bool painter = false, hidden_edges = false, no_legend = false, serial = false, quiet = false;
@@ -84,6 +85,7 @@ int run(const ViewArgs& a) {
   io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
+  apply_shading(scene, a.shading);
   if (!a.quiet)
     for (const auto& d : scene.diagnostics) std::cerr << "note: " << d.where << ": " << d.what << "\n";
   if (!a.quiet && scene.lights.empty())
@@ -126,12 +128,17 @@ int run(const ViewArgs& a) {
   so.title = fs::path(a.input).filename().string();
   so.hidden_edges = a.hidden_edges;
   so.legend = !a.no_legend;
+  so.ambient = scene.ambient;
+  so.d0 = scene.d0;
+  RasterOptions ro;
+  ro.ambient = scene.ambient;
+  ro.d0 = scene.d0;
   // Side by side in forked processes (outputs.h); depth_order.json's numbers are exact.
   std::vector<OutputTask> tasks;
   if (formats.svg)
     tasks.push_back({path("view.svg"), [&, p = path("view.svg")] { io::write_view_svg(p, scene, camera, vm, so); }, 1});
   if (formats.png)
-    tasks.push_back({path("view.png"), [&, p = path("view.png")] { io::write_png(p, rasterize_view(scene, camera, vm)); }, 1});
+    tasks.push_back({path("view.png"), [&, p = path("view.png")] { io::write_png(p, rasterize_view(scene, camera, vm, ro)); }, 1});
   if (formats.vtp)
     tasks.push_back({path("view.vtp"), [&, p = path("view.vtp")] { io::write_view_vtp(p, scene, vm); }, 1});
   if (formats.json)
@@ -186,6 +193,7 @@ std::function<int()> add_view_command(CLI::App& app) {
   sub->add_option("--width", args->width, "image width, pixels")->check(CLI::Range(1, 100000));
   sub->add_option("--height", args->height, "image height, pixels")->check(CLI::Range(1, 100000));
   add_light_options(sub, args->lights);
+  add_shading_options(sub, args->shading);
   add_formats_option(sub, args->formats);
   sub->add_flag("--painter", args->painter,
                 "also painter.svg: the depth order's pieces drawn back to front (whatever --formats says)");

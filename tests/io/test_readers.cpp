@@ -8,6 +8,8 @@
 #include "sciagraph/study/series.h"
 #include "sciagraph/study/standards.h"
 
+#include "io/mesh_readers.h"  // read_mtl: .mtl files of data/bad/
+
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -760,7 +762,7 @@ BOOST_AUTO_TEST_SUITE_END()
 // bad_input: every file under data/bad/ (or the files given after "--") must be rejected with
 // an InputError whose message contains the one line of its sibling FILE.expected. The reader is
 // chosen as a caller would (data/bad/README.md): a study file (*.study.json: read and expanded
-// into its steps), CityJSON, GeoJSON, a scene (.json), a mesh.
+// into its steps), CityJSON, GeoJSON, a scene (.json), a material library (.mtl), a mesh.
 BOOST_AUTO_TEST_SUITE(bad_input)
 
 namespace {
@@ -797,6 +799,7 @@ void check_bad_file(const std::string& path) {
       else if (city) io::read_cityjson(path);
       else if (geo) io::read_geojson(path);
       else if (ext == ".json") io::read_scene(path);
+      else if (ext == ".mtl") io::meshr::read_mtl(path);
       else io::read_mesh(path);
     } catch (const InputError& e) {
       thrown = true;

@@ -24,6 +24,15 @@ void read_off(const std::string& path, const std::string& text, RawMesh& m);
 void read_ply(const std::string& path, const std::string& text, RawMesh& m);
 void read_stl(const std::string& path, const std::string& text, RawMesh& m);
 
+/// A Wavefront material library (mtl.cpp): its materials in file order, Material::name = the
+/// newmtl name, texture files resolved against the .mtl file's directory (checked to exist,
+/// stored absolute). The mapping onto the lecture's coefficients is in mtl.cpp and
+/// docs/formats.md. \throws InputError(path, "line N", …) on a malformed statement, a colour
+/// value outside [0, 1], a material defined twice, a missing texture file; read_mtl also
+/// (path, "", …) when the file cannot be read.
+std::vector<Material> read_mtl(const std::string& path);
+std::vector<Material> parse_mtl(const std::string& path, const std::string& text);
+
 // ------------------------------------------------------------------ shared text helpers (mesh.cpp)
 
 /// "line N", the element of a message.

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <map>
+#include <optional>
 
 namespace sciagraph::io {
 
@@ -159,10 +160,102 @@ bool parallel(const Vec3d& a, const Vec3d& b) {
 
 // ------------------------------------------------------------------------------ materials
 
-Material parse_material(const Checker& c, const json& j, const std::string& path, Material m) {
+// A file named by the scene, relative to the scene file's directory, normalized (and made
+// absolute when asked). \throws InputError at `path` when it does not exist or is not a regular file.
+std::string existing_file(const Checker& c, const std::string& file, const std::string& path,
+                          const std::string& base_dir, const char* what, bool absolute = true) {
+  if (file.empty()) c.fail(path, "empty file name");
+  fs::path p(file);
+  if (p.is_relative() && !base_dir.empty()) p = fs::path(base_dir) / p;
+  std::error_code ec;
+  if (absolute) p = fs::absolute(p, ec);
+  p = p.lexically_normal();
+  if (!fs::exists(p, ec)) c.fail(path, std::string(what) + " '" + p.string() + "' not found");
+  if (!fs::is_regular_file(p, ec)) c.fail(path, std::string(what) + " '" + p.string() + "' is not a regular file");
+  return p.string();
+}
+
+// One of `names`, else "unknown <what> 'x' (expected a, b or c)".
+std::string one_of(const Checker& c, const json& v, const std::string& path, const char* what,
+                   std::initializer_list<const char*> names) {
+  const std::string s = c.string(v, path);
+  std::string list;
+  std::size_t i = 0;
+  for (const char* n : names) {
+    if (s == n) return s;
+    list += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + n + "\"";
+    ++i;
+  }
+  c.fail(path, "unknown " + std::string(what) + " '" + s + "' (expected " + list + ")");
+}
+
+// [a, b] of finite numbers.
+std::array<double, 2> pair2(const Checker& c, const json& v, const std::string& path, const char* form) {
+  c.array(v, path);
+  if (v.size() != 2) c.fail(path, std::string("expected 2 numbers ") + form + ", got " + std::to_string(v.size()));
+  return {c.number(v[0], index_path(path, 0)), c.number(v[1], index_path(path, 1))};
+}
+
+bool solid_texture(const std::string& source) { return source == "wood" || source == "marble" || source == "noise"; }
+
+// A texture of a material (TextureSpec, core/scene.h); `where` = its JSON path.
+TextureSpec parse_texture(const Checker& c, const json& j, const std::string& path, const std::string& base_dir) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "target", "source", "mapping", "scale", "offset", "axis_origin", "color_a", "color_b",
+                   "strength"});
+  TextureSpec t;
+  t.where = path;
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  if (!j.contains("source"))
+    c.fail(path, "texture without \"source\" (an image file, or checker, bricks, wood, marble, noise)");
+  {
+    const std::string p = key_path(path, "source");
+    const std::string s = c.string(j["source"], p);
+    static const char* procedural[] = {"checker", "bricks", "wood", "marble", "noise"};
+    if (std::find(std::begin(procedural), std::end(procedural), s) != std::end(procedural)) t.source = s;
+    else t.source = existing_file(c, s, p, base_dir, "texture file");
+  }
+  if (j.contains("target"))
+    t.target = one_of(c, j["target"], key_path(path, "target"), "texture target", {"color", "kr", "kz", "kp", "bump"});
+  if (j.contains("mapping")) {
+    const std::string p = key_path(path, "mapping");
+    t.mapping = one_of(c, j["mapping"], p, "mapping", {"uv", "planar", "box", "cylindrical", "spherical", "solid"});
+    if (t.mapping == "solid" && !solid_texture(t.source))
+      c.fail(p, "the solid mapping is for the 3D textures (wood, marble, noise)");
+    if (t.mapping != "solid" && solid_texture(t.source))
+      c.fail(p, "'" + t.source + "' is a 3D solid texture: its mapping is \"solid\" (the default)");
+  } else if (solid_texture(t.source)) {
+    t.mapping = "solid";
+  }
+  if (j.contains("scale")) {
+    const std::string p = key_path(path, "scale");
+    const json& v = j["scale"];
+    if (v.is_number()) {
+      const double s = c.number(v, p);
+      t.scale = {s, s};
+    } else if (v.is_array()) {
+      t.scale = pair2(c, v, p, "[su, sv]");
+    } else {
+      c.fail(p, std::string("expected a number or [su, sv], got ") + type_name(v));
+    }
+    for (std::size_t k = 0; k < 2; ++k)
+      if (t.scale[k] == 0) c.fail(v.is_array() ? index_path(p, k) : p, "zero texture scale");
+  }
+  if (j.contains("offset")) t.offset = pair2(c, j["offset"], key_path(path, "offset"), "[ou, ov]");
+  if (j.contains("axis_origin")) t.axis_origin = c.vec3(j["axis_origin"], key_path(path, "axis_origin"));
+  if (j.contains("color_a")) t.color_a = c.color(j["color_a"], key_path(path, "color_a"));
+  if (j.contains("color_b")) t.color_b = c.color(j["color_b"], key_path(path, "color_b"));
+  if (j.contains("strength")) t.strength = c.number(j["strength"], key_path(path, "strength"));
+  return t;
+}
+
+// A material object over `m` (the defaults, or the named material it refines); texture files
+// relative to `base_dir`.
+Material parse_material(const Checker& c, const json& j, const std::string& path, Material m,
+                        const std::string& base_dir) {
   c.object(j, path);
   c.keys(j, path, {"comment", "name", "kt", "kr", "kz", "m", "kp", "refractive_index", "color",
-                   "two_sided"});
+                   "two_sided", "specular", "k_psi", "roughness", "specular_color", "textures"});
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string p = key_path(path, it.key());
     const json& v = it.value();
@@ -177,8 +270,82 @@ Material parse_material(const Checker& c, const json& j, const std::string& path
     else if (k == "refractive_index") m.refractive_index = c.positive(v, p);
     else if (k == "color") m.color = c.color(v, p);
     else if (k == "two_sided") m.two_sided = c.boolean(v, p);
+    else if (k == "specular")
+      m.specular = one_of(c, v, p, "specular model", {"phong", "torrance-sparrow"}) == "phong"
+                       ? Material::Specular::Phong
+                       : Material::Specular::TorranceSparrow;
+    else if (k == "k_psi") {
+      const std::string s = one_of(c, v, p, "k_psi", {"constant", "fresnel", "schlick"});
+      m.k_psi = s == "constant" ? Material::KPsi::Constant
+                : s == "fresnel" ? Material::KPsi::Fresnel
+                                 : Material::KPsi::Schlick;
+    } else if (k == "roughness") m.roughness = c.number_in(v, p, 0, 1, /*lo_open=*/true);
+    else if (k == "specular_color") m.specular_color = c.color(v, p);
+    else if (k == "textures") {
+      c.array(v, p);
+      m.textures.clear();  // a named material's textures are replaced, not extended
+      for (std::size_t i = 0; i < v.size(); ++i) m.textures.push_back(parse_texture(c, v[i], index_path(p, i), base_dir));
+    }
   }
   return m;
+}
+
+// A mesh's `material`: an object, or the name of an entry of "materials".
+Material material_ref(const Checker& c, const json& mj, const std::string& p, const std::map<std::string, Material>& materials,
+                      const std::string& base_dir) {
+  if (mj.is_string()) {
+    auto it = materials.find(mj.get<std::string>());
+    if (it == materials.end()) c.fail(p, "unknown material '" + mj.get<std::string>() + "' (not in \"materials\")");
+    return it->second;
+  }
+  if (mj.is_object()) return parse_material(c, mj, p, Material{}, base_dir);
+  c.fail(p, std::string("expected a material object or the name of one in \"materials\", got ") + type_name(mj));
+}
+
+// A mesh's `face_materials`, one entry per face: a material (object or name) or null (the
+// mesh's). Parsed before the mesh is read; `apply` checks the count and fills the RawMesh.
+struct FaceMaterials {
+  std::string path;
+  std::vector<int> index;           // per entry: into `materials`, -1 = null
+  std::vector<Material> materials;  // distinct: a name once, each object once
+  void apply(const Checker& c, RawMesh& raw) const {
+    if (index.size() != raw.faces.size())
+      c.fail(path, std::to_string(index.size()) + " entries for " + std::to_string(raw.faces.size()) + " faces");
+    const int base = static_cast<int>(raw.materials.size());
+    raw.materials.insert(raw.materials.end(), materials.begin(), materials.end());
+    raw.face_material.resize(raw.faces.size(), -1);
+    for (std::size_t f = 0; f < index.size(); ++f)
+      if (index[f] >= 0) raw.face_material[f] = base + index[f];
+  }
+};
+
+FaceMaterials parse_face_materials(const Checker& c, const json& j, const std::string& path,
+                                   const std::map<std::string, Material>& materials, const std::string& base_dir) {
+  FaceMaterials fm;
+  fm.path = path;
+  c.array(j, path);
+  std::map<std::string, int> named;
+  for (std::size_t f = 0; f < j.size(); ++f) {
+    const json& e = j[f];
+    if (e.is_null()) {
+      fm.index.push_back(-1);
+      continue;
+    }
+    if (e.is_string()) {
+      auto it = named.find(e.get<std::string>());
+      if (it != named.end()) {
+        fm.index.push_back(it->second);
+        continue;
+      }
+      named[e.get<std::string>()] = static_cast<int>(fm.materials.size());
+    } else if (!e.is_object()) {
+      c.fail(index_path(path, f),
+             std::string("expected a material object, the name of one in \"materials\" or null, got ") + type_name(e));
+    }
+    fm.index.push_back(static_cast<int>(fm.materials.size()));
+    fm.materials.push_back(material_ref(c, e, index_path(path, f), materials, base_dir));
+  }
+  return fm;
 }
 
 // ------------------------------------------------------------------------------ transform
@@ -294,6 +461,20 @@ RawMesh parse_inline_mesh(const Checker& c, const json& j, const std::string& pa
     }
     raw.faces.push_back(std::move(idx));
   }
+  if (j.contains("uv")) {
+    // One [u, v] per vertex (parallel to "vertices"): each face corner takes its vertex's.
+    const std::string up = key_path(path, "uv");
+    const json& us = c.array(j["uv"], up);
+    if (us.size() != vs.size())
+      c.fail(up, std::to_string(us.size()) + " texture coordinates for " + std::to_string(vs.size()) +
+                     " vertices (one [u, v] per vertex)");
+    std::vector<std::array<double, 2>> uv;
+    uv.reserve(us.size());
+    for (std::size_t i = 0; i < us.size(); ++i) uv.push_back(pair2(c, us[i], index_path(up, i), "[u, v]"));
+    raw.face_uv.resize(raw.faces.size());
+    for (std::size_t f = 0; f < raw.faces.size(); ++f)
+      for (const int v : raw.faces[f]) raw.face_uv[f].push_back(uv[static_cast<std::size_t>(v)]);
+  }
   return raw;
 }
 
@@ -335,8 +516,8 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
                 const std::map<std::string, Material>& materials, std::size_t index, Scene& scene,
                 const LoadOptions& city_defaults) {
   c.object(j, path);
-  c.keys(j, path, {"comment", "name", "file", "vertices", "faces", "closed", "transform", "material", "lod", "types",
-                   "height", "ground", "ground_plane", "margin"});
+  c.keys(j, path, {"comment", "name", "file", "vertices", "faces", "uv", "closed", "transform", "material",
+                   "face_materials", "lod", "types", "height", "ground", "ground_plane", "margin"});
   if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
   const bool has_file = j.contains("file"), has_inline = j.contains("vertices") || j.contains("faces");
   if (has_file && has_inline)
@@ -345,24 +526,15 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
   if (has_file && j.contains("closed"))
     c.fail(key_path(path, "closed"), "only for inline meshes (a mesh file's closedness is computed)");
   if (has_inline && !j.contains("vertices")) c.fail(path, "inline mesh without \"vertices\"");
+  if (has_file && j.contains("uv"))
+    c.fail(key_path(path, "uv"), "only for inline meshes (a mesh file gives its own: OBJ vt)");
 
   // Material and transform first: their errors do not depend on reading a file.
   Material mat;
-  if (j.contains("material")) {
-    const std::string p = key_path(path, "material");
-    const json& mj = j["material"];
-    if (mj.is_string()) {
-      auto it = materials.find(mj.get<std::string>());
-      if (it == materials.end())
-        c.fail(p, "unknown material '" + mj.get<std::string>() + "' (not in \"materials\")");
-      mat = it->second;
-    } else if (mj.is_object()) {
-      mat = parse_material(c, mj, p, Material{});
-    } else {
-      c.fail(p, std::string("expected a material object or the name of one in \"materials\", got ") +
-                    type_name(mj));
-    }
-  }
+  if (j.contains("material")) mat = material_ref(c, j["material"], key_path(path, "material"), materials, base_dir);
+  std::optional<FaceMaterials> face_materials;
+  if (j.contains("face_materials"))
+    face_materials = parse_face_materials(c, j["face_materials"], key_path(path, "face_materials"), materials, base_dir);
   Transform xf;
   int det_sign = 1;
   if (j.contains("transform")) xf = parse_transform(c, j["transform"], key_path(path, "transform"), det_sign);
@@ -371,19 +543,15 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
   if (has_file) {
     const std::string p = key_path(path, "file");
     const std::string file = c.string(j["file"], p);
-    if (file.empty()) c.fail(p, "empty file name");
-    fs::path mp(file);
-    if (mp.is_relative() && !base_dir.empty()) mp = fs::path(base_dir) / mp;
-    mp = mp.lexically_normal();
-    std::error_code ec;
-    if (!fs::exists(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' not found");
-    if (!fs::is_regular_file(mp, ec)) c.fail(p, "mesh file '" + mp.string() + "' is not a regular file");
+    const fs::path mp = existing_file(c, file, p, base_dir, "mesh file", /*absolute=*/false);
     const std::string kind = is_cityjson(mp.string()) ? "CityJSON" : is_geojson(mp.string()) ? "GeoJSON" : "";
     const LoadOptions co = parse_city_options(c, j, path, kind, city_defaults);
     if (!kind.empty()) {
       // A city model: one mesh per object, named by its id; its errors name the city file.
       if (j.contains("name"))
         c.fail(key_path(path, "name"), "not for a " + kind + " file (its meshes are named by their object ids)");
+      if (face_materials)
+        c.fail(face_materials->path, "not for a " + kind + " file (give its objects one \"material\")");
       add_city_file(scene, mp.string(), co, mat, xf);
       return;
     }
@@ -395,10 +563,13 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
   }
   const bool claimed_closed = j.contains("closed") && c.boolean(j["closed"], key_path(path, "closed"));
   if (j.contains("name")) raw.name = c.string(j["name"], key_path(path, "name"));
+  if (face_materials) face_materials->apply(c, raw);
   if (det_sign < 0) {
     // A mirroring transform would turn every face inside out; reversing the vertex order keeps
-    // the fronts where they were (a mirrored solid keeps outward normals). Face ids unchanged.
+    // the fronts where they were (a mirrored solid keeps outward normals). Face ids unchanged;
+    // each corner keeps its texture coordinates.
     for (auto& f : raw.faces) std::reverse(f.begin(), f.end());
+    for (auto& uv : raw.face_uv) std::reverse(uv.begin(), uv.end());
   }
   const int id = add_mesh(scene, raw, mat, xf);
   // A claim is checked against add_mesh's verdict, the one the light pass uses (core/scene.cpp).
@@ -532,6 +703,19 @@ SceneOutput parse_output(const Checker& c, const json& j, const std::string& pat
   return out;
 }
 
+// The scene's shading settings: It and d0 into the Scene, the attenuation law into SceneShading.
+SceneShading parse_shading(const Checker& c, const json& j, const std::string& path, Scene& scene) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "ambient", "d0", "attenuation"});
+  SceneShading sh;
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  if (j.contains("ambient")) scene.ambient = c.non_negative(j["ambient"], key_path(path, "ambient"));
+  if (j.contains("d0")) scene.d0 = c.non_negative(j["d0"], key_path(path, "d0"));
+  if (j.contains("attenuation"))
+    sh.attenuation = one_of(c, j["attenuation"], key_path(path, "attenuation"), "attenuation", {"linear", "inverse-square"});
+  return sh;
+}
+
 }  // namespace
 
 SceneFile parse_scene(const std::string& text, const std::string& origin, const std::string& base_dir) {
@@ -544,7 +728,7 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
   // Comments are allowed; duplicate keys are errors (nlohmann-json would keep the last one).
   const json root = jsonr::parse<json>(text, origin, "scene file", {/*comments=*/true, /*dotted=*/true});
   c.object(root, "");
-  c.keys(root, "", {"comment", "version", "materials", "meshes", "lights", "camera", "output"});
+  c.keys(root, "", {"comment", "version", "materials", "meshes", "lights", "camera", "output", "shading"});
   SceneFile out;
   if (root.contains("comment")) c.string(root["comment"], "comment");
   if (root.contains("version")) c.integer(root["version"], "version", 1, 1);
@@ -555,7 +739,7 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
     for (auto it = ms.begin(); it != ms.end(); ++it) {
       Material base;
       base.name = it.key();
-      materials[it.key()] = parse_material(c, it.value(), key_path("materials", it.key()), base);
+      materials[it.key()] = parse_material(c, it.value(), key_path("materials", it.key()), base, base_dir);
     }
   }
 
@@ -576,6 +760,7 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
   }
   if (root.contains("camera")) out.scene.camera = parse_camera(c, root["camera"], "camera");
   if (root.contains("output")) out.output = parse_output(c, root["output"], "output");
+  if (root.contains("shading")) out.shading = parse_shading(c, root["shading"], "shading", out.scene);
 
   if (!root.contains("meshes")) c.fail("meshes", "scene has no meshes (\"meshes\" is missing)");
   const json& ms = c.array(root["meshes"], "meshes");

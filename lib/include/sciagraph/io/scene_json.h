@@ -6,7 +6,10 @@
 // `types`, `height`, `ground`, `ground_plane`, `margin`). Every key is checked:
 // an unknown key, a wrong type, a value out of range (m outside [1,200], kp outside [0,1], …), a
 // missing mesh file or a NaN throws InputError naming the file and the JSON path of the element
-// (e.g. "meshes[2].material.kz").
+// (e.g. "meshes[2].material.kz"). Materials carry the shading models and textures (an image
+// texture's file is relative to the scene file, checked to exist and stored absolute); a mesh may
+// give per-face materials (`face_materials`) and, inline, per-vertex texture coordinates (`uv`);
+// `shading` sets Scene::ambient, Scene::d0 and SceneShading. Shading values are doubles.
 #pragma once
 
 #include "sciagraph/core/scene.h"
@@ -21,9 +24,16 @@ struct SceneOutput {
   int width = 1000;           ///< SVG width in pixels when scale = 0
 };
 
+/// The scene file's "shading" settings that have no place in Scene (whose `ambient` and `d0`
+/// it sets): how a point light's terms fall off with distance.
+struct SceneShading {
+  std::string attenuation = "linear";  ///< "linear": d + d0 (the lecture's practical form); "inverse-square": r²
+};
+
 struct SceneFile {
   Scene scene;
   SceneOutput output;
+  SceneShading shading;
 };
 
 struct LoadOptions;  // io/load.h
