@@ -39,16 +39,12 @@ std::string write_texture(const test::TempDir& t, const std::string& name) {
 
 std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
-// The message of the InputError f throws ("" and a failure when none).
+// The message of the InputError f throws (a failure, and "", when it throws none).
 template <class F>
 std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  BOOST_ERROR("expected an InputError");
-  return "";
+  std::string msg;
+  BOOST_CHECK_EXCEPTION(f(), InputError, [&](const InputError& e) { return !(msg = e.what()).empty(); });
+  return msg;
 }
 
 #define CHECK_CONTAINS(msg, part)                                                                            \
