@@ -93,6 +93,10 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/e' && mkdir -p '${cli_out}/e/shadows.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 2 -o '${cli_out}/e' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'error: [^ ]*/e/shadows.svg: cannot write' && test -s '${cli_out}/e/shadows.png' -a -s '${cli_out}/e/shadows.vtp' -a -s '${cli_out}/e/summary.json'")
   add_test(NAME cli:formats-unknown
            COMMAND sh -c "rm -rf '${cli_out}/u'; out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats svg,gif -o '${cli_out}/u' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--formats svg,gif: unknown format .gif. (expected svg, png, vtp, json)' && test ! -e '${cli_out}/u'")
+  # Shading settings: the scene file's "shading" gives It and d0 (a copy of the lecture scene with
+  # ambient 0.3 draws the same PNGs as --ambient 0.3), and --ambient changes the pictures.
+  add_test(NAME cli:shading-settings
+           COMMAND sh -c "rm -rf '${cli_out}/sh' && mkdir -p '${cli_out}/sh' && sed '1s/^{/{\"shading\": {\"ambient\": 0.3, \"d0\": 2},/' '${lecture}' > '${cli_out}/sh/lecture.json' && $<TARGET_FILE:sciagraph_cli> shadows '${cli_out}/sh/lecture.json' -q --formats png,svg -o '${cli_out}/sh/scene' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --ambient 0.3 --d0 2 --formats png,svg -o '${cli_out}/sh/cli' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --formats png -o '${cli_out}/sh/default' && cmp '${cli_out}/sh/scene/shadows.png' '${cli_out}/sh/cli/shadows.png' && ! cmp -s '${cli_out}/sh/scene/shadows.png' '${cli_out}/sh/default/shadows.png' && cmp '${cli_out}/sh/scene/shadows.svg' '${cli_out}/sh/cli/shadows.svg'")
   # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
   # --json, and bad input as one line naming the option (exit 2).
   set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)
