@@ -283,7 +283,7 @@ Material parse_material(const Checker& c, const json& j, const std::string& path
     else if (k == "specular_color") m.specular_color = c.color(v, p);
     else if (k == "textures") {
       c.array(v, p);
-      m.textures.clear();  // a named material's textures are replaced, not extended
+      m.textures.clear();
       for (std::size_t i = 0; i < v.size(); ++i) m.textures.push_back(parse_texture(c, v[i], index_path(p, i), base_dir));
     }
   }
