@@ -92,6 +92,18 @@ void add_light_options(CLI::App* sub, LightArgs& a) {
   sub->add_option("--point", a.points, "point light position X,Y,Z (repeatable)");
 }
 
+void add_shading_options(CLI::App* sub, ShadingArgs& a) {
+  sub->add_option("--ambient", a.ambient, "ambient intensity It (default: the scene file's shading.ambient, else 1)")
+      ->check(CLI::Range(0.0, 1e300));
+  sub->add_option("--d0", a.d0, "d0 of the point lights' d + d0 (default: the scene file's shading.d0, else 1)")
+      ->check(CLI::Range(0.0, 1e300));
+}
+
+void apply_shading(Scene& scene, const ShadingArgs& a) {
+  if (a.ambient >= 0) scene.ambient = a.ambient;
+  if (a.d0 >= 0) scene.d0 = a.d0;
+}
+
 void add_formats_option(CLI::App* sub, std::string& formats) {
   sub->add_option("--formats", formats, "outputs to write, comma-separated: svg,png,vtp,json (default all)");
 }
@@ -212,8 +224,6 @@ void add_render_options(CLI::App* sub, RenderArgs& a) {
   sub->add_option("--background", a.background, "background colour R,G,B (sRGB bytes)")->capture_default_str();
   sub->add_flag("--no-textures", a.no_textures, "ignore the materials' textures");
   sub->add_flag("--no-transparency", a.no_transparency, "draw transparent faces opaque");
-  sub->add_option("--ambient", a.ambient, "It, the ambient intensity (default: the scene file's, else 1)");
-  sub->add_option("--d0", a.d0, "d0 of the point lights' 1/(d + d0) (default: the scene file's, else 1)");
   sub->add_option("--threads", a.threads, "shading threads (0 = every core)")->capture_default_str();
 }
 
@@ -230,10 +240,6 @@ shade::RenderOptions render_options(const RenderArgs& a) {
   o.textures = !a.no_textures;
   o.transparency = !a.no_transparency;
   o.threads = a.threads;
-  if (a.ambient != -1 && !(a.ambient >= 0)) throw InputError("", "--ambient", "must be >= 0");
-  if (a.d0 != -1 && !(a.d0 >= 0)) throw InputError("", "--d0", "must be >= 0");
-  o.ambient = a.ambient;
-  o.d0 = a.d0;
   const Vec3d bg = parse_triple(a.background, "--background");
   for (int c = 0; c < 3; ++c) {
     if (!(bg[c] >= 0 && bg[c] <= 255)) throw InputError("", "--background " + a.background, "components must be in [0, 255]");
@@ -243,6 +249,10 @@ shade::RenderOptions render_options(const RenderArgs& a) {
   if (o.bits != 8 && o.bits != 16) throw InputError("", "--bits", "must be 8 or 16");
   if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InputError("", "--crease", "must be in [0, 180] degrees");
   return o;
+}
+
+shade::Attenuation attenuation_of(const io::SceneFile& sf) {
+  return sf.shading.attenuation == "inverse-square" ? shade::Attenuation::InverseSquare : shade::Attenuation::Linear;
 }
 
 shade::RenderStats write_render_png(const std::string& path, const Scene& scene, const Camera& camera,

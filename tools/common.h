@@ -43,6 +43,15 @@ void add_light_options(CLI::App* sub, LightArgs& args);
 /// angles), then point lights "point0", … (intensity 1).
 void add_lights(Scene& scene, const LightArgs& args);
 
+/// --ambient It, --d0 D: the shading settings; the scene file's "shading" (Scene::ambient,
+/// Scene::d0) gives the defaults. A negative value = not given.
+struct ShadingArgs {
+  double ambient = -1, d0 = -1;
+};
+void add_shading_options(CLI::App* sub, ShadingArgs& args);
+/// The options given override the scene's ambient / d0.
+void apply_shading(Scene& scene, const ShadingArgs& args);
+
 /// --jobs N: processes for the light pass's exact work (OcclusionOptions::jobs; 0 = every core).
 void add_jobs_option(CLI::App* sub, int& jobs);
 
@@ -79,16 +88,19 @@ std::function<void(long long, long long)> view_progress(std::size_t lights);
 
 /// The raster back end's options (shade/render.h) of `render` and of `view`'s PNG: --shading,
 /// --antialias, --crease, --exposure, --tone-map, --white, --bits, --linear, --background,
-/// --no-textures, --no-transparency, --ambient, --d0, --threads.
+/// --no-textures, --no-transparency, --threads (It and d0: ShadingArgs, applied to the scene).
 struct RenderArgs {
   std::string shading = "phong", antialias = "analytic", tone_map = "clamp", background = "255,255,255";
-  double crease = 30, exposure = 1, white = 4, ambient = -1, d0 = -1;
+  double crease = 30, exposure = 1, white = 4;
   int bits = 8, threads = 0;
   bool linear = false, no_textures = false, no_transparency = false;
 };
 void add_render_options(CLI::App* sub, RenderArgs& args);
 /// \throws InputError naming the option on a bad value.
 shade::RenderOptions render_options(const RenderArgs& a);
+
+/// The scene file's point-light attenuation (SceneFile::shading) for the renderer.
+shade::Attenuation attenuation_of(const io::SceneFile& sf);
 
 /// Shade the visible map (shade/render.h; the scene's textures loaded when any material has one)
 /// and write it to `path` as an 8- or 16-bit PNG. \returns the renderer's figures.

@@ -24,6 +24,7 @@ struct RenderCmdArgs {
   std::string out = "out";
   CameraArgs cam;
   RenderArgs render;
+  ShadingArgs shading;
   LightArgs lights;
   int jobs = 0;
   bool quiet = false;
@@ -40,10 +41,12 @@ std::string sec(double t) {
 
 int run(const RenderCmdArgs& a) {
   const auto t0 = Clock::now();
-  const shade::RenderOptions ropt = render_options(a.render);
+  shade::RenderOptions ropt = render_options(a.render);
   io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
+  apply_shading(scene, a.shading);
+  ropt.attenuation = attenuation_of(sf);
   if (!a.quiet)
     for (const auto& d : scene.diagnostics) std::cerr << "note: " << d.where << ": " << d.what << "\n";
   if (!a.quiet && scene.lights.empty())
@@ -92,6 +95,7 @@ std::function<int()> add_render_command(CLI::App& app) {
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   add_camera_options(sub, args->cam);
   add_render_options(sub, args->render);
+  add_shading_options(sub, args->shading);
   add_light_options(sub, args->lights);
   add_jobs_option(sub, args->jobs);
   sub->add_flag("-q,--quiet", args->quiet, "no progress or notes");

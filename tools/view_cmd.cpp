@@ -33,6 +33,7 @@ struct ViewArgs {
   CameraArgs cam;
   RenderArgs render;
   LightArgs lights;
+  ShadingArgs shading;
   int jobs = 0;  ///< 0: every core
   std::string formats;  ///< --formats, "" = all
   bool painter = false, hidden_edges = false, no_legend = false, serial = false, quiet = false;
@@ -44,10 +45,12 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 int run(const ViewArgs& a) {
   const auto t0 = Clock::now();
   const Formats formats = parse_formats(a.formats);
-  const shade::RenderOptions ropt = render_options(a.render);
+  shade::RenderOptions ropt = render_options(a.render);
   io::SceneFile sf = load_input(a.input, a.in);
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
+  apply_shading(scene, a.shading);
+  ropt.attenuation = attenuation_of(sf);
   if (!a.quiet)
     for (const auto& d : scene.diagnostics) std::cerr << "note: " << d.where << ": " << d.what << "\n";
   if (!a.quiet && scene.lights.empty())
@@ -76,6 +79,8 @@ int run(const ViewArgs& a) {
   so.title = fs::path(a.input).filename().string();
   so.hidden_edges = a.hidden_edges;
   so.legend = !a.no_legend;
+  so.ambient = scene.ambient;
+  so.d0 = scene.d0;
   // Side by side in forked processes (outputs.h); depth_order.json's numbers are exact.
   std::vector<OutputTask> tasks;
   if (formats.svg)
@@ -127,6 +132,7 @@ std::function<int()> add_view_command(CLI::App& app) {
   add_camera_options(sub, args->cam);
   add_render_options(sub, args->render);
   add_light_options(sub, args->lights);
+  add_shading_options(sub, args->shading);
   add_formats_option(sub, args->formats);
   sub->add_flag("--painter", args->painter,
                 "also painter.svg: the depth order's pieces drawn back to front (whatever --formats says)");

@@ -396,6 +396,7 @@ struct Renderer {
     H = static_cast<int>(std::lround(c.height * scale));
     set.ambient = opt.ambient >= 0 ? opt.ambient : scene.ambient;
     set.d0 = opt.d0 >= 0 ? opt.d0 : scene.d0;
+    set.attenuation = opt.attenuation;
   }
 
   // Toward the eye from X.

@@ -33,6 +33,7 @@
 
 #include "sciagraph/core/scene.h"
 #include "sciagraph/render/raster.h"
+#include "sciagraph/shade/lighting.h"
 
 #include <array>
 #include <cstdint>
@@ -74,8 +75,10 @@ struct RenderOptions {
   bool textures = true;            ///< false: materials' textures ignored (benchmark: feature off)
   bool transparency = true;        ///< false: overlays ignored
   int threads = 0;                 ///< 0 = every core
-  /// The scene's It, d0 and attenuation (Scene::ambient / d0) unless overridden (< 0 = scene's).
+  /// The scene's It and d0 (Scene::ambient / d0) unless overridden (< 0 = the scene's).
   double ambient = -1, d0 = -1;
+  /// Point lights: d + d0 or r² (the scene file's "shading.attenuation").
+  Attenuation attenuation = Attenuation::Linear;
 };
 
 struct RenderStats {
