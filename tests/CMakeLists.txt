@@ -34,7 +34,8 @@ set(SCIAGRAPH_EXACT_SUITES kernel scene face_select shadows_receivers shadows_an
     shadows_degenerate shadows_solids shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass depth_order_dag)
 set(SCIAGRAPH_SUITES mesh_io scene_json cityjson geojson city_outputs writers raster view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled fuzz_regressions sun_spa sun_time
-    study_series study_crs_north study_sun_path study_sun_hours study_standards)
+    study_series study_crs_north study_sun_path study_sun_hours study_standards
+    shade_texture)
 foreach(suite ${SCIAGRAPH_EXACT_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_exact_tests --run_test=${suite} --log_level=test_suite)
 endforeach()
