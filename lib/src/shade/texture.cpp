@@ -238,15 +238,16 @@ void Textures::apply(const Material& mat, const TextureQuery& q, SurfacePoint& s
       const double u = m.uv.x(), v = m.uv.y();
       Lookup2d look{r.source, spec, nullptr, 0, std::max(std::abs(ax.x()), std::abs(ay.x())),
                     std::max(std::abs(ax.y()), std::abs(ay.y()))};
-      double du, dv;  // central-difference steps of bumps: a texel, or the footprint
+      double du = 0, dv = 0;  // central-difference steps of bumps: a texel, or the footprint
       if (r.source == Source::Image) {
         look.img = &impl_->images[static_cast<std::size_t>(r.image)];
         const int W = look.img->levels[0].width, H = look.img->levels[0].height;
-        look.fp = std::max(std::hypot(ax.x() * W, ax.y() * H), std::hypot(ay.x() * W, ay.y() * H));
+        const Eigen::Vector2d sx(ax.x() * W, ax.y() * H), sy(ay.x() * W, ay.y() * H);
+        look.fp = std::sqrt(std::max(sx.squaredNorm(), sy.squaredNorm()));
         du = std::max(1.0, look.fp) / W;
         dv = std::max(1.0, look.fp) / H;
-      } else {
-        du = dv = std::clamp(0.5 * std::max(ax.norm(), ay.norm()), 1e-4, 0.25);
+      } else if (bump) {
+        du = dv = std::clamp(0.5 * std::sqrt(std::max(ax.squaredNorm(), ay.squaredNorm())), 1e-4, 0.25);
       }
       if (!bump) {
         value = look.value(u, v);

@@ -14,9 +14,18 @@ namespace sciagraph::shade {
 
 namespace {
 
-int wrap(long long i, int n) {
-  const long long r = i % n;
-  return static_cast<int>(r < 0 ? r + n : r);
+// The texel columns (rows) i0 = ⌊x⌋ and i0 + 1, wrapped into [0, n); x ∈ [−1/2, n − 1/2] once u is
+// reduced to [0, 1], so a compare does what a remainder would.
+void wrap_pair(double x0, int n, int& i0, int& i1) {
+  const long long lo = static_cast<long long>(x0);
+  if (lo >= -1 && lo < n) {
+    i0 = lo < 0 ? n - 1 : static_cast<int>(lo);
+    i1 = lo + 1 >= n ? 0 : static_cast<int>(lo + 1);
+    return;
+  }
+  const long long r = ((lo % n) + n) % n;
+  i0 = static_cast<int>(r);
+  i1 = static_cast<int>((r + 1) % n);
 }
 
 }  // namespace
@@ -31,8 +40,9 @@ void TextureImage::bilinear(int level, double u, double v, float* out) const {
   const double x = u * L.width - 0.5, y = (1.0 - v) * L.height - 0.5;
   const double x0 = std::floor(x), y0 = std::floor(y);
   const double fx = x - x0, fy = y - y0;
-  const int i0 = wrap(static_cast<long long>(x0), L.width), i1 = wrap(static_cast<long long>(x0) + 1, L.width);
-  const int j0 = wrap(static_cast<long long>(y0), L.height), j1 = wrap(static_cast<long long>(y0) + 1, L.height);
+  int i0, i1, j0, j1;
+  wrap_pair(x0, L.width, i0, i1);
+  wrap_pair(y0, L.height, j0, j1);
   const int c = channels;
   const float* t00 = &L.texels[(static_cast<std::size_t>(j0) * L.width + i0) * c];
   const float* t10 = &L.texels[(static_cast<std::size_t>(j0) * L.width + i1) * c];
