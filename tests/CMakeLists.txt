@@ -31,7 +31,7 @@ target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph sciagraph_tes
 
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_EXACT_SUITES kernel scene face_select shadows_receivers shadows_analytic shadows_invariants shadows_oracle
-    shadows_degenerate shadows_solids shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass depth_order_dag)
+    shadows_degenerate shadows_solids shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass depth_order_dag view_transparency)
 set(SCIAGRAPH_SUITES mesh_io scene_json cityjson geojson city_outputs writers raster view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled fuzz_regressions sun_spa sun_time
     study_series study_crs_north study_sun_path study_sun_hours study_standards)

@@ -1,6 +1,7 @@
 // The exact oracle and point location (see shadows.h). Deliberately independent of the light
 // pass: no projection, no Boolean; one exact segment (or ray) against every other face.
 #include "sciagraph/light/occlusion.h"
+#include "sciagraph/light/transmission.h"
 
 namespace sciagraph {
 
@@ -59,6 +60,23 @@ bool oracle_in_shadow(const Scene& scene, int face, const Point2& p, const Light
     if (meets(scene.faces[j], X, v, light.is_sun())) return true;
   }
   return false;
+}
+
+double oracle_transmission(const Scene& scene, int face, const Point2& p, const Light& light,
+                           const std::vector<char>& transparent) {
+  const Face& R = scene.faces[face];
+  const Point3 X = R.lift(p);
+  const bool two = scene.meshes[R.mesh_id].material.two_sided;
+  Vector3 v = light.is_sun() ? light.direction : light.position - X;
+  const CGAL::Sign s = CGAL::sign(R.normal * v);
+  if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) return 0;
+  double factor = 1;
+  for (std::size_t j = 0; j < scene.faces.size(); ++j) {
+    if (static_cast<int>(j) == face || !meets(scene.faces[j], X, v, light.is_sun())) continue;
+    if (!transparent[j]) return 0;
+    factor *= scene.material_of(scene.faces[j]).kp;
+  }
+  return factor;
 }
 
 namespace {

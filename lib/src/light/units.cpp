@@ -5,7 +5,8 @@
 // silhouette. Solids are the connected components of the meshes (core/scene.h, Solid), so a city
 // written as one mesh gives the units of a city of one mesh per building. Both shortcuts assume
 // the light outside the solid: for a point light inside a solid's bounding box the solid is
-// treated as open (every face occludes).
+// treated as open (every face occludes). A solid with a see-through face (OcclusionOptions::
+// see_through: transparency) is open too, and its see-through faces are no units at all.
 #include "light/phases.h"
 
 #include <algorithm>
@@ -73,6 +74,16 @@ bool any_occluder(const Solid& S, const OcclusionOptions& opt) {
   return false;
 }
 
+// Has solid S a see-through face (OcclusionOptions::see_through)? Then neither shortcut holds:
+// a segment may cross a see-through front face and then an opaque back face, and the hull of
+// the solid would cast its see-through faces too. Such a solid is cast face by face, as open.
+bool has_see_through(const Solid& S, const OcclusionOptions& opt) {
+  if (opt.see_through.empty()) return false;
+  for (int j : S.faces)
+    if (opt.see_through[j]) return true;
+  return false;
+}
+
 }  // namespace
 
 OccluderUnits occluder_units(const Scene& scene, const Light& light, const OcclusionOptions& opt,
@@ -82,7 +93,8 @@ OccluderUnits occluder_units(const Scene& scene, const Light& light, const Occlu
   u.solid_unit.assign(ns, 0);
   u.silhouette.resize(ns);
   std::vector<char> solid(ns, 0);
-  for (std::size_t s = 0; s < ns; ++s) solid[s] = acts_as_solid(scene.solids[s], light);
+  for (std::size_t s = 0; s < ns; ++s)
+    solid[s] = acts_as_solid(scene.solids[s], light) && !has_see_through(scene.solids[s], opt);
   for (std::size_t s = 0; s < ns; ++s)
     if (opt.convex_hulls && scene.solids[s].convex && solid[s]) {
       u.solid_unit[s] = 1;  // its faces are never units of their own
@@ -92,6 +104,7 @@ OccluderUnits occluder_units(const Scene& scene, const Light& light, const Occlu
     const Face& f = scene.faces[j];
     if (u.solid_unit[f.solid]) continue;
     if (!opt.occluders.empty() && !opt.occluders[j]) continue;
+    if (!opt.see_through.empty() && opt.see_through[j]) continue;
     if (sgn[j] == CGAL::ZERO) continue;
     if (sgn[j] == CGAL::NEGATIVE && (solid[f.solid] || !opt.back_faces_occlude) &&
         !scene.meshes[f.mesh_id].material.two_sided)

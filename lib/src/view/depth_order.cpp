@@ -105,14 +105,21 @@ std::vector<Polygon2> split(const Face& f, const Polygon2& poly, const Plane3& p
 // The graph under construction: pieces (in DepthOrder), which are still nodes, and the edges.
 using EdgeSet = std::set<std::pair<int, int>>;
 
-// Nodes: faces with a visible part inside the window; edges j -> i where face j hides part of i.
-void initial_graph(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye, DepthOrder& d,
-                   EdgeSet& edges) {
+// Nodes: faces with a visible part inside the window (or, with a node mask, the faces marked 1
+// that face the eye); edges j -> i where face j hides part of i.
+void initial_graph(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye,
+                   const std::vector<char>* nodes, DepthOrder& d, EdgeSet& edges) {
   const int nf = static_cast<int>(scene.faces.size());
   const std::vector<Plane3> frustum = camera.frustum();
   std::vector<int> node_of(nf, -1);
   for (int i = 0; i < nf; ++i) {
     const FaceOcclusion& vs = from_eye.faces[i];
+    if (nodes) {
+      if (!(*nodes)[i] || vs.state != FaceState::Facing) continue;
+      node_of[i] = static_cast<int>(d.pieces.size());
+      d.pieces.push_back({i, scene.faces[i].polygon});
+      continue;
+    }
     if (vs.state != FaceState::Facing || vs.exposed.empty()) continue;
     bool whole = false;
     const auto k = detail::window_in_chart(scene.faces[i], frustum, whole);
@@ -283,10 +290,13 @@ void drop_dead_nodes(const std::vector<char>& alive, DepthOrder& d) {
 
 }  // namespace
 
-DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye) {
+namespace {
+
+DepthOrder build_depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye,
+                             const std::vector<char>* nodes) {
   DepthOrder d;
   EdgeSet edges;
-  initial_graph(scene, camera, from_eye, d, edges);
+  initial_graph(scene, camera, from_eye, nodes, d, edges);
   std::vector<char> alive(d.pieces.size(), 1);
   // Up to three rounds of splitting the cyclic components; a cycle left after them is reported.
   for (int round = 0; round < 4; ++round) {
@@ -303,6 +313,17 @@ DepthOrder depth_order(const Scene& scene, const Camera& camera, const Occlusion
   painters_order(scene, camera, alive, edges, d);
   drop_dead_nodes(alive, d);
   return d;
+}
+
+}  // namespace
+
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye) {
+  return build_depth_order(scene, camera, from_eye, nullptr);
+}
+
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye,
+                       const std::vector<char>& nodes) {
+  return build_depth_order(scene, camera, from_eye, &nodes);
 }
 
 }  // namespace sciagraph

@@ -100,6 +100,12 @@ struct OcclusionOptions {
   /// If not empty: only faces marked 1 may occlude (faces that cannot lie between any receiver
   /// and the light, e.g. outside a camera's frustum).
   std::vector<char> occluders;
+  /// If not empty (size = number of faces): faces marked 1 never occlude, exactly — unlike
+  /// `occluders`, which may still let a convex solid cast its whole hull: a solid with such a
+  /// face is cast face by face and is not closed for the back-face rule (a segment may cross a
+  /// see-through front face, then an opaque back face). Transparency (docs/transparency.md): the
+  /// eye's pass through glass, the light pass of opaque faces only, the shadow of one pane.
+  std::vector<char> see_through;
   /// Point lights: the broad phase maps geometry wholly on one side of the plane through the
   /// light with normal axis[0] centrally onto planes at distance 1, with axes axis[1], axis[2]
   /// (mutually orthogonal, exact). Default z, x, y; the view pass uses the camera's frame.

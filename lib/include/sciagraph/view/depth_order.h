@@ -34,4 +34,12 @@ struct DepthOrder {
 /// painter's order. Faces wholly invisible are left out.
 DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye);
 
+/// The DAG over the faces marked 1 in `nodes` that face the eye in `from_eye`, whether or not a
+/// part of them is exposed in it (every such face is a node), with the edges of `from_eye`'s
+/// occluder lists between them; cycles are split as above. The view pass's transparent overlays
+/// (visibility.h) use it with a map from the eye in which only those faces occlude and receive,
+/// with complete occluder lists (early_cover off): their back-to-front order.
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye,
+                       const std::vector<char>& nodes);
+
 }  // namespace sciagraph
