@@ -361,7 +361,10 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
   // opaque face as well (bottom or wall), so its shadow stays 0 — which the closed-solid and hull
   // shortcuts would get wrong (they skip the back faces, or cast the glass with the hull). With
   // a glass bottom too, rays through top and bottom get kp_top·kp_bottom.
-  for (const bool glass_bottom : {false, true}) {
+  // convex_hulls off: the closed-solid rule alone (back faces skipped) would be the bug.
+  for (const bool glass_bottom : {false, true})
+  for (const bool hulls : {true, false}) {
+    BOOST_TEST_CONTEXT("glass bottom " << glass_bottom << ", hulls " << hulls) {
     Scene s;
     add_mesh(s, make_quad(-3, -3, 4, 4, 0, false, "ground"));
     add_mesh(s, make_box(0, 0, 1, 1, 1, 2, true, "box"));
@@ -380,7 +383,9 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
     if (glass_bottom) s.faces[bottom].material = 1;
     const std::vector<char> transparent = transparent_faces(s);
     BOOST_CHECK_EQUAL(std::count(transparent.begin(), transparent.end(), 1), glass_bottom ? 2 : 1);
-    const TransmissionMap tm = compute_transmission(s, 0, transparent);
+    OcclusionOptions o;
+    o.convex_hulls = hulls;
+    const TransmissionMap tm = compute_transmission(s, 0, transparent, o);
     const std::vector<TransmittedPart> parts = transmitted_parts(s, tm, 0, {s.faces[0].region()});
     std::map<double, FT> by;
     for (const auto& p : parts) by[p.factor] += area(p.region);
@@ -402,7 +407,7 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
       BOOST_CHECK(by[0.0] == plain.faces[0].hidden_area.planar);
     }
     // The oracle on every face.
-    std::mt19937 rng(11 + glass_bottom);
+    std::mt19937 rng(11 + glass_bottom + 2 * hulls);
     long long points = 0, through = 0;
     for (std::size_t i = 0; i < s.faces.size(); ++i) {
       const std::vector<TransmittedPart> fp = transmitted_parts(s, tm, static_cast<int>(i), {s.faces[i].region()});
@@ -427,6 +432,7 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
     }
     BOOST_CHECK_GT(points, 200);
     if (glass_bottom) BOOST_CHECK_GT(through, 0);
+    }
   }
 }
 

@@ -12,6 +12,13 @@ namespace sciagraph {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A box around a region (from the coordinates' interval enclosures: conservative).
+CGAL::Bbox_2 bbox(const Region& r) {
+  CGAL::Bbox_2 b;
+  for (const auto& pwh : r) b += pwh.outer_boundary().bbox();
+  return b;
+}
 }  // namespace
 
 std::vector<char> transparent_faces(const Scene& scene) {
@@ -85,8 +92,13 @@ std::vector<TransmittedPart> transmitted_parts(const Scene& scene, const Transmi
   const FaceTransmission& ft = map.faces[face];
   for (std::size_t k = 0; k < ft.faces.size(); ++k) {
     const double kp = scene.material_of(scene.faces[ft.faces[k]]).kp;
+    const CGAL::Bbox_2 box = bbox(ft.shadows[k]);
     std::vector<TransmittedPart> next;
     for (auto& p : parts) {
+      if (!CGAL::do_overlap(box, bbox(p.region))) {  // apart: no Boolean
+        next.push_back(std::move(p));
+        continue;
+      }
       Region in = intersection(p.region, ft.shadows[k]);
       if (in.empty()) {
         next.push_back(std::move(p));
