@@ -191,6 +191,78 @@ void check_same_regions(const std::vector<VisibleRegion>& a, const std::vector<V
   }
 }
 
+// A closed convex box above a ground, its top glass (and its bottom, glass_bottom): the ground's
+// factors against the ordinary light pass, and the oracle on every face.
+void check_glass_box(bool glass_bottom, bool hulls) {
+  Scene s;
+  add_mesh(s, make_quad(-3, -3, 4, 4, 0, false, "ground"));
+  add_mesh(s, make_box(0, 0, 1, 1, 1, 2, true, "box"));
+  s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));
+  s.materials.push_back(glass(0.5));
+  s.materials.back().two_sided = false;
+  s.materials.push_back(glass(0.25));
+  s.materials.back().two_sided = false;
+  int top = -1, bottom = -1;
+  for (std::size_t i = 1; i < s.faces.size(); ++i) {
+    if (CGAL::is_positive(s.faces[i].normal.z())) top = static_cast<int>(i);
+    if (CGAL::is_negative(s.faces[i].normal.z())) bottom = static_cast<int>(i);
+  }
+  BOOST_REQUIRE(top > 0 && bottom > 0);
+  s.faces[top].material = 0;
+  if (glass_bottom) s.faces[bottom].material = 1;
+  const std::vector<char> transparent = transparent_faces(s);
+  BOOST_CHECK_EQUAL(std::count(transparent.begin(), transparent.end(), 1), glass_bottom ? 2 : 1);
+  OcclusionOptions o;
+  o.convex_hulls = hulls;
+  const TransmissionMap tm = compute_transmission(s, 0, transparent, o);
+  const std::vector<TransmittedPart> parts = transmitted_parts(s, tm, 0, {s.faces[0].region()});
+  std::map<double, FT> by;
+  for (const auto& p : parts) by[p.factor] += area(p.region);
+  for (const auto& [f, a] : by) BOOST_TEST_MESSAGE("ground factor " << f << " area " << CGAL::to_double(a));
+  // Whole ground = 49; the box's full shadow (an ordinary light pass) is what is not lit.
+  const OcclusionMap plain = compute_shadows(s, 0);
+  BOOST_TEST_MESSAGE("plain " << CGAL::to_double(plain.faces[0].hidden_area.planar) << " opaque "
+                              << CGAL::to_double(tm.opaque.faces[0].hidden_area.planar) << " panes "
+                              << tm.faces[0].faces.size());
+  FT not_lit = 0;
+  for (const auto& [f, a] : by)
+    if (f < 1) not_lit += a;
+  BOOST_CHECK(not_lit == plain.faces[0].hidden_area.planar);
+  if (glass_bottom) {
+    BOOST_CHECK(CGAL::is_positive(by[0.5 * 0.25]));
+    BOOST_CHECK(by.count(0.5) == 0 || by[0.5] == 0);
+  } else {
+    BOOST_CHECK_EQUAL(by.size(), 2u);  // 0 and 1 only
+    BOOST_CHECK(by[0.0] == plain.faces[0].hidden_area.planar);
+  }
+  // The oracle on every face.
+  std::mt19937 rng(11 + glass_bottom + 2 * hulls);
+  long long points = 0, through = 0;
+  for (std::size_t i = 0; i < s.faces.size(); ++i) {
+    const std::vector<TransmittedPart> fp = transmitted_parts(s, tm, static_cast<int>(i), {s.faces[i].region()});
+    std::vector<Point2> qs = sample_face(s.faces[i], 60, rng);
+    for (const auto& p : fp)  // and in every part, so that small parts get samples too
+      for (const auto& pwh : p.region)
+        for (const Point2& q : sample_piece(pwh, 10, rng)) qs.push_back(q);
+    for (const Point2& q : qs) {
+      double factor = -1;
+      bool boundary = false;
+      for (const auto& p : fp) {
+        const int loc = locate(p.region, q);
+        if (loc == 0) boundary = true;
+        if (loc == 1) factor = p.factor;
+      }
+      if (boundary) continue;
+      ++points;
+      const double t = oracle_transmission(s, static_cast<int>(i), q, s.lights[0], transparent);
+      BOOST_CHECK_EQUAL(factor, t);
+      through += t > 0 && t < 1;
+    }
+  }
+  BOOST_CHECK_GT(points, 200);
+  if (glass_bottom) BOOST_CHECK_GT(through, 0);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(view_transparency)
@@ -363,77 +435,11 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
   // a glass bottom too, rays through top and bottom get kp_top·kp_bottom.
   // convex_hulls off: the closed-solid rule alone (back faces skipped) would be the bug.
   for (const bool glass_bottom : {false, true})
-  for (const bool hulls : {true, false}) {
-    BOOST_TEST_CONTEXT("glass bottom " << glass_bottom << ", hulls " << hulls) {
-    Scene s;
-    add_mesh(s, make_quad(-3, -3, 4, 4, 0, false, "ground"));
-    add_mesh(s, make_box(0, 0, 1, 1, 1, 2, true, "box"));
-    s.lights.push_back(sun_from_direction({0.25, 0.5, 1}));
-    s.materials.push_back(glass(0.5));
-    s.materials.back().two_sided = false;
-    s.materials.push_back(glass(0.25));
-    s.materials.back().two_sided = false;
-    int top = -1, bottom = -1;
-    for (std::size_t i = 1; i < s.faces.size(); ++i) {
-      if (CGAL::is_positive(s.faces[i].normal.z())) top = static_cast<int>(i);
-      if (CGAL::is_negative(s.faces[i].normal.z())) bottom = static_cast<int>(i);
-    }
-    BOOST_REQUIRE(top > 0 && bottom > 0);
-    s.faces[top].material = 0;
-    if (glass_bottom) s.faces[bottom].material = 1;
-    const std::vector<char> transparent = transparent_faces(s);
-    BOOST_CHECK_EQUAL(std::count(transparent.begin(), transparent.end(), 1), glass_bottom ? 2 : 1);
-    OcclusionOptions o;
-    o.convex_hulls = hulls;
-    const TransmissionMap tm = compute_transmission(s, 0, transparent, o);
-    const std::vector<TransmittedPart> parts = transmitted_parts(s, tm, 0, {s.faces[0].region()});
-    std::map<double, FT> by;
-    for (const auto& p : parts) by[p.factor] += area(p.region);
-    for (const auto& [f, a] : by) BOOST_TEST_MESSAGE("ground factor " << f << " area " << CGAL::to_double(a));
-    // Whole ground = 49; the box's full shadow (an ordinary light pass) is what is not lit.
-    const OcclusionMap plain = compute_shadows(s, 0);
-    BOOST_TEST_MESSAGE("plain " << CGAL::to_double(plain.faces[0].hidden_area.planar) << " opaque "
-                                << CGAL::to_double(tm.opaque.faces[0].hidden_area.planar) << " panes "
-                                << tm.faces[0].faces.size());
-    FT not_lit = 0;
-    for (const auto& [f, a] : by)
-      if (f < 1) not_lit += a;
-    BOOST_CHECK(not_lit == plain.faces[0].hidden_area.planar);
-    if (glass_bottom) {
-      BOOST_CHECK(CGAL::is_positive(by[0.5 * 0.25]));
-      BOOST_CHECK(by.count(0.5) == 0 || by[0.5] == 0);
-    } else {
-      BOOST_CHECK_EQUAL(by.size(), 2u);  // 0 and 1 only
-      BOOST_CHECK(by[0.0] == plain.faces[0].hidden_area.planar);
-    }
-    // The oracle on every face.
-    std::mt19937 rng(11 + glass_bottom + 2 * hulls);
-    long long points = 0, through = 0;
-    for (std::size_t i = 0; i < s.faces.size(); ++i) {
-      const std::vector<TransmittedPart> fp = transmitted_parts(s, tm, static_cast<int>(i), {s.faces[i].region()});
-      std::vector<Point2> qs = sample_face(s.faces[i], 60, rng);
-      for (const auto& p : fp)  // and in every part, so that small parts get samples too
-        for (const auto& pwh : p.region)
-          for (const Point2& q : sample_piece(pwh, 10, rng)) qs.push_back(q);
-      for (const Point2& q : qs) {
-        double factor = -1;
-        bool boundary = false;
-        for (const auto& p : fp) {
-          const int loc = locate(p.region, q);
-          if (loc == 0) boundary = true;
-          if (loc == 1) factor = p.factor;
-        }
-        if (boundary) continue;
-        ++points;
-        const double t = oracle_transmission(s, static_cast<int>(i), q, s.lights[0], transparent);
-        BOOST_CHECK_EQUAL(factor, t);
-        through += t > 0 && t < 1;
+    for (const bool hulls : {true, false}) {
+      BOOST_TEST_CONTEXT("glass bottom " << glass_bottom << ", hulls " << hulls) {
+        check_glass_box(glass_bottom, hulls);
       }
     }
-    BOOST_CHECK_GT(points, 200);
-    if (glass_bottom) BOOST_CHECK_GT(through, 0);
-    }
-  }
 }
 
 BOOST_AUTO_TEST_CASE(no_transparent_faces_the_same_map) {
