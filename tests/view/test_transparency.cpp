@@ -3,6 +3,7 @@
 // the light through. Checked against hand-computed polygons and areas and the exact oracles
 // (oracle_faces_on_ray, oracle_transmission).
 #include "support.h"
+#include "view/view_support.h"
 
 #include "sciagraph/light/transmission.h"
 #include "sciagraph/view/camera.h"
@@ -29,27 +30,6 @@ Material glass(double kp) {
 // Vertical quad in the plane y = const, normal -y (toward a camera at smaller y).
 RawMesh quad_y(double x0, double x1, double z0, double z1, double y, std::string name = "quad") {
   return polygons({{{x0, y, z0}, {x1, y, z0}, {x1, y, z1}, {x0, y, z1}}}, std::move(name));
-}
-
-CameraSpec perspective(Vec3d eye, Vec3d target, double fov) {
-  CameraSpec c;
-  c.type = CameraSpec::Type::Perspective;
-  c.eye = eye;
-  c.target = target;
-  c.up = {0, 0, 1};
-  c.fov_deg = fov;
-  c.width = 400;
-  c.height = 300;
-  return c;
-}
-
-std::vector<Point2> sample_window(const Camera& cam, int n, std::mt19937& rng) {
-  std::uniform_int_distribution<int> w(-999983, 999983);
-  std::vector<Point2> out;
-  for (int k = 0; k < n; ++k)
-    out.emplace_back(cam.window_centre.x() + cam.x_max * FT(w(rng)) / 1000003,
-                     cam.window_centre.y() + cam.y_max * FT(w(rng)) / 1000003);
-  return out;
 }
 
 // The exact image polygon of a 3D loop (counter-clockwise).
@@ -443,13 +423,8 @@ BOOST_AUTO_TEST_CASE(glass_in_a_closed_solid_lets_light_through_only_where_no_op
 }
 
 BOOST_AUTO_TEST_CASE(no_transparent_faces_the_same_map) {
-  Scene s;
-  add_mesh(s, make_quad(-6, -6, 14, 10, 0, false, "ground"));
-  add_mesh(s, make_box(0, 0, 0, 2, 2, 4, true, "A"));
-  add_mesh(s, make_box(3, 0, 0, 6, 2, 2, true, "B"));
-  add_mesh(s, make_box(-3, 4, 0, 1, 5, 3, false, "C"));
-  s.lights.push_back(sun_from_direction({-1, -0.5, 1}));
-  s.lights.push_back(point_light({1, -3, 5}));
+  const Scene s = lecture_like();
+  for (const auto& f : s.faces) BOOST_REQUIRE(s.material_of(f).kp == 0);
   const Camera cam = make_camera(perspective({-8, -10, 6}, {3, 2, 1}, 60));
   ViewOptions off, through;
   off.transparency = false;

@@ -1,5 +1,6 @@
 // The observer's pass: exact visible-face map, the view oracle, the depth-sort DAG.
 #include "support.h"
+#include "view/view_support.h"
 
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/depth_order.h"
@@ -16,38 +17,6 @@ using namespace sciagraph;
 using namespace sciagraph::test;
 
 namespace {
-
-CameraSpec perspective(Vec3d eye, Vec3d target, double fov = 50, Vec3d up = {0, 0, 1}) {
-  CameraSpec c;
-  c.type = CameraSpec::Type::Perspective;
-  c.eye = eye;
-  c.target = target;
-  c.up = up;
-  c.fov_deg = fov;
-  c.width = 400;
-  c.height = 300;
-  return c;
-}
-
-CameraSpec parallel(Vec3d dir, Vec3d up = {0, 0, 1}) {
-  CameraSpec c;
-  c.type = CameraSpec::Type::Parallel;
-  c.direction = dir;
-  c.up = up;
-  c.width = 400;
-  c.height = 300;
-  return c;
-}
-
-// Random rational points inside the window.
-std::vector<Point2> sample_window(const Camera& cam, int n, std::mt19937& rng) {
-  std::uniform_int_distribution<int> w(-999983, 999983);
-  std::vector<Point2> out;
-  for (int k = 0; k < n; ++k)
-    out.emplace_back(cam.window_centre.x() + cam.x_max * FT(w(rng)) / 1000003,
-                     cam.window_centre.y() + cam.y_max * FT(w(rng)) / 1000003);
-  return out;
-}
 
 struct ViewCounts {
   long long points = 0, boundary = 0, covered = 0;
@@ -150,17 +119,6 @@ ViewCounts check_view(const Scene& s, const Camera& cam, int samples, unsigned s
   }
   BOOST_CHECK_GT(agree, 0);
   return c;
-}
-
-Scene lecture_like() {
-  Scene s;
-  add_mesh(s, make_quad(-6, -6, 14, 10, 0, false, "ground"));
-  add_mesh(s, make_box(0, 0, 0, 2, 2, 4, true, "A"));
-  add_mesh(s, make_box(3, 0, 0, 6, 2, 2, true, "B"));
-  add_mesh(s, make_box(-3, 4, 0, 1, 5, 3, false, "C"));
-  s.lights.push_back(sun_from_direction({-1, -0.5, 1}));
-  s.lights.push_back(point_light({1, -3, 5}));
-  return s;
 }
 
 }  // namespace
