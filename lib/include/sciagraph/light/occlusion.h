@@ -11,7 +11,9 @@
 // Semantics (the exact oracle of tests/): a point p in the relative interior of face i, off the
 // boundaries of the map, is hidden iff n_i·l <= 0 (turned away, "attached shadow"; l toward the
 // source; for a two-sided face the side toward the source receives it) or the open segment from p
-// toward the source (toward a sun: a ray) meets another face. Hidden and exposed are regularized
+// toward the source (toward a sun: a ray) meets another face (one that may occlude: not outside
+// OcclusionOptions::occluders, not see-through; transparency, light/transmission.h, is built on
+// see_through). Hidden and exposed are regularized
 // (closed, no zero-area pieces); exposed ∪ hidden = face and exposed ∩ hidden has zero area,
 // exactly.
 // Method (docs/pipeline.md, one file per phase under lib/src/light/): facing without Booleans

@@ -6,7 +6,9 @@
 // that hide only faces already drawn (the lecture's rule). Cycles (cyclic overlap,
 // interpenetrating faces) are resolved by splitting the faces of a component exactly along the
 // lines where the other faces' planes cut them, and recomputing the relation on the pieces,
-// until an order exists; the pieces and the number of splits are reported. Exact.
+// until an order exists; the pieces and the number of splits are reported. Exact. The same DAG
+// over a given set of faces (the view pass's transparent faces, for compositing) by the overload
+// with a node mask.
 #pragma once
 
 #include "sciagraph/view/camera.h"
