@@ -11,7 +11,9 @@
 // Semantics (the exact oracle of tests/): a point p in the relative interior of face i, off the
 // boundaries of the map, is hidden iff n_i·l <= 0 (turned away, "attached shadow"; l toward the
 // source; for a two-sided face the side toward the source receives it) or the open segment from p
-// toward the source (toward a sun: a ray) meets another face. Hidden and exposed are regularized
+// toward the source (toward a sun: a ray) meets another face (one that may occlude: not outside
+// OcclusionOptions::occluders, not see-through; transparency, light/transmission.h, is built on
+// see_through). Hidden and exposed are regularized
 // (closed, no zero-area pieces); exposed ∪ hidden = face and exposed ∩ hidden has zero area,
 // exactly.
 // Method (docs/pipeline.md, one file per phase under lib/src/light/): facing without Booleans
@@ -100,6 +102,12 @@ struct OcclusionOptions {
   /// If not empty: only faces marked 1 may occlude (faces that cannot lie between any receiver
   /// and the light, e.g. outside a camera's frustum).
   std::vector<char> occluders;
+  /// If not empty (size = number of faces): faces marked 1 never occlude, exactly — unlike
+  /// `occluders`, which may still let a convex solid cast its whole hull: a solid with such a
+  /// face is cast face by face and is not closed for the back-face rule (a segment may cross a
+  /// see-through front face, then an opaque back face). Transparency (docs/transparency.md): the
+  /// eye's pass through glass, the light pass of opaque faces only, the shadow of one pane.
+  std::vector<char> see_through;
   /// Point lights: the broad phase maps geometry wholly on one side of the plane through the
   /// light with normal axis[0] centrally onto planes at distance 1, with axes axis[1], axis[2]
   /// (mutually orthogonal, exact). Default z, x, y; the view pass uses the camera's frame.

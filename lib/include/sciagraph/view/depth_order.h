@@ -6,7 +6,9 @@
 // that hide only faces already drawn (the lecture's rule). Cycles (cyclic overlap,
 // interpenetrating faces) are resolved by splitting the faces of a component exactly along the
 // lines where the other faces' planes cut them, and recomputing the relation on the pieces,
-// until an order exists; the pieces and the number of splits are reported. Exact.
+// until an order exists; the pieces and the number of splits are reported. Exact. The same DAG
+// over a given set of faces (the view pass's transparent faces, for compositing) by the overload
+// with a node mask.
 #pragma once
 
 #include "sciagraph/view/camera.h"
@@ -33,5 +35,13 @@ struct DepthOrder {
 /// The DAG of `from_eye` (the OcclusionMap from the eye) over the faces visible in it, and its
 /// painter's order. Faces wholly invisible are left out.
 DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye);
+
+/// The DAG over the faces marked 1 in `nodes` that face the eye in `from_eye`, whether or not a
+/// part of them is exposed in it (every such face is a node), with the edges of `from_eye`'s
+/// occluder lists between them; cycles are split as above. The view pass's transparent overlays
+/// (visibility.h) use it with a map from the eye in which only those faces occlude and receive,
+/// with complete occluder lists (early_cover off): their back-to-front order.
+DepthOrder depth_order(const Scene& scene, const Camera& camera, const OcclusionMap& from_eye,
+                       const std::vector<char>& nodes);
 
 }  // namespace sciagraph
