@@ -66,7 +66,7 @@ def main():
         "torrance-sparrow 0.15": M(kz=0.6, specular="torrance-sparrow", roughness=0.15, refractive_index=1.5),
         "torrance-sparrow 0.4": M(kz=0.6, specular="torrance-sparrow", roughness=0.4, refractive_index=1.5),
         "image": M(color=[1, 1, 1], kz=0.2, m=20,
-                   textures=[{"target": "color", "source": "../textures/bricks.png", "mapping": "uv",
+                   textures=[{"target": "color", "source": "../textures/bricks_color.png", "mapping": "uv",
                               "scale": [4, 2]}]),
         "checker": M(color=[1, 1, 1], textures=[{"target": "color", "source": "checker", "mapping": "uv",
                                                   "scale": [8, 4], "color_a": [0.9, 0.9, 0.85],
@@ -114,8 +114,8 @@ def main():
         "shading": {"ambient": 1.0, "d0": 2.0},
         "lights": [{"type": "sun", "azimuth_deg": 150, "altitude_deg": 40, "name": "sun"},
                    {"type": "point", "position": [6, -4, 6], "intensity": 4, "name": "lamp"}],
-        "camera": {"type": "perspective", "eye": [6, -11, 9], "target": [6, 3.5, 0.5], "up": [0, 0, 1],
-                   "fov_deg": 45, "width": 1200, "height": 800},
+        "camera": {"type": "perspective", "eye": [6, -8.5, 6.5], "target": [6, 4.2, 0.6], "up": [0, 0, 1],
+                   "fov_deg": 38, "width": 1200, "height": 700},
     }
     with open(os.path.join(data, "scenes", "material_sheet.json"), "w") as f:
         json.dump(scene, f, indent=1)

@@ -223,7 +223,10 @@ void add_render_options(CLI::App* sub, RenderArgs& a) {
   sub->add_flag("--linear", a.linear, "write linear values (no sRGB transfer function)");
   sub->add_option("--background", a.background, "background colour R,G,B (sRGB bytes)")->capture_default_str();
   sub->add_flag("--no-textures", a.no_textures, "ignore the materials' textures");
-  sub->add_flag("--no-transparency", a.no_transparency, "draw transparent faces opaque");
+  sub->add_flag("--no-transparency", a.no_transparency, "transparent faces (kp > 0) hide what is behind them");
+  sub->add_flag("--light-through", a.light_through,
+                "light passes through transparent faces, attenuated by kp (lighter shadows of glass; one light "
+                "pass per pane)");
   sub->add_option("--threads", a.threads, "shading threads (0 = every core)")->capture_default_str();
 }
 

@@ -88,12 +88,14 @@ std::function<void(long long, long long)> view_progress(std::size_t lights);
 
 /// The raster back end's options (shade/render.h) of `render` and of `view`'s PNG: --shading,
 /// --antialias, --crease, --exposure, --tone-map, --white, --bits, --linear, --background,
-/// --no-textures, --no-transparency, --threads (It and d0: ShadingArgs, applied to the scene).
+/// --no-textures, --no-transparency, --light-through, --threads (It and d0: ShadingArgs, applied
+/// to the scene). --no-transparency and --light-through are options of the view pass
+/// (ViewOptions::transparency, light_through) as well.
 struct RenderArgs {
   std::string shading = "phong", antialias = "analytic", tone_map = "clamp", background = "255,255,255";
   double crease = 30, exposure = 1, white = 4;
   int bits = 8, threads = 0;
-  bool linear = false, no_textures = false, no_transparency = false;
+  bool linear = false, no_textures = false, no_transparency = false, light_through = false;
 };
 void add_render_options(CLI::App* sub, RenderArgs& args);
 /// \throws InputError naming the option on a bad value.

@@ -54,6 +54,8 @@ int run(const RenderCmdArgs& a) {
   const Camera camera = make_camera(resolve_camera(a.cam, scene), &scene);
   ViewOptions vo;
   vo.occlusion.jobs = a.jobs;
+  vo.transparency = ropt.transparency;
+  vo.light_through = a.render.light_through;
   if (!a.quiet && scene.faces.size() > 2000) vo.occlusion.progress = view_progress(scene.lights.size());
   const auto tv = Clock::now();
   const VisibleMap vm = compute_visibility(scene, camera, vo);

@@ -63,6 +63,8 @@ int run(const ViewArgs& a) {
   opt.occlusion.parallel = !a.serial;
   opt.occlusion.jobs = a.serial ? 1 : a.jobs;
   opt.occlusion.receivers = receiver_mask(scene, a.receivers);  // empty: every face
+  opt.transparency = ropt.transparency;
+  opt.light_through = a.render.light_through;
   if (!a.quiet && scene.faces.size() > 2000) opt.occlusion.progress = view_progress(scene.lights.size());
   const VisibleMap vm = compute_visibility(scene, camera, opt);
   const auto td = Clock::now();

@@ -460,6 +460,68 @@ BOOST_AUTO_TEST_CASE(encoding) {
   BOOST_TEST(static_cast<int>(static_cast<unsigned char>(head[25])) == 2);   // colour type RGB
 }
 
+// Transparency: two panes over a white ground (kt = 1, no lights: every shade is kt·C). Pane A at
+// z = 1 over [2, 6]², C = 0.5, kp = 0.25; pane B at z = 2 over [4, 8]², C = 0.2, kp = 0.5. With
+// I = kp·Ib + (1 − kp)·I0 composited back to front: A alone 0.25 + 0.375 = 0.625, B alone
+// 0.5 + 0.1 = 0.6, both 0.5 · 0.625 + 0.1 = 0.4125, neither 1. Without transparency the panes are
+// opaque: 0.5 and 0.2.
+BOOST_AUTO_TEST_CASE(transparency_composites_back_to_front) {
+  Scene s;
+  add_mesh(s, test::ground(0, 0, 10, 10), unit_material());
+  Material a = unit_material(), b = unit_material();
+  a.color = {0.5, 0.5, 0.5};
+  a.kp = 0.25;
+  b.color = {0.2, 0.2, 0.2};
+  b.kp = 0.5;
+  add_mesh(s, test::ground(2, 2, 6, 6, 1), a);
+  add_mesh(s, test::ground(4, 4, 8, 8, 2), b);
+  const Camera cam = plan_camera(s);
+  const auto o = linear_options(shade::Shading::Flat);
+  const VisibleMap vm = compute_visibility(s, cam);
+  BOOST_TEST(vm.overlays.size() == 2u);
+  const shade::LinearImage img = shade::render(s, cam, vm, o);
+  // Pixel (i, j) centre: x = (i + ½)/10, y = 10 − (j + ½)/10.
+  BOOST_TEST(std::abs(img.at(30, 70)[0] - 0.625) < 1e-6);  // (3.05, 2.95): A only
+  BOOST_TEST(std::abs(img.at(70, 30)[0] - 0.6) < 1e-6);    // (7.05, 6.95): B only
+  BOOST_TEST(std::abs(img.at(50, 50)[0] - 0.4125) < 1e-6); // (5.05, 4.95): both
+  BOOST_TEST(std::abs(img.at(10, 10)[0] - 1.0) < 1e-6);    // neither
+  ViewOptions opaque;
+  opaque.transparency = false;
+  const VisibleMap vo = compute_visibility(s, cam, opaque);
+  BOOST_TEST(vo.overlays.empty());
+  auto o2 = o;
+  o2.transparency = false;
+  const shade::LinearImage im2 = shade::render(s, cam, vo, o2);
+  BOOST_TEST(std::abs(im2.at(30, 70)[0] - 0.5) < 1e-6);
+  BOOST_TEST(std::abs(im2.at(50, 50)[0] - 0.2) < 1e-6);
+}
+
+// Light through glass: a pane (kp = 0.5) at z = 1 over [2, 6]² under the sun (1, 0, 1) throws its
+// shadow on [1, 5] × [2, 6]; where that shadow is not under the pane, the ground (kr = 1) shows
+// kr·(n·l)·kp = 0.5/√2 with the option, 0 without.
+BOOST_AUTO_TEST_CASE(light_through_glass) {
+  Scene s;
+  Material g;
+  g.kt = 0;
+  g.kr = 1;
+  g.color = {1, 1, 1};
+  add_mesh(s, test::ground(0, 0, 10, 10), g);
+  Material p = g;
+  p.kp = 0.5;
+  add_mesh(s, test::ground(2, 2, 6, 6, 1), p);
+  s.lights.push_back(sun_from_direction({1, 0, 1}));
+  const Camera cam = plan_camera(s);
+  ViewOptions vo;
+  vo.light_through = true;
+  const auto o = linear_options(shade::Shading::Phong);
+  const shade::LinearImage through = shade::render(s, cam, compute_visibility(s, cam, vo), o);
+  const shade::LinearImage full = shade::render(s, cam, compute_visibility(s, cam), o);
+  // Pixel (15, 60): centre (1.55, 3.95), in the pane's shadow, not under the pane.
+  BOOST_TEST(std::abs(through.at(15, 60)[0] - 0.5 / std::sqrt(2.0)) < 1e-6);
+  BOOST_TEST(full.at(15, 60)[0] == 0.0f);
+  BOOST_TEST(std::abs(full.at(80, 60)[0] - 1 / std::sqrt(2.0)) < 1e-6);  // lit ground
+}
+
 BOOST_AUTO_TEST_CASE(bad_options) {
   int n = 0;
   BOOST_CHECK_THROW(shade::parse_shading("smooth", "--shading"), InputError);

@@ -10,6 +10,7 @@
 
 #include "io/svg_common.h"
 
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +58,38 @@ void face_regions(std::ostringstream& o, const Scene& scene, const Camera& camer
       << fid << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\" data-lit=\""
       << flags_string(r.lit) << "\" fill-rule=\"evenodd\" d=\"" << d.str() << "\" "
       << fill_attrs(hex(shade.rgb(r.lit))) << "/>\n";
+  }
+  o << "</g>\n";
+}
+
+// The overlays layer: the transparent faces' visible parts (VisibleMap::overlays), back to front,
+// each drawn over what lies behind it with opacity 1 − kp (the lecture's I = kp·Ib + (1 − kp)·I0).
+void overlays_layer(std::ostringstream& o, const Scene& scene, const Camera& camera, const VisibleMap& map,
+                    const ViewSvgOptions& opt) {
+  if (map.overlays.empty()) return;
+  std::vector<int> lights;
+  for (const auto& m : map.shadows) lights.push_back(m.light);
+  o << "<g id=\"overlays\">\n";
+  std::vector<std::array<double, 2>> px;
+  for (std::size_t k = 0; k < map.overlays.size(); ++k) {
+    const VisibleRegion& r = map.overlays[k];
+    const Face& f = scene.faces[static_cast<std::size_t>(r.face)];
+    const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
+    std::ostringstream d;
+    auto ring = [&](const Polygon2& p) {
+      px.clear();
+      for (const auto& v : p.container()) px.push_back(camera.to_pixel(v));
+      ring_d(d, px);
+    };
+    ring(r.image.outer_boundary());
+    for (auto h = r.image.holes_begin(); h != r.image.holes_end(); ++h) ring(*h);
+    const double kp = scene.material_of(f).kp;
+    char op[32];
+    std::snprintf(op, sizeof op, "%.4g", 1 - kp);
+    o << "<path id=\"overlay-" << k << "\" class=\"" << flag_classes("overlay", r.lit) << "\" data-face-index=\""
+      << r.face << "\" data-face-id=\"" << f.face_id << "\" data-mesh-id=\"" << f.mesh_id << "\" data-kp=\"" << kp
+      << "\" data-lit=\"" << flags_string(r.lit) << "\" fill-rule=\"evenodd\" opacity=\"" << op << "\" d=\""
+      << d.str() << "\" " << fill_attrs(hex(shade.rgb(r.lit))) << "/>\n";
   }
   o << "</g>\n";
 }
@@ -131,6 +164,7 @@ void write_view_svg(const std::string& path, const Scene& scene, const Camera& c
                "visible edges solid" + (opt.hidden_edges ? ", hidden edges dashed." : "."),
            "visible-map");
   regions_layer(o, scene, camera, map, regions_of, opt);
+  overlays_layer(o, scene, camera, map, opt);
   if (opt.hidden_edges) hidden_edges_layer(o, scene, camera, frustum);  // every outline, dashed
   if (opt.edges && !map.faces.empty()) edges_layer(o, scene, camera, map, frustum, opt.edge_width);
   if (opt.legend) {

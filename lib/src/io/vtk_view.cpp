@@ -32,8 +32,8 @@ namespace sciagraph::io {
 void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMap& map) {
   const int nf = static_cast<int>(scene.faces.size());
   const std::size_t nl = map.shadows.size();
-  for (std::size_t k = 0; k < map.regions.size(); ++k) {
-    const VisibleRegion& r = map.regions[k];
+  for (std::size_t k = 0; k < map.regions.size() + map.overlays.size(); ++k) {
+    const VisibleRegion& r = k < map.regions.size() ? map.regions[k] : map.overlays[k - map.regions.size()];
     if (r.face < 0 || r.face >= nf)
       throw std::invalid_argument("write_view_vtp: region " + std::to_string(k) + " names face " +
                                   std::to_string(r.face) + ", the scene has " + std::to_string(nf));
@@ -57,8 +57,16 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
     lit_l[l]->SetName(("lit_" + std::to_string(l)).c_str());
   }
 
+  // Overlays (the visible parts of transparent faces, drawn over what lies behind them) follow the
+  // regions, marked by the cell data `overlay` = 1 and their `kp`.
+  vtkNew<vtkIntArray> overlay;
+  overlay->SetName("overlay");
+  vtkNew<vtkDoubleArray> kp;
+  kp->SetName("kp");
   std::vector<Polygon2> cells;
-  for (const VisibleRegion& r : map.regions) {
+  const std::vector<VisibleRegion>* lists[2] = {&map.regions, &map.overlays};
+  for (int li = 0; li < 2; ++li)
+  for (const VisibleRegion& r : *lists[li]) {
     const Face& f = scene.faces[r.face];
     const detail::LiftFrame frame(f);
     cells.clear();
@@ -70,6 +78,8 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
       for (std::size_t l = 0; l < nl; ++l) lit_l[l]->InsertNextValue(r.lit[l] ? 1 : 0);
       if (nl > 0) lit->InsertNextValue(r.lit[0] ? 1 : 0);
       visible_area->InsertNextValue(a);
+      overlay->InsertNextValue(li);
+      kp->InsertNextValue(scene.material_of(f).kp);
     }
   }
 
@@ -81,6 +91,10 @@ void write_view_vtp(const std::string& path, const Scene& scene, const VisibleMa
   if (nl > 0) cd->AddArray(lit);
   for (auto& a : lit_l) cd->AddArray(a);
   cd->AddArray(visible_area);
+  if (!map.overlays.empty()) {
+    cd->AddArray(overlay);
+    cd->AddArray(kp);
+  }
   cd->SetActiveScalars(nl > 0 ? "lit" : "face_id");
 
   vtkNew<vtkStringArray> names;

@@ -538,8 +538,11 @@ struct Renderer {
     rd.x1 = std::clamp(static_cast<int>(std::ceil(xmax)) + 1, 0, W);
     rd.y0 = std::clamp(static_cast<int>(std::floor(ymin)), 0, H);
     rd.y1 = std::clamp(static_cast<int>(std::ceil(ymax)) + 1, 0, H);
-    for (std::size_t k = 0; k < map.shadows.size(); ++k)
-      rd.factor.push_back(k < vr.lit.size() && vr.lit[k] ? 1.0 : 0.0);
+    // Per light: the transmission factor through glass when the map has one, else the lit flag.
+    for (std::size_t k = 0; k < map.shadows.size(); ++k) {
+      const bool lit = k < vr.lit.size() && vr.lit[k];
+      rd.factor.push_back(!lit ? 0.0 : k < vr.transmit.size() ? vr.transmit[k] : 1.0);
+    }
     const FaceD& fd = faces[static_cast<std::size_t>(rd.face)];
     rd.kp = opt.transparency ? fd.mat->kp : 0.0;
     if (opt.shading == Shading::Flat && !fd.textured) {
@@ -554,10 +557,11 @@ struct Renderer {
 
   void prepare() {
     const auto t0 = Clock::now();
-    for (const VisibleRegion& r : map.regions)
-      if (r.face < 0 || r.face >= static_cast<int>(scene.faces.size()))
-        throw std::invalid_argument("render: a region names face " + std::to_string(r.face) + ", the scene has " +
-                                    std::to_string(scene.faces.size()));
+    for (const auto* list : {&map.regions, &map.overlays})
+      for (const VisibleRegion& r : *list)
+        if (r.face < 0 || r.face >= static_cast<int>(scene.faces.size()))
+          throw std::invalid_argument("render: a region names face " + std::to_string(r.face) + ", the scene has " +
+                                      std::to_string(scene.faces.size()));
     for (const auto& sm : map.shadows)
       if (sm.light < 0 || sm.light >= static_cast<int>(scene.lights.size()))
         throw std::invalid_argument("render: a shadow map names light " + std::to_string(sm.light));
@@ -567,17 +571,23 @@ struct Renderer {
     if (opt.shading != Shading::Flat) {
       std::vector<char> needed(scene.faces.size(), 0);
       for (const VisibleRegion& r : map.regions) needed[static_cast<std::size_t>(r.face)] = 1;
+      for (const VisibleRegion& r : map.overlays) needed[static_cast<std::size_t>(r.face)] = 1;
       vn = vertex_normals(scene, opt.crease_deg, &needed);
       stats.complex_faces = vn.complex_faces;
     }
     for (const VisibleRegion& r : map.regions) regions.push_back(prepare_region(r, &vn));
+    // Overlays (transparent faces' visible parts) in the map's order, back to front.
+    if (opt.transparency)
+      for (const VisibleRegion& r : map.overlays) overlays.push_back(prepare_region(r, &vn));
     stats.flat_regions = 0;
     for (const RegionD& r : regions) stats.flat_regions += r.constant ? 1 : 0;
     stats.seconds_prepare = since(t0);
   }
 
   // The shade of region rd at pixel point (px, py) (a pixel centre).
-  Rgb shade_at(const RegionD& rd, double px, double py, ThreadState& ts) {
+  // `kp`: set to the point's transparency (a kp texture changes it per pixel).
+  Rgb shade_at(const RegionD& rd, double px, double py, ThreadState& ts, double* kp = nullptr) {
+    if (kp) *kp = rd.kp;
     if (rd.constant) return rd.colour;
     const FaceD& fd = faces[static_cast<std::size_t>(rd.face)];
     Vec3 o, d;
@@ -618,6 +628,7 @@ struct Renderer {
       q.dpdy = oy + ty * dy - X;
       textures->apply(*fd.mat, q, s);
       ++ts.lookups;
+      if (kp && opt.transparency) *kp = s.kp;
     }
     if (opt.shading == Shading::Gouraud) {
       // C·(kt·It + Σ diffuse) + Σ specular from the interpolated corner terms; a textured
@@ -684,7 +695,8 @@ struct Renderer {
             const double c = row[i];
             if (!(c > 1e-12)) continue;
             const int x = rd.x0 + i;
-            const Rgb s = shade_at(rd, x + 0.5, y + 0.5, ts);
+            double kp = 0;
+            const Rgb s = shade_at(rd, x + 0.5, y + 0.5, ts, overlay ? &kp : nullptr);
             const std::size_t p = static_cast<std::size_t>(y) * W + x;
             float* o = out.data() + 3 * p;
             if (!overlay) {
@@ -692,7 +704,7 @@ struct Renderer {
               covered[p] += static_cast<float>(c);
             } else {
               // I = kp·Ib + (1 − kp)·I0 over the covered part: Ib + c(1 − kp)(I0 − Ib).
-              const double w = c * (1 - rd.kp);
+              const double w = c * (1 - std::clamp(kp, 0.0, 1.0));
               for (int ch = 0; ch < 3; ++ch) o[ch] = static_cast<float>(o[ch] + w * (s[ch] - o[ch]));
               ++ts.composited;
             }
