@@ -98,6 +98,19 @@ if(TARGET sciagraph_cli)
   # ambient 0.3 draws the same PNGs as --ambient 0.3), and --ambient changes the pictures.
   add_test(NAME cli:shading-settings
            COMMAND sh -c "rm -rf '${cli_out}/sh' && mkdir -p '${cli_out}/sh' && sed '1s/^{/{\"shading\": {\"ambient\": 0.3, \"d0\": 2},/' '${lecture}' > '${cli_out}/sh/lecture.json' && $<TARGET_FILE:sciagraph_cli> shadows '${cli_out}/sh/lecture.json' -q --formats png,svg -o '${cli_out}/sh/scene' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --ambient 0.3 --d0 2 --formats png,svg -o '${cli_out}/sh/cli' && $<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --formats png -o '${cli_out}/sh/default' && cmp '${cli_out}/sh/scene/shadows.png' '${cli_out}/sh/cli/shadows.png' && ! cmp -s '${cli_out}/sh/scene/shadows.png' '${cli_out}/sh/default/shadows.png' && cmp '${cli_out}/sh/scene/shadows.svg' '${cli_out}/sh/cli/shadows.svg'")
+  # `sciagraph render`: the material sheet (every model, textures, glass) at a small size with each
+  # shading method and 16-bit output; the summary names the file; the texture lookups and the
+  # composited pixels are counted (textures and glass are really used); a bad option is one line
+  # naming it (exit 2), nothing written.
+  set(sheet ${PROJECT_SOURCE_DIR}/data/scenes/material_sheet.json)
+  foreach(sh flat gouraud phong)
+    add_test(NAME cli:render-${sh}
+             COMMAND sh -c "rm -rf '${cli_out}/r-${sh}' && out=$($<TARGET_FILE:sciagraph_cli> render '${sheet}' -q --width 240 --height 140 --shading ${sh} -o '${cli_out}/r-${sh}') && echo \"$out\" && echo \"$out\" | grep -q '${sh}, analytic coverage' && echo \"$out\" | grep -qv ' 0 texture lookups' && echo \"$out\" | grep -qv ' 0 composited' && echo \"$out\" | grep -q 'wrote [^ ]*/r-${sh}/render.png$' && test -s '${cli_out}/r-${sh}/render.png'")
+  endforeach()
+  add_test(NAME cli:render-16bit
+           COMMAND sh -c "rm -rf '${cli_out}/r16' && $<TARGET_FILE:sciagraph_cli> render '${lecture}' -q --width 200 --height 150 --bits 16 --antialias ss2 --tone-map reinhard -o '${cli_out}/r16' && test \"$(od -An -tu1 -j24 -N2 '${cli_out}/r16/render.png' | tr -s ' ')\" = ' 16 2'")
+  add_test(NAME cli:render-bad-option
+           COMMAND sh -c "rm -rf '${cli_out}/rb'; out=$($<TARGET_FILE:sciagraph_cli> render '${lecture}' --shading smooth -o '${cli_out}/rb' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e \"--shading: unknown shading 'smooth' (flat, gouraud, phong)\" && test ! -e '${cli_out}/rb'")
   # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
   # --json, and bad input as one line naming the option (exit 2).
   set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)
