@@ -11,6 +11,7 @@
 #include "sciagraph/shade/lighting.h"
 #include "sciagraph/shade/normals.h"
 #include "sciagraph/shade/render.h"
+#include "sciagraph/shade/texture.h"
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/visibility.h"
 
@@ -520,6 +521,52 @@ BOOST_AUTO_TEST_CASE(light_through_glass) {
   BOOST_TEST(std::abs(through.at(15, 60)[0] - 0.5 / std::sqrt(2.0)) < 1e-6);
   BOOST_TEST(full.at(15, 60)[0] == 0.0f);
   BOOST_TEST(std::abs(full.at(80, 60)[0] - 1 / std::sqrt(2.0)) < 1e-6);  // lit ground
+}
+
+// Bump maps change shading, never shadows: a box on a ground whose material has a strong noise
+// bump gives the same exact visible map (regions, lit flags, exact areas ==) as without the bump,
+// while the pictures differ (Phong sees the perturbed normals) — and the shadow pixels stay exactly
+// the ambient term, which no normal changes.
+BOOST_AUTO_TEST_CASE(bumps_change_shading_not_the_map) {
+  Material plain = quad_material();
+  plain.kz = 0;
+  Material bumpy = plain;
+  TextureSpec bump;
+  bump.target = "bump";
+  bump.source = "noise";
+  bump.mapping = "solid";
+  bump.scale = {3, 3};
+  bump.strength = 0.3;
+  bump.where = "test bump";
+  bumpy.textures.push_back(bump);
+  const Scene a = shadow_scene(plain), b = shadow_scene(bumpy);
+  const Camera cam = plan_camera(a);
+  const VisibleMap ma = compute_visibility(a, cam), mb = compute_visibility(b, cam);
+  BOOST_REQUIRE(ma.regions.size() == mb.regions.size());
+  for (std::size_t k = 0; k < ma.regions.size(); ++k) {
+    BOOST_TEST(ma.regions[k].face == mb.regions[k].face);
+    BOOST_TEST(ma.regions[k].lit == mb.regions[k].lit);
+    BOOST_TEST((ma.regions[k].area == mb.regions[k].area));
+    BOOST_TEST((ma.regions[k].image == mb.regions[k].image));
+  }
+  auto o = linear_options(shade::Shading::Phong);
+  o.antialias = shade::Antialias::None;
+  const shade::Textures tex(b);
+  const shade::LinearImage ia = shade::render(a, cam, ma, o), ib = shade::render(b, cam, mb, o, &tex);
+  long long changed = 0, shadow_same = 0, shadow = 0;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      if (under_box(i, j)) continue;
+      changed += std::abs(ia.at(i, j)[0] - ib.at(i, j)[0]) > 1e-3;
+      if (oracle_in_shadow(b, 0, b.faces[0].chart(ground_point(i, j)), b.lights[0])) {
+        ++shadow;
+        shadow_same += std::abs(ib.at(i, j)[0] - 0.2) < 1e-6;
+      }
+    }
+  BOOST_TEST_MESSAGE("bumps changed " << changed << " pixels; " << shadow_same << " of " << shadow
+                                       << " shadow pixels are the ambient term");
+  BOOST_TEST(changed > 3000);
+  BOOST_TEST(shadow_same == shadow);
 }
 
 BOOST_AUTO_TEST_CASE(bad_options) {
