@@ -8,6 +8,8 @@
 #include "support.h"
 
 #include "sciagraph/io/png.h"
+#include "sciagraph/io/svg.h"
+#include "sciagraph/io/vtk.h"
 #include "sciagraph/shade/lighting.h"
 #include "sciagraph/shade/normals.h"
 #include "sciagraph/shade/render.h"
@@ -19,6 +21,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -495,6 +498,23 @@ BOOST_AUTO_TEST_CASE(transparency_composites_back_to_front) {
   const shade::LinearImage im2 = shade::render(s, cam, vo, o2);
   BOOST_TEST(std::abs(im2.at(30, 70)[0] - 0.5) < 1e-6);
   BOOST_TEST(std::abs(im2.at(50, 50)[0] - 0.2) < 1e-6);
+
+  // view.svg draws the overlays after the regions, back to front, with opacity 1 − kp.
+  test::TempDir dir("shade-overlays");
+  io::write_view_svg(dir.file("view.svg"), s, cam, vm);
+  std::ifstream in(dir.file("view.svg"));
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto regions = svg.find("<g id=\"regions\">"), layer = svg.find("<g id=\"overlays\">");
+  const auto first = svg.find("id=\"overlay-0\""), second = svg.find("id=\"overlay-1\"");
+  BOOST_TEST((regions != std::string::npos && layer != std::string::npos && regions < layer));
+  BOOST_TEST((first != std::string::npos && second != std::string::npos && layer < first && first < second));
+  BOOST_TEST(svg.find("opacity=\"0.75\"", first) < second);   // pane A (kp 0.25) first, the far one
+  BOOST_TEST(svg.find("opacity=\"0.5\"", second) != std::string::npos);
+  io::write_view_vtp(dir.file("view.vtp"), s, vm);
+  std::ifstream v(dir.file("view.vtp"));
+  const std::string vtp((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
+  BOOST_TEST(vtp.find("Name=\"overlay\"") != std::string::npos);
+  BOOST_TEST(vtp.find("Name=\"kp\"") != std::string::npos);
 }
 
 // Light through glass: a pane (kp = 0.5) at z = 1 over [2, 6]² under the sun (1, 0, 1) throws its

@@ -34,6 +34,20 @@ std::vector<std::vector<int>> regions_per_face(const Scene& scene, const Visible
   return regions_of;
 }
 
+// The path data of a region in pixels: its outer ring, then its holes (even-odd).
+std::string region_d(const Camera& camera, const VisibleRegion& r) {
+  std::ostringstream d;
+  std::vector<std::array<double, 2>> px;
+  auto ring = [&](const Polygon2& p) {
+    px.clear();
+    for (const auto& v : p.container()) px.push_back(camera.to_pixel(v));
+    ring_d(d, px);
+  };
+  ring(r.image.outer_boundary());
+  for (auto h = r.image.holes_begin(); h != r.image.holes_end(); ++h) ring(*h);
+  return d.str();
+}
+
 // The group of face i: one path per region (region-K), flat-shaded for its lit flags.
 void face_regions(std::ostringstream& o, const Scene& scene, const Camera& camera, const VisibleMap& map,
                   const std::vector<int>& lights, int i, const std::vector<int>& regions, const ViewSvgOptions& opt) {
@@ -43,20 +57,12 @@ void face_regions(std::ostringstream& o, const Scene& scene, const Camera& camer
   o << "<g id=\"face-" << i << "\" class=\"face" << face_classes(scene, f) << "\" data-face-index=\"" << i
     << "\" data-face-id=\"" << fid << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\""
     << face_data(scene, f) << ">\n";
-  std::vector<std::array<double, 2>> px;
   for (const int k : regions) {
     const VisibleRegion& r = map.regions[k];
-    std::ostringstream d;
-    auto ring = [&](const Polygon2& p) {
-      px.clear();
-      for (const auto& v : p.container()) px.push_back(camera.to_pixel(v));
-      ring_d(d, px);
-    };
-    ring(r.image.outer_boundary());
-    for (auto h = r.image.holes_begin(); h != r.image.holes_end(); ++h) ring(*h);
+    const std::string d = region_d(camera, r);
     o << "<path id=\"region-" << k << "\" class=\"" << flag_classes("region", r.lit) << "\" data-face-id=\""
       << fid << "\" data-part=\"" << f.part << "\" data-mesh-id=\"" << mid << "\" data-lit=\""
-      << flags_string(r.lit) << "\" fill-rule=\"evenodd\" d=\"" << d.str() << "\" "
+      << flags_string(r.lit) << "\" fill-rule=\"evenodd\" d=\"" << d << "\" "
       << fill_attrs(hex(shade.rgb(r.lit))) << "/>\n";
   }
   o << "</g>\n";
@@ -70,26 +76,18 @@ void overlays_layer(std::ostringstream& o, const Scene& scene, const Camera& cam
   std::vector<int> lights;
   for (const auto& m : map.shadows) lights.push_back(m.light);
   o << "<g id=\"overlays\">\n";
-  std::vector<std::array<double, 2>> px;
   for (std::size_t k = 0; k < map.overlays.size(); ++k) {
     const VisibleRegion& r = map.overlays[k];
     const Face& f = scene.faces[static_cast<std::size_t>(r.face)];
     const shading::FaceShade shade = shading::face_shade(scene, f, lights, opt.ambient, opt.d0);
-    std::ostringstream d;
-    auto ring = [&](const Polygon2& p) {
-      px.clear();
-      for (const auto& v : p.container()) px.push_back(camera.to_pixel(v));
-      ring_d(d, px);
-    };
-    ring(r.image.outer_boundary());
-    for (auto h = r.image.holes_begin(); h != r.image.holes_end(); ++h) ring(*h);
+    const std::string d = region_d(camera, r);
     const double kp = scene.material_of(f).kp;
     char op[32];
     std::snprintf(op, sizeof op, "%.4g", 1 - kp);
     o << "<path id=\"overlay-" << k << "\" class=\"" << flag_classes("overlay", r.lit) << "\" data-face-index=\""
       << r.face << "\" data-face-id=\"" << f.face_id << "\" data-mesh-id=\"" << f.mesh_id << "\" data-kp=\"" << kp
       << "\" data-lit=\"" << flags_string(r.lit) << "\" fill-rule=\"evenodd\" opacity=\"" << op << "\" d=\""
-      << d.str() << "\" " << fill_attrs(hex(shade.rgb(r.lit))) << "/>\n";
+      << d << "\" " << fill_attrs(hex(shade.rgb(r.lit))) << "/>\n";
   }
   o << "</g>\n";
 }
