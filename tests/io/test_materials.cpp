@@ -302,7 +302,7 @@ BOOST_AUTO_TEST_CASE(mtl_mapping) {
   BOOST_CHECK_EQUAL(b.textures[1].strength, 0.1);
   BOOST_CHECK_EQUAL(b.textures[1].source, absolute(t.file("bump map.png")));  // a name with a space
   BOOST_CHECK_EQUAL(b.textures[2].target, "kz");
-  BOOST_CHECK_EQUAL(b.textures[3].target, "kp");
+  BOOST_CHECK_EQUAL(b.textures[3].target, "opacity");
   const Material& m = ms[1];
   BOOST_CHECK(m.color == (Vec3d{0.5, 0.5, 0.5}));  // Kd r = r r r
   BOOST_CHECK_EQUAL(m.kz, 0.0);                    // illum 1: no highlight, whatever Ks says

@@ -12,7 +12,7 @@
 //   d a       -> kp = 1 − a;  Tr t -> kp = t (Tr = 1 − d)
 //   Ni n      -> refractive_index = n (> 0)
 //   illum k   -> k in 0..10; 0 and 1 (no highlight) set kz = 0
-//   map_Kd / map_Ks / map_d / map_bump, bump -> a texture of target color / kz / kp / bump,
+//   map_Kd / map_Ks / map_d / map_bump, bump -> a texture of target color / kz / opacity / bump,
 //             mapping "uv"; options -s u [v [w]] (scale), -o u [v [w]] (offset), -bm b (bump
 //             strength) are read; -clamp, -blendu, -blendv, -cc, -mm, -t, -texres, -imfchan,
 //             -boost, -type are skipped with their arguments; any other option is an error.
@@ -208,7 +208,7 @@ std::vector<Material> parse_mtl(const std::string& path, const std::string& text
       p.illum = static_cast<int>(k);
     } else {
       TextureSpec t = texture_map(s, dir);
-      t.target = kw == "map_kd" ? "color" : kw == "map_ks" ? "kz" : kw == "map_d" ? "kp" : "bump";
+      t.target = kw == "map_kd" ? "color" : kw == "map_ks" ? "kz" : kw == "map_d" ? "opacity" : "bump";
       m.textures.push_back(std::move(t));
     }
   }

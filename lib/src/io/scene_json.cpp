@@ -216,7 +216,7 @@ TextureSpec parse_texture(const Checker& c, const json& j, const std::string& pa
     else t.source = existing_file(c, s, p, base_dir, "texture file");
   }
   if (j.contains("target"))
-    t.target = one_of(c, j["target"], key_path(path, "target"), "texture target", {"color", "kr", "kz", "kp", "bump"});
+    t.target = one_of(c, j["target"], key_path(path, "target"), "texture target", {"color", "kr", "kz", "kp", "opacity", "bump"});
   if (j.contains("mapping")) {
     const std::string p = key_path(path, "mapping");
     t.mapping = one_of(c, j["mapping"], p, "mapping", {"uv", "planar", "box", "cylindrical", "spherical", "solid"});

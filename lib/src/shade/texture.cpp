@@ -19,7 +19,7 @@ namespace sciagraph::shade {
 
 namespace {
 
-enum class Target { Color, Kr, Kz, Kp, Bump };
+enum class Target { Color, Kr, Kz, Kp, Opacity, Bump };
 enum class Source { Image, Checker, Bricks, Wood, Marble, Noise };
 
 bool is_solid(Source s) { return s == Source::Wood || s == Source::Marble || s == Source::Noise; }
@@ -29,8 +29,9 @@ Target parse_target(const std::string& t, const std::string& where) {
   if (t == "kr") return Target::Kr;
   if (t == "kz") return Target::Kz;
   if (t == "kp") return Target::Kp;
+  if (t == "opacity") return Target::Opacity;
   if (t == "bump") return Target::Bump;
-  throw InputError("", where, "unknown texture target '" + t + "' (expected color, kr, kz, kp or bump)");
+  throw InputError("", where, "unknown texture target '" + t + "' (expected color, kr, kz, kp, opacity or bump)");
 }
 
 Source parse_source(const std::string& s, const std::string& where) {
@@ -263,6 +264,8 @@ void Textures::apply(const Material& mat, const TextureQuery& q, SurfacePoint& s
       case Target::Kr: s.kr *= luminance(value); break;
       case Target::Kz: s.kz *= luminance(value); break;
       case Target::Kp: s.kp *= luminance(value); break;
+      // An opacity map (.mtl map_d): the opacity 1 − kp is multiplied, so 0 is clear, 1 leaves it.
+      case Target::Opacity: s.kp = 1 - (1 - s.kp) * luminance(value); break;
       case Target::Bump: break;
     }
   }

@@ -137,7 +137,8 @@ class Textures {
 
   /// Does `mat` have any texture? (The renderer skips apply() otherwise.)
   static bool any(const Material& mat) { return !mat.textures.empty(); }
-  /// Apply the textures of `mat` at `q` to `s` (colour, kr, kz, kp multiplied; normal bumped:
+  /// Apply the textures of `mat` at `q` to `s` (colour, kr, kz, kp multiplied; target "opacity"
+  /// (an .mtl map_d) multiplies 1 − kp instead; normal bumped:
   /// s.n = the bumped q.n, bumps applied in turn). `mat` is one of the scene's materials or a copy
   /// of one (a texture not seen by the constructor is resolved on the fly; an image not loaded
   /// then is an InputError).
