@@ -69,8 +69,15 @@ Point2 chart_point(const Face& f, const Camera& cam, const Point2& p) {
 }
 
 // Summed exact (chart) areas of the regions of face `face` by transmission factor, light l.
-std::map<double, FT> area_by_factor(const std::vector<VisibleRegion>& rs, int face, std::size_t l = 0) {
-  std::map<double, FT> out;
+// Areas per factor. A missing factor reads as 0: Epeck's default-constructed FT is not a usable
+// zero (its interval is left uninitialized, seen under ASan), so std::map's operator[] must not
+// create one.
+struct AreaByFactor : std::map<double, FT> {
+  FT& operator[](double k) { return try_emplace(k, FT(0)).first->second; }
+};
+
+AreaByFactor area_by_factor(const std::vector<VisibleRegion>& rs, int face, std::size_t l = 0) {
+  AreaByFactor out;
   for (const auto& r : rs) {
     if (r.face != face) continue;
     BOOST_REQUIRE_EQUAL(r.transmit.size(), r.lit.size());
@@ -196,7 +203,7 @@ void check_glass_box(bool glass_bottom, bool hulls) {
   o.convex_hulls = hulls;
   const TransmissionMap tm = compute_transmission(s, 0, transparent, o);
   const std::vector<TransmittedPart> parts = transmitted_parts(s, tm, 0, {s.faces[0].region()});
-  std::map<double, FT> by;
+  AreaByFactor by;
   for (const auto& p : parts) by[p.factor] += area(p.region);
   for (const auto& [f, a] : by) BOOST_TEST_MESSAGE("ground factor " << f << " area " << CGAL::to_double(a));
   // Whole ground = 49; the box's full shadow (an ordinary light pass) is what is not lit.
@@ -359,7 +366,7 @@ BOOST_AUTO_TEST_CASE(light_through_one_and_two_panes) {
   {
     const Scene s = scene(false);
     const VisibleMap vm = compute_visibility(s, cam, through);
-    std::map<double, FT> by = area_by_factor(vm.regions, 0);
+    AreaByFactor by = area_by_factor(vm.regions, 0);
     BOOST_CHECK_EQUAL(by.size(), 3u);
     BOOST_CHECK(by[0.5] == FT(7) / 2);
     BOOST_CHECK(by[0.0] == FT(7) / 4);
@@ -388,7 +395,7 @@ BOOST_AUTO_TEST_CASE(light_through_one_and_two_panes) {
     // panes' shadows overlap on x in [-2, -0.25], z in [0, 1.75] (49/16) with factor 1/8.
     const Scene s = scene(true);
     const VisibleMap vm = compute_visibility(s, cam, through);
-    std::map<double, FT> by = area_by_factor(vm.regions, 0);
+    AreaByFactor by = area_by_factor(vm.regions, 0);
     BOOST_CHECK_EQUAL(by.size(), 5u);
     BOOST_CHECK(by[0.5 * 0.25] == FT(49) / 16);
     BOOST_CHECK(by[0.5] == FT(7) / 2 - FT(49) / 16);
