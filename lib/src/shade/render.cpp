@@ -16,6 +16,7 @@
 #include "sciagraph/shade/render.h"
 
 #include "sciagraph/core/error.h"
+#include "sciagraph/render/shading.h"
 #include "sciagraph/shade/lighting.h"
 #include "sciagraph/shade/normals.h"
 #include "sciagraph/shade/texture.h"
@@ -158,21 +159,6 @@ struct RegionD {
 Vec3 unit(const Vec3& v) {
   const double n = v.norm();
   return n > 0 ? Vec3(v / n) : v;
-}
-
-// Area centroid of a face's outer ring (doubles).
-Vec3 centroid_of(const Face& f, const Vec3& n) {
-  std::vector<Vec3> v;
-  for (const auto& p : f.vertices) v.push_back(to_vec(p));
-  Vec3 acc(0, 0, 0), avg(0, 0, 0);
-  double w = 0;
-  for (const auto& p : v) avg += p / static_cast<double>(v.size());
-  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-    const double a = (v[k] - v[0]).cross(v[k + 1] - v[0]).dot(n);
-    w += a;
-    acc += a * (v[0] + v[k] + v[k + 1]) / 3.0;
-  }
-  return (w > 0 && std::isfinite(w)) ? Vec3(acc / w) : avg;
 }
 
 // Sutherland–Hodgman in 3D against the half-space (X − eye)·f ≥ eps, attributes interpolated.
@@ -445,7 +431,8 @@ struct Renderer {
     fd.mat = &scene.material_of(f);
     Vec3 n = unit(to_vec(f.normal));
     const Vec3 p0 = to_vec(f.vertices[0]);
-    fd.centroid = centroid_of(f, n);
+    const Vec3d c = shading::centroid(f, {n[0], n[1], n[2]});
+    fd.centroid = Vec3(c[0], c[1], c[2]);
     // The viewer's side: a one-sided visible face faces the eye; a two-sided one may not.
     const Vec3 e = toward_eye(fd.centroid);
     const bool flip = n.dot(e) < 0;
