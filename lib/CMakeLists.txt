@@ -15,6 +15,8 @@
 #                                   sun-hours maps, standards
 #   sciagraph_shade     shade/      the raster back end: lighting models, shading      io; Eigen, OpenMesh
 #                                   methods, textures, antialiased images of the maps
+#   sciagraph_trace     trace/      the ray tracer: binary ray tree, acceleration     shade; Embree
+#                                   (own BVH, Embree), algebraic surfaces, POV-Ray export
 #   sciagraph::sciagraph            the umbrella (every stage)
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -120,9 +122,18 @@ target_link_libraries(sciagraph_study PUBLIC sciagraph_light sciagraph_sun PRIVA
 sciagraph_stage(sciagraph_shade shade)
 target_link_libraries(sciagraph_shade PUBLIC sciagraph_io Eigen3::Eigen PRIVATE OpenMeshCore)
 
+# The ray tracer (issue 13): shares the raster back end's lighting, materials and textures;
+# Embree (when found, as for the baselines) or the own BVH.
+sciagraph_stage(sciagraph_trace trace)
+target_link_libraries(sciagraph_trace PUBLIC sciagraph_shade Eigen3::Eigen)
+if(SCIAGRAPH_EMBREE AND embree_FOUND)
+  target_compile_definitions(sciagraph_trace PRIVATE SCIAGRAPH_HAS_EMBREE=1)
+  target_link_libraries(sciagraph_trace PRIVATE embree)
+endif()
+
 add_library(sciagraph INTERFACE)
 add_library(sciagraph::sciagraph ALIAS sciagraph)
 target_link_libraries(sciagraph INTERFACE
   sciagraph_core sciagraph_light sciagraph_view sciagraph_render sciagraph_io
   sciagraph_baselines sciagraph_float_pipeline sciagraph_invariants sciagraph_check sciagraph_sun
-  sciagraph_study sciagraph_shade)
+  sciagraph_study sciagraph_shade sciagraph_trace)

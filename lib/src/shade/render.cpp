@@ -19,6 +19,7 @@
 #include "sciagraph/render/shading.h"
 #include "sciagraph/shade/lighting.h"
 #include "sciagraph/shade/normals.h"
+#include "sciagraph/shade/pixel_camera.h"
 #include "sciagraph/shade/texture.h"
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/visibility.h"
@@ -45,78 +46,6 @@ using Ring = std::vector<Pt>;
 
 Vec3 to_vec(const Point3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
 Vec3 to_vec(const Vector3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
-
-// The camera in doubles: pixel (px, py) → line of sight o + t·d (Camera::line_of_sight), linear
-// in px and py; and 3D point → pixel.
-struct PixelCamera {
-  bool perspective = true;
-  Vec3 eye, dir;           // eye (perspective), viewing direction (parallel)
-  Vec3 base, ex, ey;       // perspective: d = base + px·ex + py·ey; parallel: o = base + px·ex + py·ey
-  Vec3 f, r, u;
-  double xmax = 1, ymax = 1, cx = 0, cy = 0;
-  int width = 1, height = 1;
-  double scale = 1;  // pixels per camera pixel (supersampling)
-
-  PixelCamera(const Camera& c, double s) : scale(s) {
-    perspective = c.type == CameraSpec::Type::Perspective;
-    f = to_vec(c.forward);
-    r = to_vec(c.right);
-    u = to_vec(c.up);
-    eye = perspective ? to_vec(c.eye) : Vec3(0, 0, 0);
-    dir = perspective ? f : to_vec(c.direction);
-    xmax = CGAL::to_double(c.x_max);
-    ymax = CGAL::to_double(c.y_max);
-    cx = CGAL::to_double(c.window_centre.x());
-    cy = CGAL::to_double(c.window_centre.y());
-    width = c.width;
-    height = c.height;
-    // Image x = (2 px / (W s) − 1) xmax + cx, y = (1 − 2 py / (H s)) ymax + cy.
-    const double ax = 2 * xmax / (width * s), bx = cx - xmax;
-    const double ay = -2 * ymax / (height * s), by = cy + ymax;
-    const Vec3 rr = r / r.squaredNorm(), uu = u / u.squaredNorm();
-    ex = ax * rr;
-    ey = ay * uu;
-    base = bx * rr + by * uu;
-    if (perspective) base += f / f.squaredNorm();
-  }
-  // Origin and direction of the line of sight through pixel point (px, py).
-  void ray(double px, double py, Vec3& o, Vec3& d) const {
-    if (perspective) {
-      o = eye;
-      d = base + px * ex + py * ey;
-    } else {
-      o = base + px * ex + py * ey;
-      d = dir;
-    }
-  }
-  // Pixel coordinates of a 3D point (perspective: in front of the eye).
-  Pt pixel(const Vec3& X) const {
-    double x, y;
-    if (perspective) {
-      const Vec3 v = X - eye;
-      const double w = v.dot(f);
-      x = v.dot(r) / w;
-      y = v.dot(u) / w;
-    } else {
-      // Parallel: image x = a·X with a·r = |r|², a·u = 0, a·dir = 0 (Camera::image's axes).
-      x = axis_r.dot(X);
-      y = axis_u.dot(X);
-    }
-    return {((x - cx) / xmax + 1) * 0.5 * width * scale, (1 - (y - cy) / ymax) * 0.5 * height * scale};
-  }
-  Vec3 axis_r, axis_u;
-};
-
-// Parallel cameras: the image axes (camera.cpp's image_axis): a with a·r = |r|², a·u = 0 and
-// a·plane_normal... taken from the exact camera by imaging three points.
-void set_parallel_axes(PixelCamera& pc, const Camera& c) {
-  if (pc.perspective) return;
-  const Point2 o = c.image(Point3(0, 0, 0)), X = c.image(Point3(1, 0, 0)), Y = c.image(Point3(0, 1, 0)),
-               Z = c.image(Point3(0, 0, 1));
-  const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y());
-  pc.axis_r = Vec3(CGAL::to_double(X.x()) - ox, CGAL::to_double(Y.x()) - ox, CGAL::to_double(Z.x()) - ox);
-  pc.axis_u = Vec3(CGAL::to_double(X.y()) - oy, CGAL::to_double(Y.y()) - oy, CGAL::to_double(Z.y()) - oy);
-}
 
 // A light in doubles, read by the shading threads: they must not touch exact numbers (Epeck's
 // lazy numbers are not thread-safe in this build, and even a copy changes a reference count).
@@ -377,7 +306,6 @@ struct Renderer {
   Renderer(const Scene& s, const Camera& c, const VisibleMap& m, const RenderOptions& o, const Textures* t,
            RenderStats& st, double scale)
       : scene(s), camera(c), map(m), opt(o), textures(t), stats(st), pc(c, scale) {
-    set_parallel_axes(pc, c);
     W = static_cast<int>(std::lround(c.width * scale));
     H = static_cast<int>(std::lround(c.height * scale));
     set.ambient = opt.ambient >= 0 ? opt.ambient : scene.ambient;

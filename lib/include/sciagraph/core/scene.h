@@ -29,6 +29,7 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/kernel.h"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -44,8 +45,9 @@ using Vec3d = std::array<double, 3>;
 /// (io/scene_json.h) and `.mtl` files (io/mesh.h); the exact pipeline never reads it.
 struct TextureSpec {
   /// What the texture drives: "color" (multiplies Material::color), "kr", "kz", "kp" (replace the
-  /// coefficient by the texture's luminance times the coefficient), "bump" (a height map: the
-  /// normal is perturbed, Blinn 1978; shading only, never shadows).
+  /// coefficient by the texture's luminance times the coefficient), "opacity" (multiplies 1 − kp:
+  /// an .mtl map_d), "bump" (a height map: the normal is perturbed, Blinn 1978; shading only,
+  /// never shadows).
   std::string target = "color";
   /// An image file (absolute path, PNG), or a procedural texture: "checker", "bricks" (2D), "wood",
   /// "marble", "noise" (3D solid textures, improved Perlin noise).
@@ -72,7 +74,11 @@ struct Material {
   double kz = 0.0;                ///< specular (Phong) coefficient
   double m = 10.0;                ///< Phong exponent, 1..200
   double kp = 0.0;                ///< transparency
-  double refractive_index = 1.0;  ///< for Snell refraction
+  double refractive_index = 1.0;  ///< for Snell refraction (1 air, 1.33 water, 1.5 glass)
+  /// Ideal mirror reflection coefficient (the ray tracer's reflected ray; trace/tracer.h): the
+  /// opaque part of a surface is (1 − mirror)·I0 + mirror·I_reflected. The raster back end and the
+  /// exact passes ignore it.
+  double mirror = 0.0;
   Vec3d color{0.8, 0.8, 0.8};     ///< linear RGB in [0,1]
   bool two_sided = false;         ///< a single polygon that receives light on both sides
   /// The specular term: the lecture's Phong cos^m α, or Torrance–Sparrow microfacets.
@@ -230,8 +236,42 @@ struct Mesh {
   int first_face_id = 0, input_face_count = 0;  ///< range of input face ids
   int first_solid = 0, solid_count = 0;         ///< range in Scene::solids
   std::vector<Point3> vertices;  ///< exact, transformed
+  /// The algebraic surface (Scene::surfaces) this mesh tessellates, or -1. The ray tracer traces
+  /// the surface instead of these faces; outputs mark them (cell data `tessellated`).
+  int surface = -1;
   std::string object_type;             ///< city models: CityObject type, else ""
   std::vector<std::string> parents;    ///< city models: parent CityObject ids
+};
+
+/// An algebraic surface Q(x, y, z) = Σ c_ijk x^i y^j z^k = 0 (the lecture's ray-tracing section),
+/// in scene coordinates, of total degree 1..8. Read from scene files ("surfaces", io/scene_json.h):
+/// a preset (sphere, cylinder, cone, torus, steiner) expanded into terms, or the terms themselves.
+/// The ray tracer intersects the polynomial itself (trace/surfaces.h); every other stage sees its
+/// tessellation (core/algebraic.h), a mesh marked by Mesh::surface. The solid is Q < 0 (the
+/// gradient points outward).
+struct AlgebraicSurface {
+  struct Term {
+    int i = 0, j = 0, k = 0;  ///< exponents of x, y, z
+    double c = 0;             ///< coefficient
+  };
+  std::string name;
+  std::string kind = "polynomial";  ///< "sphere", "cylinder", "cone", "torus", "steiner", "polynomial"
+  std::vector<Term> terms;
+  /// Where the surface is traced: the whole of it (None: only for bounded surfaces — sphere,
+  /// torus, steiner — or then clipped to the scene's box), an axis-aligned box, or a sphere.
+  enum class Bound { None, Box, Sphere };
+  Bound bound = Bound::None;
+  Vec3d box_lo{0, 0, 0}, box_hi{0, 0, 0};  ///< Bound::Box
+  Vec3d centre{0, 0, 0};                   ///< Bound::Sphere
+  double radius = 0;                       ///< Bound::Sphere
+  Material material;
+  int mesh = -1;      ///< its tessellation in Scene::meshes (-1: none)
+  std::string where;  ///< "surfaces[2]" (messages)
+  int degree() const {
+    int d = 0;
+    for (const auto& t : terms) d = std::max(d, t.i + t.j + t.k);
+    return d;
+  }
 };
 
 struct Light {
@@ -282,6 +322,8 @@ struct Scene {
   /// origin, io/cityjson.h); written to the outputs so that results map back. 0 for plain meshes.
   Vec3d origin{0, 0, 0};
   std::string crs;  ///< coordinate reference system as read ("" = unknown)
+  /// Algebraic surfaces (the ray tracer's curved objects); each also tessellated as a mesh.
+  std::vector<AlgebraicSurface> surfaces;
   /// Per-face materials (Face::material); meshes keep theirs in Mesh::material.
   std::vector<Material> materials;
   /// Shading settings of the scene file (shade/render.h reads them): It, and d0 of (d + d0).
