@@ -31,4 +31,7 @@ std::function<int()> add_merge_command(CLI::App& app);
 /// Registers `sciagraph render` (the raster back end: the exact visible-face map shaded).
 std::function<int()> add_render_command(CLI::App& app);
 
+/// Registers `sciagraph trace` (the ray tracer: binary ray tree, shadow rays, algebraic surfaces).
+std::function<int()> add_trace_command(CLI::App& app);
+
 }  // namespace sciagraph::tools

@@ -208,6 +208,17 @@ std::function<void(long long, long long)> view_progress(std::size_t nl) {
   };
 }
 
+void add_encode_options(CLI::App* sub, RenderArgs& a) {
+  sub->add_option("--exposure", a.exposure, "linear scale before the tone map")->capture_default_str();
+  sub->add_option("--tone-map", a.tone_map, "clamp or reinhard")->capture_default_str();
+  sub->add_option("--white", a.white, "Reinhard: the linear value shown as white")->capture_default_str();
+  sub->add_option("--bits", a.bits, "PNG bits per channel: 8 or 16")->capture_default_str();
+  sub->add_flag("--linear", a.linear, "write linear values (no sRGB transfer function)");
+  sub->add_option("--background", a.background, "background colour R,G,B (sRGB bytes)")->capture_default_str();
+  sub->add_flag("--no-textures", a.no_textures, "ignore the materials' textures");
+  sub->add_option("--threads", a.threads, "shading threads (0 = every core)")->capture_default_str();
+}
+
 void add_render_options(CLI::App* sub, RenderArgs& a) {
   sub->add_option("--shading", a.shading, "PNG shading: flat, gouraud or phong")->capture_default_str();
   sub->add_option("--antialias", a.antialias,
@@ -216,18 +227,11 @@ void add_render_options(CLI::App* sub, RenderArgs& a) {
       ->capture_default_str();
   sub->add_option("--crease", a.crease, "Gouraud/Phong: edges sharper than this (degrees) stay sharp")
       ->capture_default_str();
-  sub->add_option("--exposure", a.exposure, "linear scale before the tone map")->capture_default_str();
-  sub->add_option("--tone-map", a.tone_map, "clamp or reinhard")->capture_default_str();
-  sub->add_option("--white", a.white, "Reinhard: the linear value shown as white")->capture_default_str();
-  sub->add_option("--bits", a.bits, "PNG bits per channel: 8 or 16")->capture_default_str();
-  sub->add_flag("--linear", a.linear, "write linear values (no sRGB transfer function)");
-  sub->add_option("--background", a.background, "background colour R,G,B (sRGB bytes)")->capture_default_str();
-  sub->add_flag("--no-textures", a.no_textures, "ignore the materials' textures");
+  add_encode_options(sub, a);
   sub->add_flag("--no-transparency", a.no_transparency, "transparent faces (kp > 0) hide what is behind them");
   sub->add_flag("--light-through", a.light_through,
                 "light passes through transparent faces, attenuated by kp (lighter shadows of glass; one light "
                 "pass per pane)");
-  sub->add_option("--threads", a.threads, "shading threads (0 = every core)")->capture_default_str();
 }
 
 shade::RenderOptions render_options(const RenderArgs& a) {
@@ -258,21 +262,29 @@ shade::Attenuation attenuation_of(const io::SceneFile& sf) {
   return sf.shading.attenuation == "inverse-square" ? shade::Attenuation::InverseSquare : shade::Attenuation::Linear;
 }
 
-shade::RenderStats write_render_png(const std::string& path, const Scene& scene, const Camera& camera,
-                                    const VisibleMap& map, const shade::RenderOptions& opt) {
+std::unique_ptr<shade::Textures> load_textures(const Scene& scene, bool enabled) {
   bool textured = false;
   for (const Mesh& m : scene.meshes) textured = textured || shade::Textures::any(m.material);
   for (const Material& m : scene.materials) textured = textured || shade::Textures::any(m);
-  std::unique_ptr<shade::Textures> tex;
-  if (textured && opt.textures) tex = std::make_unique<shade::Textures>(scene);
+  if (!textured || !enabled) return nullptr;
+  return std::make_unique<shade::Textures>(scene);
+}
+
+shade::RenderStats write_render_png(const std::string& path, const Scene& scene, const Camera& camera,
+                                    const VisibleMap& map, const shade::RenderOptions& opt) {
+  const std::unique_ptr<shade::Textures> tex = load_textures(scene, opt.textures);
   shade::RenderStats st;
   const shade::LinearImage img = shade::render(scene, camera, map, opt, tex.get(), &st);
+  write_linear_png(path, img, opt);
+  return st;
+}
+
+void write_linear_png(const std::string& path, const shade::LinearImage& img, const shade::RenderOptions& opt) {
   const shade::EncodedImage enc = shade::encode(img, opt);
   if (enc.bits == 16)
     io::write_png16(path, enc.width, enc.height, enc.samples, opt.srgb);
   else
     io::write_png(path, enc.to_image8());
-  return st;
 }
 
 }  // namespace sciagraph::tools

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -98,11 +99,20 @@ struct RenderArgs {
   bool linear = false, no_textures = false, no_transparency = false, light_through = false;
 };
 void add_render_options(CLI::App* sub, RenderArgs& args);
+/// The options of encoding a linear image and of its inputs, shared with `trace`: --exposure,
+/// --tone-map, --white, --bits, --linear, --background, --no-textures, --threads.
+void add_encode_options(CLI::App* sub, RenderArgs& args);
 /// \throws InputError naming the option on a bad value.
 shade::RenderOptions render_options(const RenderArgs& a);
 
 /// The scene file's point-light attenuation (SceneFile::shading) for the renderer.
 shade::Attenuation attenuation_of(const io::SceneFile& sf);
+
+/// The scene's textures (shade/texture.h), loaded when `enabled` and some material has one; else null.
+std::unique_ptr<shade::Textures> load_textures(const Scene& scene, bool enabled);
+
+/// Exposure, tone map, sRGB and quantization of `img` (shade::encode), written as an 8- or 16-bit PNG.
+void write_linear_png(const std::string& path, const shade::LinearImage& img, const shade::RenderOptions& opt);
 
 /// Shade the visible map (shade/render.h; the scene's textures loaded when any material has one)
 /// and write it to `path` as an 8- or 16-bit PNG. \returns the renderer's figures.

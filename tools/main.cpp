@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   auto run_sunstudy = sciagraph::tools::add_sunstudy_command(app);
   auto run_merge = sciagraph::tools::add_merge_command(app);
   auto run_render = sciagraph::tools::add_render_command(app);
+  auto run_trace = sciagraph::tools::add_trace_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sunstudy")) return run_sunstudy();
     if (app.got_subcommand("merge")) return run_merge();
     if (app.got_subcommand("render")) return run_render();
+    if (app.got_subcommand("trace")) return run_trace();
   } catch (const sciagraph::InputError& e) {
     std::cerr << "sciagraph: error: " << e.what() << "\n";
     return 2;

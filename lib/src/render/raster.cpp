@@ -297,4 +297,55 @@ Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap&
   return img;
 }
 
+RegionPixels region_pixels(const Camera& camera, const VisibleMap& map) {
+  RegionPixels out;
+  out.width = camera.width;
+  out.height = camera.height;
+  const int W = out.width, H = out.height;
+  out.region.assign(static_cast<std::size_t>(W) * H, -1);
+  out.boundary.assign(static_cast<std::size_t>(W) * H, 0);
+  std::vector<Ring> rings;
+  auto mark = [&](int x, int y) {
+    if (x >= 0 && y >= 0 && x < W && y < H) out.boundary[static_cast<std::size_t>(y) * W + x] = 1;
+  };
+  for (std::size_t ri = 0; ri < map.regions.size(); ++ri) {
+    const VisibleRegion& reg = map.regions[ri];
+    rings.clear();
+    auto add = [&](const Polygon2& ring) {
+      Ring r;
+      for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) r.push_back(camera.to_pixel(*v));
+      rings.push_back(std::move(r));
+    };
+    add(reg.image.outer_boundary());
+    for (auto h = reg.image.holes_begin(); h != reg.image.holes_end(); ++h) add(*h);
+    fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
+      int* o = &out.region[static_cast<std::size_t>(row) * W + c0];
+      for (int x = c0; x < c1; ++x) *o++ = static_cast<int>(ri);
+    });
+    // Boundary pixels: every pixel whose closed square an edge meets (its x range per row of
+    // pixels), the ranges widened by 1e-9 px against the rounding of the vertices to doubles.
+    constexpr double e = 1e-9;
+    for (const Ring& r : rings)
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const Pt a = r[k], b = r[(k + 1) % r.size()];
+        ++out.edges;
+        out.boundary_length += std::hypot(b[0] - a[0], b[1] - a[1]);
+        out.boundary_cells_bound += std::abs(b[0] - a[0]) + 2 * std::abs(b[1] - a[1]) + 6;
+        const double ylo = std::min(a[1], b[1]), yhi = std::max(a[1], b[1]);
+        auto x_at = [&](double y) { return a[1] == b[1] ? a[0] : a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]); };
+        const int r0 = std::max(static_cast<int>(std::floor(ylo - e)), 0);
+        const int r1 = std::min(static_cast<int>(std::floor(yhi + e)), H - 1);
+        for (int row = r0; row <= r1; ++row) {
+          const double y0 = std::clamp(static_cast<double>(row), ylo, yhi), y1 = std::clamp(row + 1.0, ylo, yhi);
+          const double xa = a[1] == b[1] ? std::min(a[0], b[0]) : std::min(x_at(y0), x_at(y1));
+          const double xb = a[1] == b[1] ? std::max(a[0], b[0]) : std::max(x_at(y0), x_at(y1));
+          for (int x = std::max(static_cast<int>(std::floor(xa - e)), 0); x <= std::min(static_cast<int>(std::floor(xb + e)), W - 1); ++x)
+            mark(x, row);
+        }
+      }
+  }
+  for (char b : out.boundary) out.boundary_pixels += b;
+  return out;
+}
+
 }  // namespace sciagraph

@@ -84,4 +84,23 @@ Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& map
 Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap& map,
                      const RasterOptions& opt = {});
 
+/// Which region of the visible-face map covers each pixel centre (the same scanline fill as
+/// rasterize_view), and which pixels a region boundary crosses — for comparisons with methods that
+/// sample pixel centres (the ray tracer, trace/crosscheck.h). A pixel is a boundary pixel when an
+/// edge of a region ring (converted to pixel doubles) meets its closed square (widened by 1e-9 px
+/// for the rounding of the vertices): the centre of an unmarked pixel is at least half a pixel from
+/// every boundary, so its exact region is the one filled here. A segment with extents (dx, dy)
+/// meets at most |dy| + 3 rows of squares (widening included) and in each row at most its x extent
+/// there + 2 squares, so at most |dx| + 2|dy| + 6: `boundary_cells_bound` sums that over the
+/// edges, a bound on `boundary_pixels`.
+struct RegionPixels {
+  int width = 0, height = 0;
+  std::vector<int> region;     ///< per pixel: index in VisibleMap::regions, -1 = none
+  std::vector<char> boundary;  ///< per pixel: 1 where a boundary passes (see above)
+  long long boundary_pixels = 0, edges = 0;
+  double boundary_length = 0;       ///< total length of the region rings, pixels
+  double boundary_cells_bound = 0;  ///< Σ over edges (|dx| + 2|dy| + 6) ≥ boundary_pixels
+};
+RegionPixels region_pixels(const Camera& camera, const VisibleMap& map);
+
 }  // namespace sciagraph

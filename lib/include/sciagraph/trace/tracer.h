@@ -75,8 +75,10 @@ struct TraceStats {
 
 struct TraceResult {
   shade::LinearImage image;
-  /// Per pixel (row-major) the face its centre's primary ray hits (-1: none or a surface), and
-  /// bit l set when light l lights that point (shadow ray unblocked or transmitted > 0).
+  /// Per pixel (row-major) the face its centre's primary ray hits (-1: none, or the back of a
+  /// one-sided face, which the exact view pass shows as nothing; -2: an algebraic surface), and
+  /// bit l set when light l lights that point (the exact passes' rule: a one-sided face only on
+  /// its front, a two-sided one on either side; shadow ray unblocked or transmitted > 0).
   std::vector<int> face;
   std::vector<std::uint32_t> lit;
   std::vector<float> pruned;  ///< per pixel: the pruned weight bound (sum of pruned weights / n²)
@@ -86,6 +88,20 @@ struct TraceResult {
 /// Trace the scene (see the contract). `textures` may be null. \throws InputError on bad options.
 TraceResult trace(const Scene& scene, const Camera& camera, const TraceOptions& opt,
                   const shade::Textures* textures = nullptr);
+
+/// One vertex of a ray's path (transmitted_path).
+struct PathPoint {
+  Vec3 p{0, 0, 0};      ///< the hit point
+  Vec3 d_out{0, 0, 0};  ///< unit direction of the ray leaving it
+  int face = -1, surface = -1;
+  bool tir = false;     ///< totally reflected there (no transmitted ray)
+};
+/// The transmitted branch of one ray through the scene, for tests and explanations: from o along d,
+/// at each hit the tracer's transmitted ray (Snell, as trace() refracts), or its reflected ray
+/// under total internal reflection, up to `max_hits` hits; stops where the ray leaves the scene or
+/// hits an opaque face (kp = 0: that hit is the last point, d_out its incoming direction).
+std::vector<PathPoint> transmitted_path(const Scene& scene, const Vec3& o, const Vec3& d, int max_hits,
+                                        AccelKind accel = default_accel());
 
 /// Mirror direction of unit d about unit n (either side).
 Vec3 reflect(const Vec3& d, const Vec3& n);
