@@ -112,6 +112,12 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/r16' && $<TARGET_FILE:sciagraph_cli> render '${lecture}' -q --width 200 --height 150 --bits 16 --antialias ss2 --tone-map reinhard -o '${cli_out}/r16' && test \"$(od -An -tu1 -j24 -N2 '${cli_out}/r16/render.png' | tr -s ' ')\" = ' 16 2'")
   add_test(NAME cli:render-bad-option
            COMMAND sh -c "rm -rf '${cli_out}/rb'; out=$($<TARGET_FILE:sciagraph_cli> render '${lecture}' --shading smooth -o '${cli_out}/rb' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e \"--shading: unknown shading 'smooth' (flat, gouraud, phong)\" && test ! -e '${cli_out}/rb'")
+  # `sciagraph trace`: the primary hits equal the exact map off the boundary pixels (--check exits
+  # 1 otherwise), the summary names the levels and the file; a bad --accel is one line, exit 2.
+  add_test(NAME cli:trace-check
+           COMMAND sh -c "rm -rf '${cli_out}/tr' && out=$($<TARGET_FILE:sciagraph_cli> trace '${lecture}' -q --width 160 --height 120 --check -o '${cli_out}/tr') && echo \"$out\" && echo \"$out\" | grep -q ' 0 face and 0 shadow disagreements' && echo \"$out\" | grep -q 'wrote [^ ]*/tr/trace.png$' && test -s '${cli_out}/tr/trace.png'")
+  add_test(NAME cli:trace-bad-option
+           COMMAND sh -c "rm -rf '${cli_out}/tb'; out=$($<TARGET_FILE:sciagraph_cli> trace '${lecture}' --accel octree -o '${cli_out}/tb' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e \"--accel: unknown\" && test ! -e '${cli_out}/tb'")
   # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
   # --json, and bad input as one line naming the option (exit 2).
   set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)

@@ -88,6 +88,7 @@ int run(const TraceCmdArgs& a) {
     const auto tc = Clock::now();
     ViewOptions vo;
     vo.occlusion.jobs = 0;
+    vo.light_through = true;  // the tracer's shadow rays pass glass (× kp): compare with the same rule
     const VisibleMap vm = compute_visibility(scene, camera, vo);
     const trace::CrossCheck cc = trace::cross_check(scene, camera, vm, res);
     disagree = !cc.agrees();

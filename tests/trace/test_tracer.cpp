@@ -8,6 +8,7 @@
 // pixels, pixel (i, j) centred at x = (i + ½)/10, y = 10 − (j + ½)/10.
 #include "support.h"
 
+#include "sciagraph/core/algebraic.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/shade/lighting.h"
 #include "sciagraph/trace/crosscheck.h"
@@ -275,6 +276,7 @@ BOOST_AUTO_TEST_CASE(primary_hits_equal_the_exact_map) {
   for (Case& cs : cases) {
     const Camera cam = make_camera(cs.cam, &cs.scene);
     ViewOptions vo;
+    vo.light_through = true;  // shadow rays pass glass, attenuated by kp: the same rule
     const VisibleMap vm = compute_visibility(cs.scene, cam, vo);
     for (trace::AccelKind k : kinds()) {
       if (k == trace::AccelKind::None && cs.scene.faces.size() > 400) continue;  // quadratic: the small scenes only
@@ -330,6 +332,118 @@ BOOST_AUTO_TEST_CASE(supersampling_averages_subpixel_centres) {
   BOOST_TEST(std::abs(pixel(res, 49, 50) - 1.0) < 1e-6);
   BOOST_TEST(std::abs(pixel(res, 51, 50)) < 1e-6);
   BOOST_TEST(res.stats.rays_per_level[0] == 4 * 100 * 100);
+}
+
+// Algebraic surfaces in the tree: a sphere over the ground under a sun toward (1, 0, 1)/√2, seen in
+// plan. At each pixel centre (x, y): the primary ray hits the sphere iff (x − 5)² + (y − 5)² < r²,
+// and a ground point is in shadow iff the line from it toward the sun passes the centre closer than
+// r. Decided exactly at the centres (doubles round at 1e-15; centres within 1e-6 of either circle
+// are skipped).
+BOOST_AUTO_TEST_CASE(sphere_hits_and_shadow_are_analytic) {
+  const double r = 1.5;
+  const Vec3 c(5, 5, 3);
+  Scene s;
+  add_mesh(s, test::ground(0, 0, 10, 10, 0), flat_material(0.2, 0.6));
+  AlgebraicSurface a;
+  a.name = "ball";
+  a.kind = "sphere";
+  a.terms = sphere_terms({c.x(), c.y(), c.z()}, r);
+  a.bound = AlgebraicSurface::Bound::Box;
+  a.box_lo = {c.x() - r, c.y() - r, c.z() - r};
+  a.box_hi = {c.x() + r, c.y() + r, c.z() + r};
+  a.material = flat_material(0.2, 0.6, {0.9, 0.2, 0.2});
+  s.surfaces.push_back(a);
+  s.lights.push_back(sun_from_direction({1, 0, 1}));
+  const Vec3 l = Vec3(1, 0, 1).normalized();
+  for (trace::AccelKind k : kinds()) {
+    trace::TraceOptions o;
+    o.accel = k;
+    const auto res = trace::trace(s, plan_camera(s), o);
+    long long sphere = 0, shadow = 0, bad = 0;
+    for (int j = 0; j < 100; ++j)
+      for (int i = 0; i < 100; ++i) {
+        const double x = (i + 0.5) / 10, y = 10 - (j + 0.5) / 10;
+        const std::size_t p = static_cast<std::size_t>(j) * 100 + i;
+        const double rho = std::hypot(x - c.x(), y - c.y());
+        if (std::abs(rho - r) < 1e-6) continue;
+        if (rho < r) {
+          ++sphere;
+          if (res.face[p] != -2) ++bad;
+          continue;
+        }
+        if (res.face[p] != 0) {
+          ++bad;
+          continue;
+        }
+        const Vec3 g(x, y, 0), v = c - g;
+        const double dist = (v - v.dot(l) * l).norm();
+        if (std::abs(dist - r) < 1e-6) continue;
+        const bool lit = (res.lit[p] & 1u) != 0;
+        if (lit != (dist > r)) ++bad;
+        shadow += !lit;
+      }
+    BOOST_TEST_CONTEXT(trace::to_string(k)) {
+      BOOST_TEST(bad == 0);
+      BOOST_TEST(sphere > 600);  // π r² / 0.01 ≈ 707 pixels
+      BOOST_TEST(shadow > 600);  // the shadow ellipse: π r² √2 / 0.01 ≈ 1000 pixels, partly under the ball
+      BOOST_TEST(res.stats.surface_hits >= sphere);
+    }
+  }
+}
+
+// A torus seen along its axis: the ground shows through the hole (ρ < R − r), the tube covers
+// R − r < ρ < R + r, the ground again outside; a glass sphere deviates a ray by 2(φ − η) (φ the
+// angle of incidence, sin φ = r sin η), and a ray through its centre goes straight through: the
+// second hit is the far side (the root at t = 0 of the ray leaving the surface is dropped).
+BOOST_AUTO_TEST_CASE(torus_hole_and_glass_sphere) {
+  const double R = 2, rr = 0.5;
+  Scene s;
+  add_mesh(s, test::ground(0, 0, 10, 10, 0), flat_material(0.2, 0.6));
+  AlgebraicSurface t;
+  t.name = "ring";
+  t.kind = "torus";
+  t.terms = torus_terms({5, 5, 1}, {0, 0, 1}, R, rr);
+  t.bound = AlgebraicSurface::Bound::Box;
+  t.box_lo = {5 - R - rr, 5 - R - rr, 1 - rr};
+  t.box_hi = {5 + R + rr, 5 + R + rr, 1 + rr};
+  s.surfaces.push_back(t);
+  const auto res = trace::trace(s, plan_camera(s), trace::TraceOptions{});
+  long long bad = 0, tube = 0;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      const double x = (i + 0.5) / 10, y = 10 - (j + 0.5) / 10, rho = std::hypot(x - 5, y - 5);
+      if (std::abs(rho - (R - rr)) < 1e-6 || std::abs(rho - (R + rr)) < 1e-6) continue;
+      const bool on_tube = rho > R - rr && rho < R + rr;
+      tube += on_tube;
+      if (res.face[static_cast<std::size_t>(j) * 100 + i] != (on_tube ? -2 : 0)) ++bad;
+    }
+  BOOST_TEST(bad == 0);
+  BOOST_TEST(tube > 500);  // 2π R · 2r / 0.01 ≈ 1257
+
+  Scene g;
+  AlgebraicSurface ball;
+  ball.name = "glass";
+  ball.kind = "sphere";
+  ball.terms = sphere_terms({0, 0, 0}, 1.0);
+  ball.bound = AlgebraicSurface::Bound::Sphere;
+  ball.centre = {0, 0, 0};
+  ball.radius = 1.0;
+  ball.material = glass(1.0, 1.5);
+  g.surfaces.push_back(ball);
+  add_mesh(g, test::ground(-10, -10, 10, 10, -5), flat_material(0.2, 0.6));  // opaque floor
+  const auto straight = trace::transmitted_path(g, Vec3(0, 0, 5), Vec3(0, 0, -1), 4);
+  BOOST_REQUIRE_EQUAL(straight.size(), 3u);
+  BOOST_TEST(std::abs(straight[0].p.z() - 1) < 1e-12);
+  BOOST_TEST(std::abs(straight[1].p.z() + 1) < 1e-12);
+  BOOST_TEST((straight[1].d_out - Vec3(0, 0, -1)).norm() < 1e-14);
+  for (double b : {0.2, 0.5, 0.8}) {
+    const auto path = trace::transmitted_path(g, Vec3(b, 0, 5), Vec3(0, 0, -1), 4);
+    BOOST_REQUIRE_GE(path.size(), 2u);
+    const double phi = std::asin(b), eta = std::asin(std::sin(phi) / 1.5);
+    const double deviation = std::acos(std::clamp(-path[1].d_out.z(), -1.0, 1.0));
+    BOOST_TEST(std::abs(deviation - 2 * (phi - eta)) < 1e-9, "b " << b << ": deviation " << deviation);
+    BOOST_TEST(std::abs(path[1].p.norm() - 1) < 1e-12);  // the exit point is on the sphere
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
