@@ -181,7 +181,10 @@ BOOST_AUTO_TEST_CASE(roots_at_interval_ends) {
   BOOST_TEST(t == 2);
   BOOST_TEST_REQUIRE(smallest_root(p, 2, 4, t));
   BOOST_TEST(t == 4);
-  for (double r : {0.1, 0.3, 0.7, 1.1, 2.3}) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.01, 3.5);
+  for (int k = 0; k < 300; ++k) {
+    const double r = u(rng);
     const Poly q = from_roots({r, 3.7});
     const std::vector<double> left = real_roots(q, 0, r), right = real_roots(q, r, 4);
     BOOST_TEST_REQUIRE(left.size() == 1u, "(0, " << r << "]");
@@ -222,6 +225,10 @@ BOOST_AUTO_TEST_CASE(scaling_and_trimming) {
   p.c[4] = 1e-30;  // its root pair at |t| ~ 1e15 is the noise's, not the ray's
   p.degree = 4;
   BOOST_TEST(real_roots(p, 0, 10) == (std::vector<double>{1, 2}));
+  // On (0, ∞) the noise term's own roots (±1e15 for −1e-30 t⁴ + t²) are not reported either: the
+  // trimming there is relative to the coefficients themselves.
+  p.c[4] = -1e-30;
+  BOOST_TEST(real_roots(p, 0, std::numeric_limits<double>::infinity()) == (std::vector<double>{1, 2}));
   p.c[4] = 1e-3;  // a real quartic term: t⁴/1000 + t² − 3t + 2 has its roots moved
   const std::vector<double> moved = real_roots(p, 0, 10);
   BOOST_TEST_REQUIRE(moved.size() == 2u);
