@@ -146,6 +146,19 @@ BOOST_AUTO_TEST_CASE(multiple_roots) {
   }
 }
 
+// Two simple roots δ apart: separated by the count down to δ = 1e-4 (of an interval of 4); closer,
+// the count merges them (kZeroRel) but the smallest is still the first of the pair, within its
+// bound (whose |p'| = δ·2.2 makes it ~1e-10 at δ = 1e-5).
+BOOST_AUTO_TEST_CASE(close_pairs) {
+  for (double delta : {1e-2, 1e-3, 1e-4, 1e-5}) {
+    const Poly p = from_roots({1.1, 1.1 + delta, 3.3});
+    if (delta >= 1e-4) BOOST_TEST(real_roots(p, 0, 4).size() == 3u);
+    double t = 0;
+    BOOST_TEST_REQUIRE(smallest_root(p, 0, 4, t));
+    BOOST_TEST(std::fabs(t - 1.1) <= simple_bound(p, 1.1), "δ " << delta << ": " << t);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(no_real_roots) {
   Poly p;
   p.degree = 2;

@@ -242,6 +242,10 @@ class Solver {
       if (is_zero(b, fb) || !split_possible(a, b)) return tangent(a, b);
       const double m = 0.5 * (a + b);
       if (stats_) ++stats_->bisections;
+      // p changing sign on (a, m]: a root there even if the count merged it with a neighbour
+      // closer than it resolves (kZeroRel) — the first of the pair.
+      const double fm = f(m);
+      if (sign(fa) * sign(fm) < 0 && !is_zero(a, fa) && !is_zero(m, fm)) return newton(p_.c.data(), p_.n, a, fa, m);
       if (count(a, m) >= 1)
         b = m;
       else
@@ -263,7 +267,12 @@ class Solver {
     const double dlo = horner(d.data(), p_.n - 1, lo), dhi = horner(d.data(), p_.n - 1, hi);
     if (!(sign(dlo) * sign(dhi) < 0)) return b;
     const double c = newton(d.data(), p_.n - 1, lo, dlo, hi);
-    return c > p_.u0 && std::fabs(f(c)) <= std::fabs(f(b)) ? c : b;
+    if (!(c > p_.u0)) return b;
+    // Two simple roots closer than the count resolves (kZeroRel): p changes sign at the
+    // extremum between them; the first of the pair is the root in (a, c).
+    const double fa = f(a), fc = f(c);
+    if (c > a && sign(fa) * sign(fc) < 0 && !is_zero(a, fa) && !is_zero(c, fc)) return newton(p_.c.data(), p_.n, a, fa, c);
+    return std::fabs(fc) <= std::fabs(f(b)) ? c : b;
   }
 
   /// Safeguarded Newton for the polynomial c (degree n) on a bracket [a, b] with sign(c(a)) ≠

@@ -9,7 +9,10 @@
 // exactly one, then Newton's method polishes it (falling back to bisection whenever a Newton step
 // leaves the bracket), to full double precision. Multiple roots (tangent rays) count once. The
 // root at t = 0 of a secondary ray that starts on the surface is removed before (`deflate_zero`:
-// the constant term set to 0 and p divided by t), never by an epsilon on t.
+// the constant term set to 0 and p divided by t), never by an epsilon on t. Units: t is rescaled
+// by a power of two (exact) so that the interval lies in [−1, 1]; "relative to the scale" means
+// the size of each term over the interval. An infinite end is replaced by the Cauchy bound. At an
+// end, p counts as 0 within Horner's rounding bound: a root there belongs to (t0, t1] at t1 only.
 #pragma once
 
 #include <array>

@@ -6,7 +6,10 @@
 // polynomial products (degree ≤ 8), to a polynomial in t; its smallest root inside the bound's
 // parameter interval (the ray clipped to the box / sphere first) is the hit (trace/roots.h).
 // A secondary ray that starts on surface k has the root t = 0 dropped by deflation
-// (origin_on_surface), not by offsetting t by an epsilon. Normal: the gradient ∇Q at the point,
+// (origin_on_surface), not by offsetting t by an epsilon; a tmin at which Q is zero within its
+// rounding (a previous hit) is a root at the excluded end. Before the expansion the direction is
+// made unit and the origin moved to the start of the clipped interval (far origins keep their
+// digits); the returned t is in the caller's units. Normal: the gradient ∇Q at the point,
 // normalized (outward: Q < 0 is inside). Thread-safe: const after construction.
 // Output: t and the unit normal; a bounding box and a bounding sphere per surface (for the BVHs
 // and the lecture's bounding-sphere test).
