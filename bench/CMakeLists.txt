@@ -9,3 +9,10 @@ target_link_libraries(bench_view PRIVATE sciagraph::sciagraph ${SCIAGRAPH_MALLOC
 # A generated city as a scene file, for the command line (`sciagraph shadows city.json --jobs N`).
 add_executable(city_scene city_scene.cpp)
 target_link_libraries(city_scene PRIVATE sciagraph_core)
+
+# Rays per second of the ray tracer's acceleration structures (trace/accel.h), each kind, 1 and
+# 2 threads; the private header for the Embree batch modes (rtcIntersect1, packets, streams).
+add_executable(trace_rays trace_rays.cpp)
+target_include_directories(trace_rays PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+target_compile_definitions(trace_rays PRIVATE SCIAGRAPH_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(trace_rays PRIVATE sciagraph::sciagraph Threads::Threads ${SCIAGRAPH_MALLOC_LIB})

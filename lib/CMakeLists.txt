@@ -126,6 +126,9 @@ target_link_libraries(sciagraph_shade PUBLIC sciagraph_io Eigen3::Eigen PRIVATE 
 # Embree (when found, as for the baselines) or the own BVH.
 sciagraph_stage(sciagraph_trace trace)
 target_link_libraries(sciagraph_trace PUBLIC sciagraph_shade Eigen3::Eigen)
+# The watertight ray-triangle test relies on x*y' - y*x' being evaluated as two rounded products
+# (their exact antisymmetry, trace/accel.cpp): no contraction into an FMA, whatever -march says.
+target_compile_options(sciagraph_trace PRIVATE -ffp-contract=off)
 if(SCIAGRAPH_EMBREE AND embree_FOUND)
   target_compile_definitions(sciagraph_trace PRIVATE SCIAGRAPH_HAS_EMBREE=1)
   target_link_libraries(sciagraph_trace PRIVATE embree)
