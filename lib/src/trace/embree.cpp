@@ -183,6 +183,7 @@ class EmbreeAccel final : public Accel {
     float tnear = down(std::max(0.0, q.tmin));
     for (int attempt = 0;; ++attempt) {
       set_ray(rh.ray, q, tnear, 0);
+      rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       rtcIntersect1(scene_, &ctx.rtc, &rh);
       Hit h;
       if (finish(ctx, q, rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, 0, h) || attempt == 3) return h;
