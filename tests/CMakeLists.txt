@@ -36,7 +36,7 @@ set(SCIAGRAPH_SUITES mesh_io scene_json materials_io cityjson geojson city_outpu
     baselines_float_pipeline baselines_sampled fuzz_regressions sun_spa sun_time
     study_series study_crs_north study_sun_path study_sun_hours study_standards
     shade_render shade_lighting shade_texture
-    trace_tracer trace_roots trace_surfaces)
+    trace_tracer trace_roots trace_surfaces trace_accel)
 foreach(suite ${SCIAGRAPH_EXACT_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_exact_tests --run_test=${suite} --log_level=test_suite)
 endforeach()
