@@ -132,6 +132,16 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
+std::string surfaces_note(const Scene& scene) {
+  if (scene.surfaces.empty()) return "";
+  long long faces = 0;
+  for (const Mesh& m : scene.meshes)
+    if (m.surface >= 0) faces += m.face_count;
+  const std::size_t k = scene.surfaces.size();
+  return " (" + std::to_string(k) + " algebraic surface" + (k == 1 ? "" : "s") + " as tessellations: " +
+         std::to_string(faces) + " faces)";
+}
+
 void add_lights(Scene& scene, const LightArgs& a) {
   int n = 0;
   for (const auto& s : a.suns)

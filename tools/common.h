@@ -70,6 +70,10 @@ Formats parse_formats(const std::string& formats);
 /// "a, b, c": the files written, for the summary line.
 std::string joined(const std::vector<std::string>& items);
 
+/// " (K algebraic surfaces as tessellations: F faces)" for the summary lines of shadows, view and
+/// render when the scene has surfaces (their faces are counted among the scene's), else "".
+std::string surfaces_note(const Scene& scene);
+
 /// The camera options of `view`, `render`: --camera, --eye, --target, --up, --fov, --parallel,
 /// --width, --height.
 struct CameraArgs {

@@ -70,7 +70,7 @@ int run(const RenderCmdArgs& a) {
   const char* aa = ropt.antialias == shade::Antialias::Analytic ? "analytic coverage"
                    : ropt.antialias == shade::Antialias::None   ? "pixel centres"
                                                                  : "supersampled";
-  std::cout << "render: " << scene.faces.size() << " faces, " << camera.width << "x" << camera.height << " "
+  std::cout << "render: " << scene.faces.size() << " faces" << surfaces_note(scene) << ", " << camera.width << "x" << camera.height << " "
             << (camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel") << ", "
             << scene.lights.size() << " light(s), " << shade::to_string(ropt.shading) << ", " << aa
             << (ropt.antialias == shade::Antialias::Supersample ? " " + std::to_string(ropt.samples) + "x" +

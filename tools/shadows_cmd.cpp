@@ -112,7 +112,7 @@ int run(const ShadowsArgs& a) {
     for (const auto& f : m.faces) shadowed += !f.hidden.empty();
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "shadows: " << scene.faces.size() << " faces"
+  std::cout << "shadows: " << scene.faces.size() << " faces" << surfaces_note(scene)
             << (opt.receivers.empty() ? std::string() : " (" + std::to_string(chosen) + " receivers chosen)") << ", "
             << scene.lights.size() << " light(s), " << pairs << " occluding pairs, " << shadowed
             << " face-light pairs with shadow; reading " << reading << " s, light pass " << light_pass << " s (" << jobs

@@ -107,7 +107,7 @@ int run(const ViewArgs& a) {
     std::snprintf(buf, sizeof buf, "%.3g s", t);
     return std::string(buf);
   };
-  std::cout << "view: " << scene.faces.size() << " faces, "
+  std::cout << "view: " << scene.faces.size() << " faces" << surfaces_note(scene) << ", "
             << (camera.type == CameraSpec::Type::Perspective ? "perspective" : "parallel") << " camera "
             << camera.width << "x" << camera.height << ", " << scene.lights.size() << " light(s): "
             << vm.stats.visible_faces << " visible faces, " << vm.stats.regions << " regions; depth order "

@@ -11,7 +11,8 @@
 //   Ns e      -> m = e clamped to [1, 200] (the lecture's range; .mtl allows 0..1000)
 //   d a       -> kp = 1 − a;  Tr t -> kp = t (Tr = 1 − d)
 //   Ni n      -> refractive_index = n (> 0)
-//   illum k   -> k in 0..10; 0 and 1 (no highlight) set kz = 0
+//   illum k   -> k in 0..10; 0 and 1 (no highlight) set kz = 0; 3, 5 and 7 (ray-traced
+//             reflection on) set mirror = max(Ks) (= kz; the ray tracer's reflected ray)
 //   map_Kd / map_Ks / map_d / map_bump, bump -> a texture of target color / kz / opacity / bump,
 //             mapping "uv"; options -s u [v [w]] (scale), -o u [v [w]] (offset), -bm b (bump
 //             strength) are read; -clamp, -blendu, -blendv, -cc, -mm, -t, -texres, -imfchan,
@@ -149,6 +150,8 @@ struct Pending {
   int illum = 2;
   void finish() {
     if (illum == 0 || illum == 1) m.kz = 0;
+    // The .mtl illumination models with "reflection: ray trace on" weigh the reflection by Ks.
+    if (illum == 3 || illum == 5 || illum == 7) m.mirror = m.kz;
   }
 };
 

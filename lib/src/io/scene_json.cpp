@@ -6,6 +6,7 @@
 // the last one) are errors too. Comments (// and /* */) are allowed in the text.
 #include "sciagraph/io/scene_json.h"
 
+#include "sciagraph/core/algebraic.h"
 #include "sciagraph/io/cityjson.h"
 #include "sciagraph/io/geojson.h"
 #include "sciagraph/io/load.h"
@@ -254,7 +255,7 @@ TextureSpec parse_texture(const Checker& c, const json& j, const std::string& pa
 Material parse_material(const Checker& c, const json& j, const std::string& path, Material m,
                         const std::string& base_dir) {
   c.object(j, path);
-  c.keys(j, path, {"comment", "name", "kt", "kr", "kz", "m", "kp", "refractive_index", "color",
+  c.keys(j, path, {"comment", "name", "kt", "kr", "kz", "m", "kp", "refractive_index", "mirror", "color",
                    "two_sided", "specular", "k_psi", "roughness", "specular_color", "textures"});
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string p = key_path(path, it.key());
@@ -266,6 +267,7 @@ Material parse_material(const Checker& c, const json& j, const std::string& path
     else if (k == "kr") m.kr = c.number_in(v, p, 0, 1);
     else if (k == "kz") m.kz = c.number_in(v, p, 0, 1);
     else if (k == "kp") m.kp = c.number_in(v, p, 0, 1);
+    else if (k == "mirror") m.mirror = c.number_in(v, p, 0, 1);
     else if (k == "m") m.m = c.number_in(v, p, 1, 200);
     else if (k == "refractive_index") m.refractive_index = c.positive(v, p);
     else if (k == "color") m.color = c.color(v, p);
@@ -579,6 +581,214 @@ void parse_mesh(const Checker& c, const json& j, const std::string& path, const 
            "oriented faces, once zero-area faces are dropped)");
 }
 
+// ------------------------------------------------------------------------------- surfaces
+
+// The keys of each surface type (besides name, type, bound, material, tessellation, comment).
+struct SurfaceType {
+  const char* type;
+  std::initializer_list<const char*> keys;
+};
+const SurfaceType surface_types[] = {
+    {"sphere", {"centre", "radius"}},
+    {"cylinder", {"centre", "axis", "radius"}},
+    {"cone", {"apex", "axis", "half_angle_deg"}},
+    {"torus", {"centre", "axis", "major_radius", "minor_radius"}},
+    {"steiner", {"centre", "scale"}},
+    {"polynomial", {"terms"}},
+};
+
+// A user polynomial: [[i, j, k, c], …], exponents >= 0, total degree of each term <= 8 and of
+// the polynomial >= 1, c finite; equal monomials merged, zero coefficients dropped.
+std::vector<AlgebraicSurface::Term> parse_terms(const Checker& c, const json& j, const std::string& path) {
+  c.array(j, path);
+  if (j.empty()) c.fail(path, "no terms");
+  std::map<std::array<int, 3>, double> merged;
+  for (std::size_t n = 0; n < j.size(); ++n) {
+    const std::string p = index_path(path, n);
+    const json& t = c.array(j[n], p);
+    if (t.size() != 4) c.fail(p, "expected a term [i, j, k, c] (exponents of x, y, z and the coefficient), got " +
+                                     std::to_string(t.size()) + " values");
+    std::array<int, 3> e{};
+    for (std::size_t k = 0; k < 3; ++k) e[k] = static_cast<int>(c.integer(t[k], index_path(p, k), 0, 8));
+    if (e[0] + e[1] + e[2] > 8)
+      c.fail(p, "term of degree " + std::to_string(e[0] + e[1] + e[2]) + " (at most 8)");
+    merged[e] += c.number(t[3], index_path(p, 3));
+  }
+  std::vector<AlgebraicSurface::Term> terms;
+  int degree = 0;
+  for (const auto& [e, coef] : merged)
+    if (coef != 0) {
+      terms.push_back({e[0], e[1], e[2], coef});
+      degree = std::max(degree, e[0] + e[1] + e[2]);
+    }
+  if (degree < 1) c.fail(path, "the polynomial is constant (degree 0, no surface)");
+  return terms;
+}
+
+// "bound": {"box": [[x, y, z], [x, y, z]]} or {"sphere": {"centre": [x, y, z], "radius": r}}.
+void parse_bound(const Checker& c, const json& j, const std::string& path, AlgebraicSurface& s) {
+  c.object(j, path);
+  c.keys(j, path, {"comment", "box", "sphere"});
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  const bool box = j.contains("box"), sphere = j.contains("sphere");
+  if (box == sphere) c.fail(path, "give one of \"box\" and \"sphere\"");
+  if (box) {
+    const std::string p = key_path(path, "box");
+    const json& b = c.array(j["box"], p);
+    if (b.size() != 2) c.fail(p, "expected [[xmin, ymin, zmin], [xmax, ymax, zmax]], got " + std::to_string(b.size()) + " values");
+    s.bound = AlgebraicSurface::Bound::Box;
+    s.box_lo = c.vec3(b[0], index_path(p, 0));
+    s.box_hi = c.vec3(b[1], index_path(p, 1));
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!(s.box_lo[k] < s.box_hi[k]))
+        c.fail(index_path(index_path(p, 1), k), "the box's maximum " + fmt(s.box_hi[k]) + " is not above its minimum " +
+                                                   fmt(s.box_lo[k]));
+  } else {
+    const std::string p = key_path(path, "sphere");
+    const json& sj = c.object(j["sphere"], p);
+    c.keys(sj, p, {"comment", "centre", "radius"});
+    if (sj.contains("comment")) c.string(sj["comment"], key_path(p, "comment"));
+    if (!sj.contains("centre") || !sj.contains("radius")) c.fail(p, "a bounding sphere needs \"centre\" and \"radius\"");
+    s.bound = AlgebraicSurface::Bound::Sphere;
+    s.centre = c.vec3(sj["centre"], key_path(p, "centre"));
+    s.radius = c.positive(sj["radius"], key_path(p, "radius"));
+  }
+}
+
+// One entry of "surfaces": its polynomial, bound and material (the tessellation is made by
+// add_surfaces, once the meshes are read).
+struct ParsedSurface {
+  AlgebraicSurface surface;
+  int tessellation = 48;
+};
+
+ParsedSurface parse_surface(const Checker& c, const json& j, const std::string& path, std::size_t index,
+                            const std::map<std::string, Material>& materials, const std::string& base_dir) {
+  c.object(j, path);
+  if (!j.contains("type"))
+    c.fail(path, "surface without \"type\" (sphere, cylinder, cone, torus, steiner or polynomial)");
+  const std::string type = one_of(c, j["type"], key_path(path, "type"), "surface type",
+                                  {"sphere", "cylinder", "cone", "torus", "steiner", "polynomial"});
+  const SurfaceType* st = nullptr;
+  for (const auto& t : surface_types)
+    if (type == t.type) st = &t;
+  // Keys: the common ones, the type's own; another type's key names the types it belongs to.
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    static const char* common[] = {"comment", "name", "type", "bound", "material", "tessellation"};
+    if (std::find_if(std::begin(common), std::end(common), [&](const char* a) { return k == a; }) != std::end(common)) continue;
+    if (std::find_if(st->keys.begin(), st->keys.end(), [&](const char* a) { return k == a; }) != st->keys.end()) continue;
+    std::string owners;
+    for (const auto& t : surface_types)
+      if (std::find_if(t.keys.begin(), t.keys.end(), [&](const char* a) { return k == a; }) != t.keys.end())
+        owners += std::string(owners.empty() ? "" : ", ") + t.type;
+    std::string allowed = "comment, name, type, bound, material, tessellation";
+    for (const char* a : st->keys) allowed += std::string(", ") + a;
+    if (owners.empty()) c.fail(key_path(path, k), "unknown key (allowed for a " + type + ": " + allowed + ")");
+    c.fail(key_path(path, k), "not a key of a " + type + " (only of: " + owners + ")");
+  }
+  if (j.contains("comment")) c.string(j["comment"], key_path(path, "comment"));
+  ParsedSurface out;
+  AlgebraicSurface& s = out.surface;
+  s.kind = type;
+  s.where = path;
+  s.name = j.contains("name") ? c.string(j["name"], key_path(path, "name")) : "surface" + std::to_string(index);
+  auto need = [&](const char* k) -> const json& {
+    if (!j.contains(k)) c.fail(path, "a " + type + " needs \"" + k + "\"");
+    return j[k];
+  };
+  auto vec_or = [&](const char* k, const Vec3d& d) { return j.contains(k) ? c.vec3(j[k], key_path(path, k)) : d; };
+  auto axis = [&]() { return j.contains("axis") ? c.nonzero_vec3(j["axis"], key_path(path, "axis")) : Vec3d{0, 0, 1}; };
+  try {
+    if (type == "sphere") {
+      const Vec3d ctr = vec_or("centre", {0, 0, 0});
+      s.terms = sphere_terms(ctr, c.positive(need("radius"), key_path(path, "radius")));
+    } else if (type == "cylinder") {
+      const Vec3d ctr = vec_or("centre", {0, 0, 0});
+      const Vec3d a = axis();
+      s.terms = cylinder_terms(ctr, a, c.positive(need("radius"), key_path(path, "radius")));
+    } else if (type == "cone") {
+      const Vec3d apex = vec_or("apex", {0, 0, 0});
+      const Vec3d a = axis();
+      s.terms = cone_terms(apex, a, c.number_in(need("half_angle_deg"), key_path(path, "half_angle_deg"), 0, 90, true, true));
+    } else if (type == "torus") {
+      const Vec3d ctr = vec_or("centre", {0, 0, 0});
+      const Vec3d a = axis();
+      const double R = c.positive(need("major_radius"), key_path(path, "major_radius"));
+      const double r = c.positive(need("minor_radius"), key_path(path, "minor_radius"));
+      if (!(r < R))
+        c.fail(key_path(path, "minor_radius"), "value " + fmt(r) + " must be less than major_radius " + fmt(R) +
+                                                   " (a ring torus: R > r)");
+      s.terms = torus_terms(ctr, a, R, r);
+    } else if (type == "steiner") {
+      const Vec3d ctr = vec_or("centre", {0, 0, 0});
+      const double sc = j.contains("scale") ? c.positive(j["scale"], key_path(path, "scale")) : 1.0;
+      s.terms = steiner_terms(ctr, sc);
+    } else {
+      s.terms = parse_terms(c, need("terms"), key_path(path, "terms"));
+    }
+  } catch (const InputError& e) {
+    if (e.file() == c.origin()) throw;
+    c.fail(path, e.what());  // a preset's own check (core/algebraic.cpp), anchored here
+  }
+  if (j.contains("bound")) parse_bound(c, j["bound"], key_path(path, "bound"), s);
+  if (j.contains("material")) s.material = material_ref(c, j["material"], key_path(path, "material"), materials, base_dir);
+  if (j.contains("tessellation"))
+    out.tessellation = static_cast<int>(c.integer(j["tessellation"], key_path(path, "tessellation"), 4, 512));
+  return out;
+}
+
+// The box of the scene's meshes (unbounded surfaces without a "bound" are clipped to it).
+std::optional<std::array<double, 6>> meshes_box(const Scene& scene) {
+  if (scene.faces.empty()) return std::nullopt;
+  std::array<double, 6> b{HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Face& f : scene.faces)
+    for (int k = 0; k < 3; ++k) {
+      b[k] = std::min(b[k], f.bbox[k]);
+      b[3 + k] = std::max(b[3 + k], f.bbox[3 + k]);
+    }
+  return b;
+}
+
+// Each surface gets its Bound (presets: their box, unless the file gave one; the unbounded ones:
+// the scene's box) and its tessellation, a mesh named after it (Mesh::surface, AlgebraicSurface::mesh).
+void add_surfaces(const Checker& c, std::vector<ParsedSurface> parsed, Scene& scene) {
+  const auto scene_box = meshes_box(scene);
+  for (auto& ps : parsed) {
+    AlgebraicSurface& s = ps.surface;
+    const bool bounded_preset = s.kind == "sphere" || s.kind == "torus" || s.kind == "steiner";
+    if (s.bound == AlgebraicSurface::Bound::None) {
+      std::array<double, 6> b{};
+      if (bounded_preset) {
+        b = surface_box(s, b);
+      } else {
+        if (!scene_box)
+          c.fail(s.where, "an unbounded " + s.kind + " needs a \"bound\" (the scene has no meshes whose box would clip it)");
+        b = *scene_box;
+        for (int k = 0; k < 3; ++k)
+          if (!(b[k] < b[3 + k]))
+            c.fail(s.where, "an unbounded " + s.kind + " needs a \"bound\": the scene's box (of its meshes) is flat along " +
+                                std::string(1, "xyz"[k]));
+      }
+      s.bound = AlgebraicSurface::Bound::Box;
+      s.box_lo = {b[0], b[1], b[2]};
+      s.box_hi = {b[3], b[4], b[5]};
+    }
+    RawMesh raw;
+    try {
+      raw = tessellate(s, surface_box(s, {}), ps.tessellation);
+    } catch (const InputError& e) {
+      c.fail(s.where, e.what());
+    }
+    raw.name = s.name;
+    raw.source = c.origin() + "#" + s.where;
+    const int id = add_mesh(scene, raw, s.material);
+    scene.meshes[static_cast<std::size_t>(id)].surface = static_cast<int>(scene.surfaces.size());
+    s.mesh = id;
+    scene.surfaces.push_back(std::move(s));
+  }
+}
+
 // --------------------------------------------------------------------------------- lights
 
 Light parse_light(const Checker& c, const json& j, const std::string& path, std::size_t index) {
@@ -728,7 +938,7 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
   // Comments are allowed; duplicate keys are errors (nlohmann-json would keep the last one).
   const json root = jsonr::parse<json>(text, origin, "scene file", {/*comments=*/true, /*dotted=*/true});
   c.object(root, "");
-  c.keys(root, "", {"comment", "version", "materials", "meshes", "lights", "camera", "output", "shading"});
+  c.keys(root, "", {"comment", "version", "materials", "meshes", "surfaces", "lights", "camera", "output", "shading"});
   SceneFile out;
   if (root.contains("comment")) c.string(root["comment"], "comment");
   if (root.contains("version")) c.integer(root["version"], "version", 1, 1);
@@ -762,11 +972,22 @@ SceneFile parse_scene(const std::string& text, const std::string& origin, const 
   if (root.contains("output")) out.output = parse_output(c, root["output"], "output");
   if (root.contains("shading")) out.shading = parse_shading(c, root["shading"], "shading", out.scene);
 
-  if (!root.contains("meshes")) c.fail("meshes", "scene has no meshes (\"meshes\" is missing)");
-  const json& ms = c.array(root["meshes"], "meshes");
-  if (ms.empty()) c.fail("meshes", "scene has no meshes (\"meshes\" is empty)");
-  for (std::size_t i = 0; i < ms.size(); ++i)
-    parse_mesh(c, ms[i], index_path("meshes", i), base_dir, materials, i, out.scene, city_defaults);
+  // Surfaces are parsed before the meshes are read (their errors do not depend on files) and
+  // tessellated after (the unbounded ones are clipped to the meshes' box).
+  std::vector<ParsedSurface> surfaces;
+  if (root.contains("surfaces")) {
+    const json& ss = c.array(root["surfaces"], "surfaces");
+    for (std::size_t i = 0; i < ss.size(); ++i)
+      surfaces.push_back(parse_surface(c, ss[i], index_path("surfaces", i), i, materials, base_dir));
+  }
+  if (!root.contains("meshes") && surfaces.empty()) c.fail("meshes", "scene has no meshes (\"meshes\" is missing)");
+  if (root.contains("meshes")) {
+    const json& ms = c.array(root["meshes"], "meshes");
+    if (ms.empty() && surfaces.empty()) c.fail("meshes", "scene has no meshes (\"meshes\" is empty)");
+    for (std::size_t i = 0; i < ms.size(); ++i)
+      parse_mesh(c, ms[i], index_path("meshes", i), base_dir, materials, i, out.scene, city_defaults);
+  }
+  add_surfaces(c, std::move(surfaces), out.scene);
   return out;
 }
 

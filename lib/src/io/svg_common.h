@@ -346,11 +346,16 @@ inline std::string class_token(const std::string& s) {
 }
 
 /// The city attributes of face f as classes to append (" semantic-RoofSurface
-/// type-BuildingPart"; nothing for a plain mesh's face without semantic).
+/// type-BuildingPart"; nothing for a plain mesh's face without semantic), and " tessellated" for a
+/// face of an algebraic surface's tessellation.
 inline std::string face_classes(const Scene& scene, const Face& f) {
   std::string s;
   if (const std::string* sem = attrs::semantic(scene, f)) s += " semantic-" + class_token(*sem);
   if (const Mesh* m = attrs::city_object(scene, f)) s += " type-" + class_token(m->object_type);
+  // A face of an algebraic surface's tessellation (core/algebraic.h): a drawing of the surface.
+  if (f.mesh_id >= 0 && f.mesh_id < static_cast<int>(scene.meshes.size()) &&
+      scene.meshes[static_cast<std::size_t>(f.mesh_id)].surface >= 0)
+    s += " tessellated";
   return s;
 }
 

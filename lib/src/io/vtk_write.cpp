@@ -101,6 +101,9 @@ FaceArrays::FaceArrays(const Scene& scene) : object_of_mesh_(io::attrs::object_i
   mesh_id->SetName("mesh_id");
   object->SetName("object");
   semantic->SetName("semantic");
+  tessellated->SetName("tessellated");
+  if (!scene.surfaces.empty())
+    for (const Mesh& m : scene.meshes) tessellated_mesh_.push_back(m.surface >= 0);
 }
 
 void FaceArrays::add(const Face& f) {
@@ -111,11 +114,16 @@ void FaceArrays::add(const Face& f) {
                               ? object_of_mesh_[f.mesh_id]
                               : -1);
   semantic->InsertNextValue(f.semantic);
+  if (!tessellated_mesh_.empty())
+    tessellated->InsertNextValue(f.mesh_id >= 0 && f.mesh_id < static_cast<int>(tessellated_mesh_.size())
+                                     ? tessellated_mesh_[static_cast<std::size_t>(f.mesh_id)]
+                                     : 0);
 }
 
 void FaceArrays::add_to(vtkPolyData* pd) const {
   vtkCellData* cd = pd->GetCellData();
   for (vtkIntArray* a : {face_id.Get(), part.Get(), mesh_id.Get(), object.Get(), semantic.Get()}) cd->AddArray(a);
+  if (!tessellated_mesh_.empty()) cd->AddArray(tessellated);
 }
 
 void add_attribute_tables(vtkPolyData* pd, const Scene& scene) {

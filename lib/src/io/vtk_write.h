@@ -50,15 +50,17 @@ double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& 
 
 /// The cell data naming the face of every cell: face_id, part, mesh_id, object (index into the
 /// field data object_ids, -1 when the mesh is not a city object), semantic (index into the field
-/// data semantic_names = Scene::semantics, -1 = none).
+/// data semantic_names = Scene::semantics, -1 = none); when the scene has algebraic surfaces,
+/// also tessellated (1 for a face of a surface's tessellation, Mesh::surface >= 0, else 0).
 struct FaceArrays {
-  vtkNew<vtkIntArray> face_id, part, mesh_id, object, semantic;
+  vtkNew<vtkIntArray> face_id, part, mesh_id, object, semantic, tessellated;
   explicit FaceArrays(const Scene& scene);
   void add(const Face& f);  ///< one tuple of each, for face f
-  void add_to(vtkPolyData* pd) const;  ///< the five arrays as cell data
+  void add_to(vtkPolyData* pd) const;  ///< the arrays as cell data
 
  private:
   std::vector<int> object_of_mesh_;
+  std::vector<char> tessellated_mesh_;  ///< per mesh; empty when the scene has no surfaces
 };
 
 /// Field data joining the cells back to the city model: object_ids, object_types, object_parents
