@@ -31,11 +31,11 @@ target_link_libraries(sciagraph_tests PRIVATE sciagraph::sciagraph sciagraph_tes
 
 # Suites: keep in step with the BOOST_AUTO_TEST_SUITE names in the sources.
 set(SCIAGRAPH_EXACT_SUITES kernel scene face_select shadows_receivers shadows_analytic shadows_invariants shadows_oracle
-    shadows_degenerate shadows_solids shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass depth_order_dag view_transparency)
+    shadows_degenerate shadows_solids shadows_realistic shadows_big_faces shadows_holes real_orientation shadows_jobs view_pass depth_order_dag view_transparency algebraic_surfaces)
 set(SCIAGRAPH_SUITES mesh_io scene_json materials_io cityjson geojson city_outputs writers raster view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled fuzz_regressions sun_spa sun_time
     study_series study_crs_north study_sun_path study_sun_hours study_standards
-    shade_render shade_lighting shade_texture)
+    shade_render shade_lighting shade_texture surfaces_io)
 foreach(suite ${SCIAGRAPH_EXACT_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_exact_tests --run_test=${suite} --log_level=test_suite)
 endforeach()

@@ -240,8 +240,9 @@ struct Builder {
 
 RawMesh finish(Builder& b) {
   if (b.mesh.faces.empty()) {
-    throw InputError(b.mesh.source, "", "the tessellation of surface '" + b.s.name +
-                                            "' is empty (no zero of Q in its box)");
+    // No file or element: the caller knows where the surface was declared (io/scene_json.cpp
+    // anchors it at "surfaces[k]").
+    throw InputError("", "", "the tessellation of surface '" + b.s.name + "' is empty (no zero of Q in its box)");
   }
   // Drop vertices no triangle uses (a bound that cut the surface), renumbering the rest.
   std::vector<int> id(b.mesh.vertices.size(), -1);
