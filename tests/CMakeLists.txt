@@ -21,7 +21,8 @@ file(GLOB SCIAGRAPH_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sun/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/shade/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shade/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp)
 # The libFuzzer mains (tests/fuzz/CMakeLists.txt, SCIAGRAPH_FUZZ); their entries are tested here.
 list(FILTER SCIAGRAPH_TEST_SOURCES EXCLUDE REGEX "/fuzz/fuzz_(mesh|scene|light_pass)\\.cpp$")
 add_executable(sciagraph_tests main.cpp ${SCIAGRAPH_TEST_SOURCES})
@@ -35,7 +36,7 @@ set(SCIAGRAPH_EXACT_SUITES kernel scene face_select shadows_receivers shadows_an
 set(SCIAGRAPH_SUITES mesh_io scene_json materials_io cityjson geojson city_outputs writers raster view_writers robustness accuracy
     baselines_float_pipeline baselines_sampled fuzz_regressions sun_spa sun_time
     study_series study_crs_north study_sun_path study_sun_hours study_standards
-    shade_render shade_lighting shade_texture)
+    shade_render shade_lighting shade_texture trace_povray)
 foreach(suite ${SCIAGRAPH_EXACT_SUITES})
   add_test(NAME ${suite} COMMAND sciagraph_exact_tests --run_test=${suite} --log_level=test_suite)
 endforeach()
