@@ -5,6 +5,8 @@
 # /usr/bin/python3; examples/slurm_sunstudy.sh) and their tests (ctest -R cli:sunstudy).
 # `scripts/setup.sh --packages-only [EXTRA_PACKAGE...]` installs the packages (and the extra ones,
 # e.g. clang for scripts/fuzz.sh) and stops: the checked builds reuse this list.
+# Optional bench packages, not in the list (CI spends no time on them): povray (POV-Ray 3.7, the
+# comparison of bench/trace.sh, which runs `scripts/setup.sh --packages-only povray` itself).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 # ccache: paths relative to the checkout, so that another clone of the same sources hits the cache.
