@@ -281,12 +281,14 @@ class Solver {
     const int sa = sign(fa);
     double x = 0.5 * (a + b), prev_step = b - a;
     for (int it = 0; it < 200; ++it) {
-      const double fx = horner(c, n, x);
+      double fx = c[n], d = 0;  // Horner for the value and the derivative together
+      for (int i = n - 1; i >= 0; --i) {
+        d = d * x + fx;
+        fx = fx * x + c[i];
+      }
       if (fx == 0) return x;
       (sign(fx) == sa ? a : b) = x;
       if (!split_possible(a, b)) return x;
-      double d = n * c[n];
-      for (int i = n - 1; i >= 1; --i) d = d * x + i * c[i];
       double nx = d != 0 ? x - fx / d : a - 1;
       if (!(nx > a && nx < b) || std::fabs(nx - x) > 0.5 * prev_step) {
         nx = 0.5 * (a + b);

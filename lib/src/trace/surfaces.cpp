@@ -53,12 +53,11 @@ constexpr std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> binomia
 }
 constexpr auto kBinom = binomials();
 
-/// (o + t d)^i for i = 0..kMaxDegree, each by the binomial theorem: coefficient of t^m is
-/// C(i, m) o^(i−m) d^m.
-std::array<Powers, kMaxDegree + 1> binomial_powers(double o, double d) {
+/// (o + t d)^i for i = 0..n, each by the binomial theorem: coefficient of t^m is C(i, m) o^(i−m) d^m.
+std::array<Powers, kMaxDegree + 1> binomial_powers(double o, double d, int n) {
   const Powers op = powers(o), dp = powers(d);
-  std::array<Powers, kMaxDegree + 1> r{};
-  for (int i = 0; i <= kMaxDegree; ++i)
+  std::array<Powers, kMaxDegree + 1> r;
+  for (int i = 0; i <= n; ++i)
     for (int m = 0; m <= i; ++m)
       r[static_cast<std::size_t>(i)][static_cast<std::size_t>(m)] =
           kBinom[static_cast<std::size_t>(i)][static_cast<std::size_t>(m)] * op[static_cast<std::size_t>(i - m)] *
@@ -111,11 +110,17 @@ bool clip_sphere(const Vec3& c, double r, const Vec3& o, const Vec3& dn, double&
 }  // namespace
 
 Poly ray_polynomial(const AlgebraicSurface& s, const Vec3& o, const Vec3& d) {
-  const auto px = binomial_powers(o.x(), d.x()), py = binomial_powers(o.y(), d.y()),
-             pz = binomial_powers(o.z(), d.z());
-  Poly p;
+  int ni = 0, nj = 0, nk = 0;  // the highest power of each coordinate: only those are expanded
   for (const auto& term : s.terms) {
     check_term(s, term);
+    ni = std::max(ni, term.i);
+    nj = std::max(nj, term.j);
+    nk = std::max(nk, term.k);
+  }
+  const auto px = binomial_powers(o.x(), d.x(), ni), py = binomial_powers(o.y(), d.y(), nj),
+             pz = binomial_powers(o.z(), d.z(), nk);
+  Poly p;
+  for (const auto& term : s.terms) {
     // (x_o + t x_d)^i (y_o + t y_d)^j: degree i + j; then times (z_o + t z_d)^k.
     std::array<double, kMaxDegree + 1> xy{};
     for (int a = 0; a <= term.i; ++a)
