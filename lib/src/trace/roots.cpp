@@ -159,7 +159,9 @@ Prepared prepare(const Poly& p, double t0, double t1) {
   }
   int e = 0;
   std::frexp(std::max(std::fabs(t0), std::fabs(t1)), &e);  // T = 2^e ≥ max |t|
-  for (int i = 0; i <= n; ++i) r.c[static_cast<std::size_t>(i)] = std::ldexp(p.c[static_cast<std::size_t>(i)], e * i);
+  const double T = std::ldexp(1.0, e);
+  double Ti = 1;  // T^i: products by a power of two are exact (barring over- and underflow)
+  for (int i = 0; i <= n; ++i, Ti *= T) r.c[static_cast<std::size_t>(i)] = p.c[static_cast<std::size_t>(i)] * Ti;
   bool finite = true;
   for (int i = 0; i <= n; ++i) finite = finite && std::isfinite(r.c[static_cast<std::size_t>(i)]) &&
                                        (p.c[static_cast<std::size_t>(i)] == 0 || r.c[static_cast<std::size_t>(i)] != 0);
@@ -167,9 +169,9 @@ Prepared prepare(const Poly& p, double t0, double t1) {
     e = 0;
     for (int i = 0; i <= n; ++i) r.c[static_cast<std::size_t>(i)] = p.c[static_cast<std::size_t>(i)];
   }
-  r.T = std::ldexp(1.0, e);
-  r.u0 = std::ldexp(t0, -e);
-  r.u1 = std::ldexp(t1, -e);
+  r.T = e == 0 ? 1.0 : T;
+  r.u0 = t0 / r.T;
+  r.u1 = t1 / r.T;
   r.n = trimmed_degree(r.c.data(), n, kTrimRel);
   r.empty = r.n == 0;  // a constant (or zero) polynomial: no isolated roots
   return r;
