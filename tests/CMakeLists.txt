@@ -111,6 +111,11 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/r16' && $<TARGET_FILE:sciagraph_cli> render '${lecture}' -q --width 200 --height 150 --bits 16 --antialias ss2 --tone-map reinhard -o '${cli_out}/r16' && test \"$(od -An -tu1 -j24 -N2 '${cli_out}/r16/render.png' | tr -s ' ')\" = ' 16 2'")
   add_test(NAME cli:render-bad-option
            COMMAND sh -c "rm -rf '${cli_out}/rb'; out=$($<TARGET_FILE:sciagraph_cli> render '${lecture}' --shading smooth -o '${cli_out}/rb' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e \"--shading: unknown shading 'smooth' (flat, gouraud, phong)\" && test ! -e '${cli_out}/rb'")
+  # Algebraic surfaces as tessellations: the gallery's summary lines say so (one line), its
+  # view.vtp carries the cell data `tessellated` and its view.svg the class; the lecture's do not.
+  set(gallery ${PROJECT_SOURCE_DIR}/data/scenes/gallery.json)
+  add_test(NAME cli:surfaces-tessellated
+           COMMAND sh -c "rm -rf '${cli_out}/g' && out=$($<TARGET_FILE:sciagraph_cli> view '${gallery}' -q --formats svg,vtp -o '${cli_out}/g') && echo \"$out\" && echo \"$out\" | grep -q '^view: [0-9]* faces (6 algebraic surfaces as tessellations: [0-9]* faces), ' && test $(echo \"$out\" | wc -l) -eq 1 && grep -q 'Name=.tessellated.' '${cli_out}/g/view.vtp' && grep -q 'class=.face tessellated.' '${cli_out}/g/view.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${gallery}' -q --formats json -o '${cli_out}/gs') && echo \"$out\" | grep -q '^shadows: [0-9]* faces (6 algebraic surfaces as tessellations' && out=$($<TARGET_FILE:sciagraph_cli> render '${gallery}' -q --width 160 --height 120 -o '${cli_out}/gr') && echo \"$out\" | grep -q '^render: [0-9]* faces (6 algebraic surfaces as tessellations' && $<TARGET_FILE:sciagraph_cli> view '${lecture}' -q --formats vtp -o '${cli_out}/gl' | grep -qv 'algebraic' && ! grep -q 'tessellated' '${cli_out}/gl/view.vtp'")
   # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
   # --json, and bad input as one line naming the option (exit 2).
   set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)
