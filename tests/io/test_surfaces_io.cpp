@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(errors_name_the_key) {
   CHECK_ERROR(scene_with(R"([{"type": "polynomial", "terms": [[0, 0, 0, 1]]}])"), "surfaces[0].terms: the polynomial is constant");
   CHECK_ERROR(scene_with(R"([{"type": "polynomial", "terms": [[1, 0, 0]]}])"), "surfaces[0].terms[0]: expected a term [i, j, k, c]");
   CHECK_ERROR(scene_with(R"([{"type": "cylinder", "axis": [0, 0, 0], "radius": 1}])"), "surfaces[0].axis: zero vector");
-  CHECK_ERROR(scene_with(R"([{"type": "sphere", "radius": "1"}])"), "surfaces[0].radius: expected a number, got string");
+  CHECK_ERROR(scene_with(R"([{"type": "sphere", "radius": "1"}])"), "surfaces[0].radius: expected a number, got a string");
   CHECK_ERROR(scene_with(R"([{"type": "sphere", "radius": 1, "colour": 1}])"), "surfaces[0].colour: unknown key");
   CHECK_ERROR(scene_with(R"([{"type": "sphere", "radius": 1, "axis": [0, 0, 1]}])"),
               "surfaces[0].axis: not a key of a sphere (only of: cylinder, cone, torus)");
