@@ -350,6 +350,26 @@ BOOST_AUTO_TEST_CASE(marching_tetrahedra_closed_and_outward) {
   BOOST_CHECK_THROW(tessellate(s, {5, 5, 5, 6, 6, 6}, 8), InputError);
 }
 
+// Steiner's surface bounded by its own box (as scene files bound it): the grid reaches past the
+// box so that the tips touching its faces are kept: closed, outward (its four lobes, Q < 0,
+// have positive volume), every vertex in the box.
+BOOST_AUTO_TEST_CASE(steiner_in_its_box_is_closed) {
+  auto s = surface("steiner", steiner_terms({0.5, 0, -1}, 2));
+  const auto b = surface_box(s, {});
+  s.bound = AlgebraicSurface::Bound::Box;
+  s.box_lo = {b[0], b[1], b[2]};
+  s.box_hi = {b[3], b[4], b[5]};
+  const RawMesh m = tess(s, 16);
+  const MeshStats st = stats(m);
+  BOOST_CHECK_EQUAL(st.unpaired, 0);
+  BOOST_CHECK_GT(st.volume, 0);
+  for (const V& p : m.vertices)
+    for (int k = 0; k < 3; ++k) {
+      BOOST_CHECK_GE(p[k], b[k]);
+      BOOST_CHECK_LE(p[k], b[3 + k]);
+    }
+}
+
 // A bound clips the tessellation: no triangle's centroid outside the bounding box.
 BOOST_AUTO_TEST_CASE(bounds_clip_the_tessellation) {
   auto s = surface("sphere", sphere_terms({0, 0, 0}, 1));

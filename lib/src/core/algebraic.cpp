@@ -559,9 +559,10 @@ RawMesh tessellate(const AlgebraicSurface& s, const std::array<double, 6>& box, 
                         normal);
     }
   }
-  if (s.kind == "steiner" && s.bound == AlgebraicSurface::Bound::None) {
-    // Its box touches the surface (at the six points s·(±1/2, ±1/2, 0)/… of the box's faces): a
-    // grid one cell larger keeps those tips instead of cutting them.
+  if (s.kind == "steiner") {
+    // Its box touches the surface (the points where |YZ| = 1/2 etc. reach the box's faces): a grid
+    // one cell larger keeps those tips instead of cutting them. The surface lies inside its box,
+    // so no triangle's centroid leaves it; a smaller Bound still clips (Builder::triangle).
     double L = 0;
     for (int k = 0; k < 3; ++k) L = std::max(L, box[3 + k] - box[k]);
     const double h = L / resolution;
