@@ -12,7 +12,9 @@
 //            relative to c)
 // Tessellation: sphere and torus by their parametrizations; the others (cylinder, cone, steiner,
 // any polynomial) by marching tetrahedra over a grid on the surface's bounded box, the vertices
-// placed on Q = 0 by bisection along the cell edges; triangles oriented outward (∇Q). The mesh's
+// placed on Q = 0 by bisection along the cell edges; triangles oriented outward (∇Q); a triangle
+// whose centroid leaves the surface's Bound is dropped (a bounding sphere, a box cutting a
+// parametric surface). The mesh's
 // Mesh::surface names the surface; its faces are the tessellation, not the surface.
 #pragma once
 
@@ -23,7 +25,9 @@
 
 namespace sciagraph {
 
-/// Terms of a preset (see the contract). \throws InputError (element `where`) on bad parameters.
+/// Terms of a preset (see the contract), equal monomials merged, zero coefficients dropped.
+/// \throws InputError on bad parameters (no file or element: the caller anchors it, as the scene
+/// reader does at "surfaces[k]").
 std::vector<AlgebraicSurface::Term> sphere_terms(const Vec3d& c, double r);
 std::vector<AlgebraicSurface::Term> cylinder_terms(const Vec3d& c, const Vec3d& axis, double r);
 std::vector<AlgebraicSurface::Term> cone_terms(const Vec3d& apex, const Vec3d& axis, double half_angle_deg);
