@@ -118,6 +118,11 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/tr' && out=$($<TARGET_FILE:sciagraph_cli> trace '${lecture}' -q --width 160 --height 120 --check -o '${cli_out}/tr') && echo \"$out\" && echo \"$out\" | grep -q ' 0 face and 0 shadow disagreements' && echo \"$out\" | grep -q 'wrote [^ ]*/tr/trace.png$' && test -s '${cli_out}/tr/trace.png'")
   add_test(NAME cli:trace-bad-option
            COMMAND sh -c "rm -rf '${cli_out}/tb'; out=$($<TARGET_FILE:sciagraph_cli> trace '${lecture}' --accel octree -o '${cli_out}/tb' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e \"--accel: unknown\" && test ! -e '${cli_out}/tb'")
+  # Algebraic surfaces as tessellations: the gallery's summary lines say so (one line), its
+  # view.vtp carries the cell data `tessellated` and its view.svg the class; the lecture's do not.
+  set(gallery ${PROJECT_SOURCE_DIR}/data/scenes/gallery.json)
+  add_test(NAME cli:surfaces-tessellated
+           COMMAND sh -c "rm -rf '${cli_out}/g' && out=$($<TARGET_FILE:sciagraph_cli> view '${gallery}' -q --formats svg,vtp -o '${cli_out}/g') && echo \"$out\" && echo \"$out\" | grep -q '^view: [0-9]* faces (6 algebraic surfaces as tessellations: [0-9]* faces), ' && test $(echo \"$out\" | wc -l) -eq 1 && grep -q 'Name=.tessellated.' '${cli_out}/g/view.vtp' && grep -q 'class=.face tessellated.' '${cli_out}/g/view.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${gallery}' -q --formats json -o '${cli_out}/gs') && echo \"$out\" | grep -q '^shadows: [0-9]* faces (6 algebraic surfaces as tessellations' && out=$($<TARGET_FILE:sciagraph_cli> render '${gallery}' -q --width 160 --height 120 -o '${cli_out}/gr') && echo \"$out\" | grep -q '^render: [0-9]* faces (6 algebraic surfaces as tessellations' && $<TARGET_FILE:sciagraph_cli> view '${lecture}' -q --formats vtp -o '${cli_out}/gl' | grep -qv 'algebraic' && ! grep -q 'tessellated' '${cli_out}/gl/view.vtp'")
   # `sciagraph sun`: the report's published example end to end (its zenith and azimuth digits),
   # --json, and bad input as one line naming the option (exit 2).
   set(sun_example --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30 --tz -07:00 --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67 --delta-ut1 0)

@@ -8,6 +8,7 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/shade/texture.h"
 #include "sciagraph/trace/crosscheck.h"
+#include "sciagraph/trace/povray.h"
 #include "sciagraph/trace/tracer.h"
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/visibility.h"
@@ -79,7 +80,11 @@ int run(const TraceCmdArgs& a) {
   const std::string png = (std::filesystem::path(a.out) / "trace.png").string();
   write_linear_png(png, res.image, enc);
   written.push_back(png);
-  // POVRAY-EXPORT
+  if (a.povray) {
+    const std::string pov = (std::filesystem::path(a.out) / "scene.pov").string();
+    trace::write_povray(pov, scene, camera, to);
+    written.push_back(pov);
+  }
   const double t_write = since(tw);
 
   std::ostringstream check;

@@ -28,6 +28,8 @@
 #ifdef SCIAGRAPH_HAS_EMBREE
 #include <embree3/rtcore.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <mutex>
 #include <stdexcept>

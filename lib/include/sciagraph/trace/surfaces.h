@@ -19,6 +19,7 @@
 #include "sciagraph/trace/roots.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products of Vec3 wherever the stage is used
 
 #include <array>
 #include <vector>
