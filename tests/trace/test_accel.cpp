@@ -137,15 +137,20 @@ int compare_kinds(const TraceGeometry& g, const std::vector<RayQuery>& rays, con
       BOOST_TEST(bad == 0);
       BOOST_TEST(face_differs * 100 <= static_cast<int>(rays.size()));
     }
-    // closest_n gives closest's answers (Embree: packets; the own kinds: the loop).
+    // closest_n: the own kinds loop over closest (==); Embree's packets traverse with their own
+    // float arithmetic, so they are held to the same tolerance against None as single rays.
     std::vector<Hit> hn(rays.size());
     a->closest_n(rays.data(), hn.data(), static_cast<int>(rays.size()));
     int differ = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
+      if (k == AccelKind::Embree) {
+        differ += !embree_agrees(g, rays[i], expected[i], hn[i]);
+        continue;
+      }
       const Hit h = a->closest(rays[i]);
       differ += hn[i].face != h.face || hn[i].t != h.t;
     }
-    BOOST_TEST(differ == 0, what << " " << to_string(k) << " closest_n against closest: " << differ);
+    BOOST_TEST(differ == 0, what << " " << to_string(k) << " closest_n: " << differ);
   }
   return hits;
 }
@@ -279,7 +284,9 @@ BOOST_AUTO_TEST_CASE(triangle_edges_and_vertices_count) {
 BOOST_AUTO_TEST_CASE(shared_edge_never_slips_through) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1), w(-5, 5);
-  const Vec3 p0(0.1, 0.2, 0.3), p1(3.7, 0.4, 1.1), p2(3.3, 2.9, 0.7), p3(0.3, 3.1, 1.9);
+  // A planar quad (z = x/4 + y/8, exact): a non-planar one has rays for which the diagonal is a
+  // silhouette (both triangles on one side of it), and those may rightly miss both.
+  const Vec3 p0(0, 0, 0), p1(4, 0.5, 1.0625), p2(3.5, 3, 1.25), p3(0.5, 3.5, 0.5625);
   int none = 0;
   for (int i = 0; i < 20000; ++i) {
     const double s = u(rng);

@@ -9,6 +9,8 @@
 
 #include "sciagraph/trace/accel.h"
 
+#include <Eigen/Geometry>  // cross
+
 #include <cmath>
 #include <limits>
 #include <vector>

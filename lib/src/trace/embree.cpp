@@ -20,6 +20,8 @@
 //    tracer spawns secondary rays from it); Embree's u, v are kept. A refined t at or below tmin
 //    (a float hit that is, in doubles, behind the interval's start) re-issues the ray from just
 //    beyond Embree's t, up to 4 times; one at or beyond tmax is no hit (it was the closest).
+//  * occluded: the float interval widened by 2^-20, every candidate hit decided in doubles on its
+//    plane against the open (tmin, tmax) (and skip_face) by an occlusion context filter.
 // closest_n: packets of the device's native width (RTC_DEVICE_PROPERTY_NATIVE_RAY{16,8,4}_SUPPORTED:
 // 8 with AVX2), the coherent flag set; the benchmark (bench/trace_rays.cpp) also measures
 // rtcIntersect1 and streams (rtcIntersect1M) through detail::set_embree_batch.
@@ -65,16 +67,6 @@ float up(double x) {
   return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
 }
 
-// The nearest floats strictly above / below x.
-float above(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? f : std::nextafter(f, INFINITY);
-}
-float below(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? f : std::nextafter(f, -INFINITY);
-}
-
 void skip_face_filter(const RTCFilterFunctionNArguments* args) {
   const auto* ctx = reinterpret_cast<const Context*>(args->context);
   for (unsigned k = 0; k < args->N; ++k) {
@@ -82,6 +74,33 @@ void skip_face_filter(const RTCFilterFunctionNArguments* args) {
     const unsigned id = RTCRayN_id(args->ray, args->N, k);
     const unsigned prim = RTCHitN_primID(args->hit, args->N, k);
     if (ctx->g->triangles[prim].face == ctx->queries[id].skip_face) args->valid[k] = 0;
+  }
+}
+
+// The t of ray q on triangle prim's plane, in doubles (Embree's float t where the ray is
+// parallel to it in doubles).
+double plane_t(const TraceGeometry& g, unsigned prim, const RayQuery& q, float tfar) {
+  const TraceTriangle& tri = g.triangles[prim];
+  const Vec3 n = (tri.b - tri.a).cross(tri.c - tri.a);
+  const double den = n.dot(q.d);
+  const double t = den != 0 ? n.dot(tri.a - q.o) / den : static_cast<double>(tfar);
+  return std::isfinite(t) ? t : static_cast<double>(tfar);
+}
+
+// Occlusion: skip_face, and the candidate's t decided in doubles against the query's open
+// interval (the float interval given to Embree is wider by 2^-20).
+void occlusion_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* ctx = reinterpret_cast<const Context*>(args->context);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (args->valid[k] != -1) continue;
+    const RayQuery& q = ctx->queries[RTCRayN_id(args->ray, args->N, k)];
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, k);
+    if (ctx->g->triangles[prim].face == q.skip_face) {
+      args->valid[k] = 0;
+      continue;
+    }
+    const double t = plane_t(*ctx->g, prim, q, RTCRayN_tfar(args->ray, args->N, k));
+    if (!(t > q.tmin && t < q.tmax)) args->valid[k] = 0;
   }
 }
 
@@ -195,12 +214,14 @@ class EmbreeAccel final : public Accel {
   bool occluded(const RayQuery& q, AccelCounters* c) const override {
     if (c) ++c->rays;
     Context ctx;
-    init(ctx, &q, q.skip_face >= 0, false);
+    init(ctx, &q, false, false);
+    // Embree's float interval is closed and rounded: widen it by 2^-20 and let the filter decide
+    // each candidate in doubles against the open (tmin, tmax). One filter call per candidate hit;
+    // the first accepted ends the traversal.
+    ctx.rtc.filter = &occlusion_filter;
     RTCRay ray;
-    // Embree's interval is closed, the query's open: the floats strictly inside (tmin, tmax) (a
-    // hit within a float ulp of an end is lost: shadow rays end at the light).
-    set_ray(ray, q, above(std::max(0.0, q.tmin)), 0);
-    ray.tfar = below(q.tmax);
+    set_ray(ray, q, down(std::max(0.0, q.tmin) * (1 - 0x1p-20)), 0);
+    ray.tfar = up(q.tmax * (1 + 0x1p-20));
     rtcOccluded1(scene_, &ctx.rtc, &ray);
     return ray.tfar == -INFINITY;
   }
@@ -254,15 +275,11 @@ class EmbreeAccel final : public Accel {
       h.surface = static_cast<int>(prim);
       return true;
     }
-    const TraceTriangle& tri = g_.triangles[prim];
-    const Vec3 nrm = (tri.b - tri.a).cross(tri.c - tri.a);
-    const double den = nrm.dot(q.d);
-    double t = den != 0 ? nrm.dot(tri.a - q.o) / den : static_cast<double>(tfar);
-    if (!std::isfinite(t)) t = tfar;
+    const double t = plane_t(g_, prim, q, tfar);
     if (!(t > q.tmin)) return false;
     if (!(t < q.tmax)) return true;
     h.t = t;
-    h.face = tri.face;
+    h.face = g_.triangles[prim].face;
     h.u = u, h.v = v;
     return true;
   }
