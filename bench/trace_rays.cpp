@@ -3,7 +3,7 @@
 // and random rays (incoherent: origins in and around the scene's box, half aimed into it), on the
 // bundled scenes and a generated city of boxes, for each kind on 1 and 2 threads (contiguous
 // chunks of the rays per thread). Embree also in its batch modes: rtcIntersect1 per ray
-// (closest), packets of 4 / 8 / 16 and streams of 64 (closest_n). None and Spheres get fewer rays
+// (closest), packets of 4 / 8 / 16, streams of 64 and the default choice (closest_n). None and Spheres get fewer rays
 // on large scenes (a rate, not a total). No assertions.
 // Usage: trace_rays [--boxes N] [--size WxH] [--random N] [--scenes DIR | --no-scenes]
 #include "trace/accel_detail.h"
@@ -47,13 +47,14 @@ std::vector<RayQuery> primary_rays(const Scene& s, int w, int h) {
 // Every k-th ray (k ≥ 1) so that at most `budget` remain, in order (coherence kept).
 std::vector<RayQuery> thin(const std::vector<RayQuery>& rays, std::size_t budget) {
   if (rays.size() <= budget) return rays;
-  const std::size_t k = (rays.size() + budget - 1) / budget;
+  std::size_t k = (rays.size() + budget - 1) / budget;
+  k += k % 2 == 0;  // odd: the random set alternates aimed and free rays
   std::vector<RayQuery> out;
   for (std::size_t i = 0; i < rays.size(); i += k) out.push_back(rays[i]);
   return out;
 }
 
-// batch < 0: closest per ray; else closest_n in chunks of 256 (the tracer's row chunks).
+// batch −2: closest per ray; else closest_n in chunks of 256 (the tracer's row chunks).
 double run(const Accel& a, const std::vector<RayQuery>& rays, int threads, int batch, long long& hits) {
   std::vector<long long> h(static_cast<std::size_t>(threads), 0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -63,7 +64,7 @@ double run(const Accel& a, const std::vector<RayQuery>& rays, int threads, int b
     pool.emplace_back([&, t] {
       const std::size_t b = n * static_cast<std::size_t>(t) / threads, e = n * static_cast<std::size_t>(t + 1) / threads;
       long long c = 0;
-      if (batch < 0) {
+      if (batch == -2) {
         for (std::size_t i = b; i < e; ++i) c += a.closest(rays[i]).hit();
       } else {
         Hit out[256];
@@ -96,12 +97,12 @@ void bench_scene(const std::string& name, const Scene& s, int w, int hgt, int nr
                                : k == AccelKind::Spheres ? static_cast<std::size_t>(std::max(20000.0, 4e8 / work))
                                                          : primary.size();
     struct Mode { const char* name; int batch; };
-    std::vector<Mode> modes = {{"closest", -1}};
-    if (k == AccelKind::Embree) modes = {{"rtcIntersect1", -1}, {"packet4", 4}, {"packet8", 8}, {"packet16", 16}, {"stream64", 0}};
+    std::vector<Mode> modes = {{"closest", -2}};
+    if (k == AccelKind::Embree) modes = {{"rtcIntersect1", -2}, {"packet4", 4}, {"packet8", 8}, {"packet16", 16}, {"stream64", 0}, {"closest_n", -1}};
     for (const char* set : {"primary", "random"}) {
       const std::vector<RayQuery> rays = thin(std::string(set) == "primary" ? primary : random, budget);
       for (const Mode& m : modes) {
-        if (m.batch >= 0) detail::set_embree_batch(*a, m.batch);
+        if (m.batch > -2) detail::set_embree_batch(*a, m.batch);
         for (int threads : {1, 2}) {
           long long hits = 0;
           double best = 1e300;

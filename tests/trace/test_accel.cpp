@@ -348,6 +348,11 @@ BOOST_AUTO_TEST_CASE(kinds_agree_on_a_city) {
   const std::vector<RayQuery> rays = detail::random_rays(g.box, 4000, 5);
   const int hits = compare_kinds(g, rays, "city");
   BOOST_TEST(hits > 1000);  // the comparison is about hits, not misses
+  // Rays from one eye (Embree's closest_n takes them in packets).
+  std::vector<RayQuery> eye;
+  const Vec3 o(g.box[0] - 10, g.box[1] - 10, g.box[5] + 20);
+  for (const RayQuery& q : rays) eye.push_back(ray(o, q.o + 0.5 * q.d - o));
+  BOOST_TEST(compare_kinds(g, eye, "city eye") > 1000);
 }
 
 BOOST_AUTO_TEST_CASE(kinds_agree_on_the_bundled_scenes) {

@@ -96,7 +96,8 @@ std::unique_ptr<Accel> make_bvh(const TraceGeometry& g);
 #ifdef SCIAGRAPH_HAS_EMBREE
 std::unique_ptr<Accel> make_embree(const TraceGeometry& g);
 #endif
-/// How an Embree structure's closest_n calls Embree (the benchmark's comparison): 1 rtcIntersect1
+/// How an Embree structure's closest_n calls Embree (the benchmark's comparison): −1 the default
+/// (native packets for groups with one origin or one direction, else ray by ray), 1 rtcIntersect1
 /// per ray, 4 / 8 / 16 packets (rtcIntersect4/8/16), 0 streams of 64 (rtcIntersect1M). No effect
 /// on another kind.
 void set_embree_batch(Accel& a, int batch);

@@ -22,8 +22,9 @@
 //    beyond Embree's t, up to 4 times; one at or beyond tmax is no hit (it was the closest).
 //  * occluded: the float interval widened by 2^-20, every candidate hit decided in doubles on its
 //    plane against the open (tmin, tmax) (and skip_face) by an occlusion context filter.
-// closest_n: packets of the device's native width (RTC_DEVICE_PROPERTY_NATIVE_RAY{16,8,4}_SUPPORTED:
-// 8 with AVX2), the coherent flag set; the benchmark (bench/trace_rays.cpp) also measures
+// closest_n: groups of rays with one origin or one direction (camera rays) in packets of the
+// device's native width (RTC_DEVICE_PROPERTY_NATIVE_RAY{16,8,4}_SUPPORTED: 8 with AVX2), the
+// coherent flag set; other groups ray by ray (packets lose on incoherent rays); the benchmark (bench/trace_rays.cpp) also measures
 // rtcIntersect1 and streams (rtcIntersect1M) through detail::set_embree_batch.
 #include "accel_detail.h"
 
@@ -185,10 +186,10 @@ class EmbreeAccel final : public Accel {
       rtcReleaseGeometry(geom);
     }
     rtcCommitScene(scene_);
-    if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) batch_ = 16;
-    else if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) batch_ = 8;
-    else if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) batch_ = 4;
-    else batch_ = 1;
+    if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) native_ = 16;
+    else if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) native_ = 8;
+    else if (rtcGetDeviceProperty(dev, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) native_ = 4;
+    else native_ = 1;
   }
   ~EmbreeAccel() override { rtcReleaseScene(scene_); }
   AccelKind kind() const override { return AccelKind::Embree; }
@@ -232,10 +233,15 @@ class EmbreeAccel final : public Accel {
       for (int i = 0; i < n; ++i) h[i] = closest(q[i], nullptr);
       return;
     }
-    const int w = batch_ == 0 ? kMaxBatch : batch_;
+    const int mode = batch_ < 0 ? native_ : batch_;
+    const int w = mode == 0 ? kMaxBatch : mode;
     for (int s = 0; s < n; s += w) {
       const int m = std::min(w, n - s);
-      switch (batch_) {
+      if (batch_ < 0 && !coherent(q + s, m)) {
+        for (int i = s; i < s + m; ++i) h[i] = closest(q[i], nullptr);
+        continue;
+      }
+      switch (mode) {
         case 0: stream(q + s, h + s, m); break;
         case 4: packet<4>(q + s, h + s, m, &rtcIntersect4); break;
         case 16: packet<16>(q + s, h + s, m, &rtcIntersect16); break;
@@ -245,6 +251,15 @@ class EmbreeAccel final : public Accel {
   }
 
  private:
+  // Coherent enough for packets: one origin (a perspective camera's rays) or one direction (a
+  // parallel camera's). Measured (docs/accel.md): packets of 8 give 1.9× rtcIntersect1 on
+  // primary rays, and 0.3× on random ones.
+  static bool coherent(const RayQuery* q, int m) {
+    bool same_o = true, same_d = true;
+    for (int i = 1; i < m && (same_o || same_d); ++i) same_o &= q[i].o == q[0].o, same_d &= q[i].d == q[0].d;
+    return same_o || same_d;
+  }
+
   void init(Context& ctx, const RayQuery* q, bool skip, bool coherent) const {
     rtcInitIntersectContext(&ctx.rtc);
     ctx.rtc.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
@@ -331,7 +346,10 @@ class EmbreeAccel final : public Accel {
   const TraceGeometry& g_;
   RTCScene scene_ = nullptr;
   unsigned tri_geom_ = RTC_INVALID_GEOMETRY_ID, surface_geom_ = RTC_INVALID_GEOMETRY_ID;
-  int batch_ = 8;  ///< closest_n: 1 (rtcIntersect1), 4 / 8 / 16 (packets), 0 (rtcIntersect1M)
+  int native_ = 1;  ///< the device's native packet width
+  /// closest_n: −1 (auto: native packets for coherent groups, else rtcIntersect1), 1
+  /// (rtcIntersect1), 4 / 8 / 16 (packets), 0 (rtcIntersect1M)
+  int batch_ = -1;
 };
 
 }  // namespace
