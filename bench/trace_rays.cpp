@@ -1,11 +1,12 @@
 // Rays per second of the ray tracer's acceleration structures (trace/accel.h): closest hits of
 // primary rays (coherent: the perspective preset's pixel centres, row by row, shade/pixel_camera.h)
 // and random rays (incoherent: origins in and around the scene's box, half aimed into it), on the
-// bundled scenes and a generated city of boxes, for each kind on 1 and 2 threads (contiguous
-// chunks of the rays per thread). Embree also in its batch modes: rtcIntersect1 per ray
+// bundled scenes and a generated city of boxes, for each kind on 1 and 2 threads (chunks of 256
+// rays handed out dynamically). Embree also in its batch modes: rtcIntersect1 per ray
 // (closest), packets of 4 / 8 / 16, streams of 64 and the default choice (closest_n). None and Spheres get fewer rays
 // on large scenes (a rate, not a total). No assertions.
-// Usage: trace_rays [--boxes N] [--size WxH] [--random N] [--scenes DIR | --no-scenes]
+// Usage: trace_rays [--boxes N] [--size WxH] [--random N] [--repeat K] [--kind K ...]
+//                   [--scenes DIR | --no-scenes]
 #include "trace/accel_detail.h"
 
 #include "sciagraph/core/generate.h"
@@ -15,6 +16,7 @@
 #include "sciagraph/view/camera.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,22 +56,24 @@ std::vector<RayQuery> thin(const std::vector<RayQuery>& rays, std::size_t budget
   return out;
 }
 
-// batch −2: closest per ray; else closest_n in chunks of 256 (the tracer's row chunks).
+// batch −2: closest per ray; else closest_n. The threads take chunks of 256 rays (the tracer's
+// row chunks) from a shared counter: contiguous halves would give one thread the sky (misses,
+// cheap) and the other the city.
 double run(const Accel& a, const std::vector<RayQuery>& rays, int threads, int batch, long long& hits) {
   std::vector<long long> h(static_cast<std::size_t>(threads), 0);
+  std::atomic<std::size_t> next{0};
+  const std::size_t n = rays.size(), chunk = 256;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
-  const std::size_t n = rays.size();
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      const std::size_t b = n * static_cast<std::size_t>(t) / threads, e = n * static_cast<std::size_t>(t + 1) / threads;
       long long c = 0;
-      if (batch == -2) {
-        for (std::size_t i = b; i < e; ++i) c += a.closest(rays[i]).hit();
-      } else {
-        Hit out[256];
-        for (std::size_t i = b; i < e; i += 256) {
-          const int m = static_cast<int>(std::min<std::size_t>(256, e - i));
+      Hit out[chunk];
+      for (std::size_t i; (i = next.fetch_add(chunk)) < n;) {
+        const int m = static_cast<int>(std::min(chunk, n - i));
+        if (batch == -2) {
+          for (int k = 0; k < m; ++k) c += a.closest(rays[i + static_cast<std::size_t>(k)]).hit();
+        } else {
           a.closest_n(&rays[i], out, m);
           for (int k = 0; k < m; ++k) c += out[k].hit();
         }
@@ -83,12 +87,18 @@ double run(const Accel& a, const std::vector<RayQuery>& rays, int threads, int b
   return s;
 }
 
-void bench_scene(const std::string& name, const Scene& s, int w, int hgt, int nrandom) {
+struct Options {
+  int w = 1000, h = 750, nrandom = 500000, repeat = 2;
+  std::vector<AccelKind> kinds = {AccelKind::None, AccelKind::Spheres, AccelKind::Bvh, AccelKind::Embree};
+};
+
+void bench_scene(const std::string& name, const Scene& s, const Options& opt) {
+  const int w = opt.w, hgt = opt.h, nrandom = opt.nrandom;
   const TraceGeometry g = make_geometry(s, nullptr);
   if (g.triangles.empty()) return;
   const std::vector<RayQuery> primary = primary_rays(s, w, hgt);
   const std::vector<RayQuery> random = detail::random_rays(g.box, nrandom, 1);
-  for (AccelKind k : {AccelKind::None, AccelKind::Spheres, AccelKind::Bvh, AccelKind::Embree}) {
+  for (AccelKind k : opt.kinds) {
     if (k == AccelKind::Embree && !embree_available()) continue;
     auto a = make_accel(k, g);
     // About 2e9 triangle tests at most for None, 2e8 for Spheres' culled loop.
@@ -106,7 +116,7 @@ void bench_scene(const std::string& name, const Scene& s, int w, int hgt, int nr
         for (int threads : {1, 2}) {
           long long hits = 0;
           double best = 1e300;
-          for (int rep = 0; rep < 2; ++rep) best = std::min(best, run(*a, rays, threads, m.batch, hits));
+          for (int rep = 0; rep < opt.repeat; ++rep) best = std::min(best, run(*a, rays, threads, m.batch, hits));
           std::printf("%-18s %8zu %-8s %-8s %-14s %2d %9zu %8.3f %9.3f %6.1f%%  build %.3fs\n", name.c_str(),
                       g.triangles.size(), to_string(k), set, m.name, threads, rays.size(), best,
                       rays.size() / best / 1e6, 100.0 * hits / rays.size(), a->build_seconds);
@@ -120,30 +130,36 @@ void bench_scene(const std::string& name, const Scene& s, int w, int hgt, int nr
 }  // namespace
 
 int main(int argc, char** argv) {
-  int boxes = 1000, w = 1000, h = 750, nrandom = 500000;
+  int boxes = 1000;
+  Options opt;
   std::string scenes = SCIAGRAPH_BENCH_DATA_DIR "/scenes";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--boxes" && i + 1 < argc) boxes = std::atoi(argv[++i]);
-    else if (a == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &w, &h);
-    else if (a == "--random" && i + 1 < argc) nrandom = std::atoi(argv[++i]);
-    else if (a == "--scenes" && i + 1 < argc) scenes = argv[++i];
+    else if (a == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &opt.w, &opt.h);
+    else if (a == "--random" && i + 1 < argc) opt.nrandom = std::atoi(argv[++i]);
+    else if (a == "--repeat" && i + 1 < argc) opt.repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--kind" && i + 1 < argc) {
+      if (opt.kinds.size() == 4) opt.kinds.clear();
+      opt.kinds.push_back(parse_accel(argv[++i]));
+    } else if (a == "--scenes" && i + 1 < argc) scenes = argv[++i];
     else if (a == "--no-scenes") scenes.clear();
     else {
-      std::fprintf(stderr, "usage: trace_rays [--boxes N] [--size WxH] [--random N] [--scenes DIR | --no-scenes]\n");
+      std::fprintf(stderr, "usage: trace_rays [--boxes N] [--size WxH] [--random N] [--repeat K] [--kind K ...] "
+                           "[--scenes DIR | --no-scenes]\n");
       return 2;
     }
   }
   std::printf("%-18s %8s %-8s %-8s %-14s %2s %9s %8s %9s %7s\n", "scene", "tris", "kind", "rays", "mode", "th",
               "count", "seconds", "Mrays/s", "hits");
-  if (boxes > 0) bench_scene("city" + std::to_string(boxes), generate_city(boxes, 1), w, h, nrandom);
+  if (boxes > 0) bench_scene("city" + std::to_string(boxes), generate_city(boxes, 1), opt);
   if (!scenes.empty()) {
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(scenes))
       if (e.path().extension() == ".json" && e.path().string().find(".expected.") == std::string::npos)
         files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    for (const auto& p : files) bench_scene(p.stem().string(), io::read_scene(p.string()).scene, w, h, nrandom);
+    for (const auto& p : files) bench_scene(p.stem().string(), io::read_scene(p.string()).scene, opt);
   }
   return 0;
 }
