@@ -404,6 +404,15 @@ BOOST_AUTO_TEST_CASE(skip_face_is_honoured) {
       BOOST_TEST(!a->closest(q).hit());
       q.skip_face = 1;
       BOOST_TEST(a->occluded(q));
+      // closest_n with one origin (Embree: a packet through the context filter).
+      std::vector<RayQuery> qs;
+      for (int i = 0; i < 11; ++i) {
+        qs.push_back(ray({0.3, 0.6, 0}, {0.01 * i, 0.02 * i, 1}));
+        qs.back().skip_face = i % 2;
+      }
+      std::vector<Hit> hs(qs.size());
+      a->closest_n(qs.data(), hs.data(), static_cast<int>(qs.size()));
+      for (std::size_t i = 0; i < qs.size(); ++i) BOOST_TEST(hs[i].face == 1 - qs[i].skip_face);
       // Secondary rays leaving the tilted face from points on it (in doubles): never itself.
       const auto b = make_accel(k, tg);
       const Vec3 p0(0, 0, 0), e1(3, 0, 1), e2(0, 2, 0.7);
