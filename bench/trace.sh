@@ -3,8 +3,8 @@
 # a 1,000-box city at 1024×768, the same depth (5), weight threshold (10⁻³), lights and camera,
 # one ray per pixel. Each scene: `sciagraph trace SCENE -o OUT --povray` (the whole process, which
 # also writes OUT/scene.pov through trace/povray.h), then `povray OUT/scene.ini +WT2` (the whole
-# process: parse, bounding, trace, PNG). Until the trace command exists, bench/pov_export writes the
-# .pov and the sciagraph column stays empty. Prints a table and writes docs/bench/trace.csv.
+# process: parse, bounding, trace, PNG). Both at 2 threads. Prints a table and writes
+# docs/bench/trace.csv.
 #   bash bench/trace.sh [BUILD_DIR] [--quick]     (--quick: 256×192)
 # POV-Ray is Debian's povray, an optional bench package (installed here, never by CI).
 set -euo pipefail
@@ -12,17 +12,11 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 quick=${2:-}
 sg=$build/tools/sciagraph
-exporter=$build/bench/pov_export
 width=1024 height=768
 [ "$quick" = --quick ] && { width=256; height=192; }
 threads=2
 command -v povray > /dev/null || bash "$here/scripts/setup.sh" --packages-only povray
-have_trace=0
-"$sg" trace --help 2>/dev/null | grep -q -- --povray && have_trace=1
-[ "$have_trace" = 1 ] || [ -x "$exporter" ] || {
-  echo "trace.sh: neither '$sg trace --povray' nor $exporter (configure with -DSCIAGRAPH_BUILD_BENCH=ON)" >&2
-  exit 1
-}
+[ -x "$sg" ] || { echo "trace.sh: no $sg (build the sciagraph target)" >&2; exit 1; }
 out=$(mktemp -d /tmp/sciagraph-trace-bench.XXXXXX)
 csv=$out/trace.csv
 echo "scene,width,height,lights,triangles,surfaces,sciagraph_s,povray_s,povray_parse_s,povray_trace_s,speedup" > "$csv"
@@ -32,16 +26,12 @@ now() { date +%s.%N; }
 run() {  # name input [extra args: --camera P, --sun-angles A,B ...]
   local name=$1 input=$2
   shift 2
-  local dir=$out/$name t0 t1 sg_s="" pov_s
+  local dir=$out/$name t0 t1 sg_s pov_s
   mkdir -p "$dir"
-  if [ "$have_trace" = 1 ]; then
-    t0=$(now)
-    "$sg" trace "$input" -o "$dir" --povray --width "$width" --height "$height" --threads "$threads" "$@" > "$dir/trace.log"
-    t1=$(now)
-    sg_s=$(python3 -c "print(round($t1 - $t0, 3))")
-  else
-    "$exporter" "$input" "$dir/scene.pov" --width "$width" --height "$height" "$@" > "$dir/export.log"
-  fi
+  t0=$(now)
+  "$sg" trace "$input" -o "$dir" --povray --width "$width" --height "$height" --threads "$threads" "$@" > "$dir/trace.log"
+  t1=$(now)
+  sg_s=$(python3 -c "print(round($t1 - $t0, 3))")
   t0=$(now)
   povray "$dir/scene.ini" +WT$threads > "$dir/povray.log" 2>&1
   t1=$(now)
@@ -57,14 +47,13 @@ lights = len(re.findall(r"^light_source", text, re.M))
 def secs(what):
     m = re.search(what + r" Time:.*\(([0-9.]+) seconds\)", log)
     return m.group(1) if m else ""
-speed = str(round(float(pov) / float(sg), 2)) if sg else ""
+speed = str(round(float(pov) / float(sg), 2))
 print(",".join([name, w, h, str(lights), str(tris), str(surfaces), sg, pov, secs("Parse"), secs("Trace"), speed]))
 PY
   echo "  $name: $(tail -1 "$csv")"
 }
 
 echo "trace benchmark: $(nproc) cores, $threads threads, ${width}x$height, $(povray --version 2>&1 | grep -m1 POV-Ray), $(date -u +%FT%TZ)"
-[ "$have_trace" = 1 ] || echo "  (no 'sciagraph trace --povray' yet: POV-Ray only, scenes exported by $exporter)"
 for s in lecture room colonnade glass mirrors gallery; do
   f=$here/data/scenes/$s.json
   [ -f "$f" ] && run "$s" "$f"

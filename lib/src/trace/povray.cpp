@@ -4,6 +4,7 @@
 #include "sciagraph/core/error.h"
 #include "sciagraph/shade/pixel_camera.h"
 #include "sciagraph/shade/render.h"
+#include "sciagraph/trace/accel.h"
 #include "sciagraph/view/camera.h"
 
 #include <algorithm>
@@ -43,25 +44,6 @@ struct Box {
   V centre() const { return 0.5 * (lo + hi); }
   double diagonal() const { return empty() ? 0 : (hi - lo).norm(); }
 };
-
-// The faces of mesh m as triangles of doubles, as trace/accel.h make_geometry triangulates them
-// (convex faces fanned from their first vertex, the others Face::triangles over Face::corner).
-// Kept here while make_geometry is not linked into this stage's branch; same rule, same order.
-std::vector<std::pair<std::array<V, 3>, int>> mesh_triangles(const Scene& scene, const Mesh& m) {
-  std::vector<std::pair<std::array<V, 3>, int>> out;
-  for (int fi = m.first_face; fi < m.first_face + m.face_count; ++fi) {
-    const Face& f = scene.faces[static_cast<std::size_t>(fi)];
-    if (f.triangles.empty()) {  // convex, no holes
-      const V a = to_v(f.vertices[0]);
-      for (std::size_t k = 1; k + 1 < f.vertices.size(); ++k)
-        out.push_back({{a, to_v(f.vertices[k]), to_v(f.vertices[k + 1])}, fi});
-    } else {
-      for (const auto& t : f.triangles)
-        out.push_back({{to_v(f.corner(t[0])), to_v(f.corner(t[1])), to_v(f.corner(t[2]))}, fi});
-    }
-  }
-  return out;
-}
 
 struct Settings {
   double ambient = 1;  // It
@@ -116,26 +98,16 @@ bool as_sphere(const AlgebraicSurface& s, V& centre, double& radius) {
   return true;
 }
 
-std::string clip(const AlgebraicSurface& s, const Scene& scene, bool sphere_object) {
+// The part of surface s the tracer traces: its bound, else the scene's box (trace/tracer.cpp
+// builds the SurfaceSet with that box, trace/surfaces.h).
+std::string clip(const AlgebraicSurface& s, const Box& scene_box) {
   std::string shape;
-  if (s.bound == AlgebraicSurface::Bound::Box) {
-    shape = "box { " + vec(s.box_lo) + ", " + vec(s.box_hi) + " }";
-  } else if (s.bound == AlgebraicSurface::Bound::Sphere) {
+  if (s.bound == AlgebraicSurface::Bound::Sphere)
     shape = "sphere { " + vec(s.centre) + ", " + num(s.radius) + " }";
-  } else if (sphere_object) {
-    return "";  // a whole sphere: nothing to clip
-  } else {
-    // The tessellation's box (the surface's traced box, core/algebraic.h surface_box) grown by 2 %:
-    // its vertices lie on the surface, the surface bulges a little past its chords.
-    Box b;
-    if (s.mesh >= 0 && s.mesh < static_cast<int>(scene.meshes.size())) {
-      const Mesh& m = scene.meshes[static_cast<std::size_t>(s.mesh)];
-      for (const Point3& p : m.vertices) b.add(to_v(p));
-    }
-    if (b.empty()) return "";  // no tessellation: the whole (bounded) surface
-    const V grow = V::Constant(0.02 * b.diagonal());
-    shape = "box { " + vec(V(b.lo - grow)) + ", " + vec(V(b.hi + grow)) + " }";
-  }
+  else if (s.bound == AlgebraicSurface::Bound::Box)
+    shape = "box { " + vec(s.box_lo) + ", " + vec(s.box_hi) + " }";
+  else
+    shape = "box { " + vec(scene_box.lo) + ", " + vec(scene_box.hi) + " }";
   return " clipped_by { " + shape + " } bounded_by { clipped_by }";
 }
 
@@ -161,23 +133,26 @@ void write_povray(const std::string& pov_path, const Scene& scene, const Camera&
   st.ambient = opt.ambient >= 0 ? opt.ambient : scene.ambient;
   const double d0 = opt.d0 >= 0 ? opt.d0 : scene.d0;
 
-  // Triangles (in the calling thread: Epeck to doubles once) and the scene's box.
+  // Triangles as the tracer sees them (trace/accel.h; in the calling thread: Epeck to doubles
+  // once), grouped by mesh in face order, and the scene's box as the tracer's (faces and the
+  // surfaces' own bounds).
+  const TraceGeometry geometry = make_geometry(scene, nullptr);
   Box box;
   struct MeshTris {
     int mesh;
-    std::vector<std::pair<std::array<V, 3>, int>> tris;
+    std::vector<const TraceTriangle*> tris;
   };
   std::vector<MeshTris> meshes;
-  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    const Mesh& m = scene.meshes[mi];
-    if (m.surface >= 0) {
-      for (const Point3& p : m.vertices) box.add(to_v(p));
-      continue;
+  std::vector<int> slot(scene.meshes.size(), -1);
+  for (const TraceTriangle& t : geometry.triangles) {
+    const int mi = scene.faces[static_cast<std::size_t>(t.face)].mesh_id;
+    int& k = slot[static_cast<std::size_t>(mi)];
+    if (k < 0) {
+      k = static_cast<int>(meshes.size());
+      meshes.push_back({mi, {}});
     }
-    MeshTris mt{static_cast<int>(mi), mesh_triangles(scene, m)};
-    for (const auto& t : mt.tris)
-      for (const V& p : t.first) box.add(p);
-    if (!mt.tris.empty()) meshes.push_back(std::move(mt));
+    meshes[static_cast<std::size_t>(k)].tris.push_back(&t);
+    for (const V& p : {t.a, t.b, t.c}) box.add(p);
   }
   for (const AlgebraicSurface& s : scene.surfaces) {
     if (s.bound == AlgebraicSurface::Bound::Box) {
@@ -188,8 +163,11 @@ void write_povray(const std::string& pov_path, const Scene& scene, const Camera&
       box.add(V(s.centre[0], s.centre[1], s.centre[2]) + V::Constant(s.radius));
     }
   }
+  if (box.empty()) {  // the tracer's box of an empty scene
+    box.add(V::Constant(-1));
+    box.add(V::Constant(1));
+  }
   const shade::PixelCamera pc(camera, 1);
-  if (box.empty()) box.add(pc.eye);
   const double diag = std::max(box.diagonal(), 1.0);
   const V centre = box.centre();
 
@@ -247,14 +225,14 @@ void write_povray(const std::string& pov_path, const Scene& scene, const Camera&
     std::map<int, int> index;
     std::vector<int> ti(mt.tris.size());
     for (std::size_t t = 0; t < mt.tris.size(); ++t) {
-      const Face& f = scene.faces[static_cast<std::size_t>(mt.tris[t].second)];
+      const Face& f = scene.faces[static_cast<std::size_t>(mt.tris[t]->face)];
       auto [it, fresh] = index.emplace(f.material, static_cast<int>(textures.size()));
       if (fresh) textures.push_back(&scene.material_of(f));
       ti[t] = it->second;
     }
     o << "// mesh " << m.name << "\nmesh2 {\n  vertex_vectors { " << 3 * mt.tris.size();
-    for (const auto& t : mt.tris)
-      for (const V& p : t.first) o << ",\n    " << vec(p);
+    for (const TraceTriangle* t : mt.tris)
+      for (const V& p : {t->a, t->b, t->c}) o << ",\n    " << vec(p);
     o << "\n  }\n  texture_list { " << textures.size();
     for (const Material* mat : textures) o << ",\n    " << texture(*mat, st);
     o << "\n  }\n  face_indices { " << mt.tris.size();
@@ -284,7 +262,7 @@ void write_povray(const std::string& pov_path, const Scene& scene, const Camera&
       }
       o << "> sturm";
     }
-    o << clip(s, scene, sphere) << "\n  " << texture(s.material, st) << interior(s.material) << "\n}\n";
+    o << clip(s, box) << "\n  " << texture(s.material, st) << interior(s.material) << "\n}\n";
   }
 
   std::ofstream pov(pov_path);

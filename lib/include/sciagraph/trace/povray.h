@@ -6,15 +6,16 @@
 // the scene) and next to it the same name with `.ini` (Width, Height, Antialias…, Version=3.7,
 // PNG output with sRGB file gamma, the same name with `.png`). What is written:
 //  * Faces as one mesh2 per mesh (vertex_vectors, texture_list, face_indices; coordinates printed
-//    with 17 significant digits; POV-Ray keeps mesh vertices in single precision), triangulated
-//    as trace/accel.h make_geometry does: convex faces fanned from their first vertex, the others
-//    Face::triangles over Face::corner; meshes that tessellate an algebraic surface (Mesh::surface
-//    ≥ 0) are skipped — the surface itself is written. A closed mesh gets an inside_vector (POV
+//    with 17 significant digits; POV-Ray keeps mesh vertices in single precision): the triangles
+//    of trace/accel.h make_geometry, the ray tracer's own (convex faces fanned, the others
+//    Face::triangles; the tessellations of algebraic surfaces, Mesh::surface ≥ 0, left out — the
+//    surface itself is written). A closed mesh gets an inside_vector (POV
 //    refracts only through objects with an inside).
 //  * Algebraic surfaces: a "sphere" preset as `sphere` (centre and radius read back from its
 //    terms), every other one as `poly { n, <c…> } sturm` with the coefficients in POV-Ray's order
-//    (pov_poly_order), clipped_by (and bounded_by) their bound: the box or sphere, else the box
-//    of their tessellation (Mesh::surface) grown by 2 % — the traced part of an unbounded surface.
+//    (pov_poly_order), clipped_by (and bounded_by) what the tracer traces of them: their bound
+//    (box or sphere), else the scene's box (of the faces and the surfaces' own bounds; [−1, 1]³
+//    when empty), as trace/tracer.cpp gives SurfaceSet.
 //  * Materials as textures: pigment rgbt <C, kp> (transmit: POV's non-filtering transparency),
 //    finish ambient kt·It, diffuse kr, phong kz phong_size m, the local terms scaled by (1 − μ)
 //    (POV adds reflection on top of them; the lecture's tree mixes (1 − μ)·I0 + μ·I_r), phong also
