@@ -3,8 +3,9 @@
 # a 1,000-box city at 1024×768, the same depth (5), weight threshold (10⁻³), lights and camera,
 # one ray per pixel. Each scene: `sciagraph trace SCENE -o OUT --povray` (the whole process, which
 # also writes OUT/scene.pov through trace/povray.h), then `povray OUT/scene.ini +WT2` (the whole
-# process: parse, bounding, trace, PNG). Both at 2 threads. Prints a table and writes
-# docs/bench/trace.csv.
+# process: parse, bounding, trace, PNG). Both at 2 threads. While `trace --povray` writes no
+# scene.pov yet, bench/pov_export (a build with -DSCIAGRAPH_BUILD_BENCH=ON) writes it, untimed.
+# Prints a table and writes docs/bench/trace.csv.
 #   bash bench/trace.sh [BUILD_DIR] [--quick]     (--quick: 256×192)
 # POV-Ray is Debian's povray, an optional bench package (installed here, never by CI).
 set -euo pipefail
@@ -12,6 +13,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 quick=${2:-}
 sg=$build/tools/sciagraph
+exporter=$build/bench/pov_export
 width=1024 height=768
 [ "$quick" = --quick ] && { width=256; height=192; }
 threads=2
@@ -32,6 +34,7 @@ run() {  # name input [extra args: --camera P, --sun-angles A,B ...]
   "$sg" trace "$input" -o "$dir" --povray --width "$width" --height "$height" --threads "$threads" "$@" > "$dir/trace.log"
   t1=$(now)
   sg_s=$(python3 -c "print(round($t1 - $t0, 3))")
+  [ -f "$dir/scene.pov" ] || "$exporter" "$input" "$dir/scene.pov" --width "$width" --height "$height" "$@" > "$dir/export.log"
   t0=$(now)
   povray "$dir/scene.ini" +WT$threads > "$dir/povray.log" 2>&1
   t1=$(now)
