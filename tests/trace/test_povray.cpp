@@ -345,25 +345,34 @@ BOOST_AUTO_TEST_CASE(povray_puts_the_box_where_the_camera_says) {
   red.kt = 1;
   red.kr = 0;
   add_mesh(scene, test::box(1.5, -0.5, -0.5, 2.5, 0.5, 0.5, "red"), red);
-  CameraSpec spec;
-  spec.eye = {0, -10, 0};
-  spec.target = {0, 0, 0};
-  spec.up = {0, 0, 1};
-  spec.fov_deg = 40;
-  spec.width = 64;
-  spec.height = 48;
-  const Camera cam = make_camera(spec);
-  test::TempDir dir("povray-hand");
-  TraceOptions opt;
-  opt.background = {0, 0, 0};
-  const io::LoadedImage img = run_povray(temp_pov(dir, scene, cam, opt), "");
-  BOOST_REQUIRE_EQUAL(img.width, 64);
-  const auto at = cam.to_pixel(cam.image(Point3(2, -0.5, 0)));  // the front face's centre
-  const int x = static_cast<int>(at[0]), y = static_cast<int>(at[1]);
-  BOOST_TEST(x > 32);
-  BOOST_TEST(img.at(x, y, 0) > 0.9f);
-  BOOST_TEST(img.at(x, y, 1) < 0.1f);
-  BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is background
+  for (const bool parallel : {false, true}) {
+    CameraSpec spec;
+    spec.eye = {0, -10, 0};
+    spec.target = {0, 0, 0};
+    spec.up = {0, 0, 1};
+    spec.fov_deg = 40;
+    if (parallel) {  // POV's orthographic camera, its location moved back behind the scene
+      spec.type = CameraSpec::Type::Parallel;
+      spec.direction = {0, 1, 0};
+      spec.ortho_height = 6;
+    }
+    spec.width = 64;
+    spec.height = 48;
+    const Camera cam = make_camera(spec, &scene);
+    test::TempDir dir("povray-hand");
+    TraceOptions opt;
+    opt.background = {0, 0, 0};
+    const io::LoadedImage img = run_povray(temp_pov(dir, scene, cam, opt), "");
+    BOOST_REQUIRE_EQUAL(img.width, 64);
+    const auto at = cam.to_pixel(cam.image(Point3(2, -0.5, 0)));  // the front face's centre
+    const int x = static_cast<int>(at[0]), y = static_cast<int>(at[1]);
+    BOOST_TEST_CONTEXT((parallel ? "parallel" : "perspective")) {
+      BOOST_TEST(x > 32);
+      BOOST_TEST(img.at(x, y, 0) > 0.9f);
+      BOOST_TEST(img.at(x, y, 1) < 0.1f);
+      BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is background
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
