@@ -7,6 +7,7 @@
 //  * the poly coefficients of a tilted torus, read in POV-Ray's documented quartic order (the
 //    table of the quartic object, written out below, not pov_poly_order), reproduce Q;
 //  * a point light's fade gives 1/(d + d0) at every distance; a sphere preset is a POV sphere;
+//    a planar checker is POV's checker with the same cells and colours;
 //  * POV-Ray renders the lecture scene at 32×24, and an asymmetric scene with the red box on the
 //    side (and at the pixel) the camera says.
 #include "sciagraph/trace/povray.h"
@@ -16,6 +17,7 @@
 #include "sciagraph/io/png.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/shade/pixel_camera.h"
+#include "sciagraph/shade/texture.h"
 #include "sciagraph/view/camera.h"
 
 #include <boost/test/unit_test.hpp>
@@ -332,19 +334,61 @@ BOOST_AUTO_TEST_CASE(point_light_fade_and_sphere_preset) {
   BOOST_TEST(text.find("interior { ior 1.5 }") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(planar_checker_as_pov_checker) {
+  // POV's checker at the inverse of the written transform (scale S, then translate t: the pattern
+  // is evaluated at (p − t)/S) picks colour 2 exactly where shade::checker's weight is 1.
+  Scene scene;
+  Material floor;
+  TextureSpec t;
+  t.source = "checker";
+  t.mapping = "planar";
+  t.scale = {0.5, 2};
+  t.offset = {0.25, -0.75};
+  floor.textures.push_back(t);
+  add_mesh(scene, test::ground(-5, -5, 5, 5), floor);
+  const std::string text = exported(scene);
+  const std::smatch m = require_match(text, R"(checker rgbt[^>]*>, rgbt[^>]*> scale <([^>]*)> translate <([^>]*)>)");
+  V S, T;
+  {
+    std::stringstream a(m[1].str()), b(m[2].str());
+    std::string item;
+    for (int k = 0; k < 3; ++k) {
+      std::getline(a, item, ',');
+      S[k] = std::stod(item);
+      std::getline(b, item, ',');
+      T[k] = std::stod(item);
+    }
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int n = 0; n < 500; ++n) {
+    const V p(u(rng), u(rng), n % 2 ? 0.0 : -1e-9);  // on the floor, and a hair below it
+    const V q = (p - T).cwiseQuotient(S);
+    const long long parity =
+        static_cast<long long>(std::floor(q.x()) + std::floor(q.y()) + std::floor(q.z())) & 1;
+    const double w = shade::checker(t.scale[0] * p.x() + t.offset[0], t.scale[1] * p.y() + t.offset[1]);
+    BOOST_TEST(static_cast<double>(parity) == w, "at (" << p.x() << ", " << p.y() << ")");
+  }
+}
+
 BOOST_AUTO_TEST_CASE(povray_puts_the_box_where_the_camera_says) {
   if (!have_povray()) {
     BOOST_TEST_MESSAGE("povray not on PATH: the handedness render is skipped");
     return;
   }
   // A red box right of the view centre, seen from the south (−y) with z up: a mirrored export
-  // would put it in the left half.
+  // would put it in the left half, where the black box is.
   Scene scene;
   Material red;
   red.color = {1, 0, 0};
   red.kt = 1;
   red.kr = 0;
   add_mesh(scene, test::box(1.5, -0.5, -0.5, 2.5, 0.5, 0.5, "red"), red);
+  // A black box as far left, so that the parallel camera (centred on the scene) has the red box
+  // right of its centre too.
+  Material black;
+  black.kt = black.kr = 0;
+  add_mesh(scene, test::box(-2.5, -0.5, -0.5, -1.5, 0.5, 0.5, "black"), black);
   for (const bool parallel : {false, true}) {
     CameraSpec spec;
     spec.eye = {0, -10, 0};
@@ -370,7 +414,7 @@ BOOST_AUTO_TEST_CASE(povray_puts_the_box_where_the_camera_says) {
       BOOST_TEST(x > 32);
       BOOST_TEST(img.at(x, y, 0) > 0.9f);
       BOOST_TEST(img.at(x, y, 1) < 0.1f);
-      BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is background
+      BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is the black box
     }
   }
 }

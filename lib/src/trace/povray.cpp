@@ -49,12 +49,33 @@ struct Settings {
   double ambient = 1;  // It
 };
 
+std::string rgbt(const V& c, double kp) {
+  return "rgbt <" + num(c.x()) + ", " + num(c.y()) + ", " + num(c.z()) + ", " + num(kp) + ">";
+}
+
+// The flat colour, or a planar checker colour texture as POV's checker: colour_a where
+// ⌊u⌋ + ⌊v⌋ is even (shade/texture.h checker), u = scale·x + offset, v likewise; POV's checker is
+// 3D (⌊x⌋ + ⌊y⌋ + ⌊z⌋), so z is stretched by 10⁶ and shifted by half that: one cell in z. The
+// tracer box-filters its checker over the pixel footprint; POV samples it (edges differ).
+std::string pigment(const Material& mat, double kp) {
+  const V c(mat.color[0], mat.color[1], mat.color[2]);
+  for (const TextureSpec& t : mat.textures) {
+    if (t.target != "color" || t.source != "checker" || t.mapping != "planar" || t.scale[0] == 0 || t.scale[1] == 0)
+      continue;
+    const V a = c.cwiseProduct(V(t.color_a[0], t.color_a[1], t.color_a[2]));
+    const V b = c.cwiseProduct(V(t.color_b[0], t.color_b[1], t.color_b[2]));
+    return "pigment { checker " + rgbt(a, kp) + ", " + rgbt(b, kp) + " scale " +
+           vec(V(1 / t.scale[0], 1 / t.scale[1], 1e6)) + " translate " +
+           vec(V(-t.offset[0] / t.scale[0], -t.offset[1] / t.scale[1], -0.5e6)) + " }";
+  }
+  return "pigment { " + rgbt(c, kp) + " }";
+}
+
 std::string texture(const Material& mat, const Settings& st) {
   const double mu = std::clamp(mat.mirror, 0.0, 1.0), kp = std::clamp(mat.kp, 0.0, 1.0);
   const bool refracting = kp > 0 && mat.refractive_index != 1;
   std::ostringstream s;
-  s << "texture { pigment { rgbt <" << num(mat.color[0]) << ", " << num(mat.color[1]) << ", " << num(mat.color[2])
-    << ", " << num(kp) << "> } finish { ambient " << num(mat.kt * st.ambient * (1 - mu)) << " diffuse "
+  s << "texture { " << pigment(mat, kp) << " finish { ambient " << num(mat.kt * st.ambient * (1 - mu)) << " diffuse "
     << num(mat.kr * (1 - mu));
   if (mat.kz > 0) s << " phong " << num(mat.kz * (1 - mu) * (1 - kp)) << " phong_size " << num(mat.m);
   const double r0 = (1 - kp) * mu;

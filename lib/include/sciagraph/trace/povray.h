@@ -22,7 +22,8 @@
 //    by (1 − kp) (POV does not fade highlights with transmit, the tracer's (1 − kp)·I0 does);
 //    reflection { (1 − kp)·μ, (1 − kp)·μ + kp fresnel on } for a refracting material (ior ≠ 1: POV's
 //    Fresnel blend min + (max − min)·F gives the tree's (1 − kp)·μ + kp·F) with conserve_energy,
-//    else reflection (1 − kp)·μ; interior ior r. Not exported: textures (the flat colour only),
+//    else reflection (1 − kp)·μ; interior ior r. A planar checker colour texture becomes POV's
+//    checker (point-sampled: the tracer's is box-filtered). Not exported: other textures,
 //    Torrance–Sparrow and k(ψ) (written as Phong), specular_color (POV's highlight is the light's
 //    colour), one-sidedness (POV lights both sides of a face).
 //  * Lights: a sun as a parallel light_source 100 scene diagonals away toward the sun, pointed at
