@@ -347,10 +347,14 @@ BOOST_AUTO_TEST_CASE(planar_checker_as_pov_checker) {
   floor.textures.push_back(t);
   add_mesh(scene, test::ground(-5, -5, 5, 5), floor);
   const std::string text = exported(scene);
-  const std::smatch m = require_match(text, R"(checker rgbt[^>]*>, rgbt[^>]*> scale <([^>]*)> translate <([^>]*)>)");
+  const std::smatch m =
+      require_match(text, R"(checker rgbt <([^,]+),[^>]*>, rgbt <([^,]+),[^>]*> scale <([^>]*)> translate <([^>]*)>)");
+  // Colour 1 = C·color_a (where the weight is 0), colour 2 = C·color_b (red channels).
+  BOOST_TEST(std::stod(m[1]) == floor.color[0] * t.color_a[0]);
+  BOOST_TEST(std::stod(m[2]) == floor.color[0] * t.color_b[0]);
   V S, T;
   {
-    std::stringstream a(m[1].str()), b(m[2].str());
+    std::stringstream a(m[3].str()), b(m[4].str());
     std::string item;
     for (int k = 0; k < 3; ++k) {
       std::getline(a, item, ',');
