@@ -1,5 +1,5 @@
-// The POV-Ray export (trace/povray.h) of any input, for bench/trace.sh until `sciagraph trace
-// --povray` exists: the scene's camera (else the "perspective" preset) at the given size, the
+// The POV-Ray export (trace/povray.h) of any input, for bench/trace.sh while `sciagraph trace
+// --povray` writes none: the scene's camera (else the "perspective" preset) at the given size, the
 // scene's lights plus --sun-angles, the ray tracer's default depth and weight threshold.
 // Usage: pov_export INPUT OUT.pov [--width W] [--height H] [--camera PRESET] [--sun-angles AZ,ALT]...
 //                   [--depth N] [--min-weight W] [--samples N]

@@ -7,6 +7,7 @@
 //  * the poly coefficients of a tilted torus, read in POV-Ray's documented quartic order (the
 //    table of the quartic object, written out below, not pov_poly_order), reproduce Q;
 //  * a point light's fade gives 1/(d + d0) at every distance; a sphere preset is a POV sphere;
+//    a planar checker is POV's checker with the same cells and colours;
 //  * POV-Ray renders the lecture scene at 32×24, and an asymmetric scene with the red box on the
 //    side (and at the pixel) the camera says.
 #include "sciagraph/trace/povray.h"
@@ -16,6 +17,7 @@
 #include "sciagraph/io/png.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/shade/pixel_camera.h"
+#include "sciagraph/shade/texture.h"
 #include "sciagraph/view/camera.h"
 
 #include <boost/test/unit_test.hpp>
@@ -332,38 +334,93 @@ BOOST_AUTO_TEST_CASE(point_light_fade_and_sphere_preset) {
   BOOST_TEST(text.find("interior { ior 1.5 }") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(planar_checker_as_pov_checker) {
+  // POV's checker at the inverse of the written transform (scale S, then translate t: the pattern
+  // is evaluated at (p − t)/S) picks colour 2 exactly where shade::checker's weight is 1.
+  Scene scene;
+  Material floor;
+  TextureSpec t;
+  t.source = "checker";
+  t.mapping = "planar";
+  t.scale = {0.5, 2};
+  t.offset = {0.25, -0.75};
+  floor.textures.push_back(t);
+  add_mesh(scene, test::ground(-5, -5, 5, 5), floor);
+  const std::string text = exported(scene);
+  const std::smatch m =
+      require_match(text, R"(checker rgbt <([^,]+),[^>]*>, rgbt <([^,]+),[^>]*> scale <([^>]*)> translate <([^>]*)>)");
+  // Colour 1 = C·color_a (where the weight is 0), colour 2 = C·color_b (red channels).
+  BOOST_TEST(std::stod(m[1]) == floor.color[0] * t.color_a[0]);
+  BOOST_TEST(std::stod(m[2]) == floor.color[0] * t.color_b[0]);
+  V S, T;
+  {
+    std::stringstream a(m[3].str()), b(m[4].str());
+    std::string item;
+    for (int k = 0; k < 3; ++k) {
+      std::getline(a, item, ',');
+      S[k] = std::stod(item);
+      std::getline(b, item, ',');
+      T[k] = std::stod(item);
+    }
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int n = 0; n < 500; ++n) {
+    const V p(u(rng), u(rng), n % 2 ? 0.0 : -1e-9);  // on the floor, and a hair below it
+    const V q = (p - T).cwiseQuotient(S);
+    const long long parity =
+        static_cast<long long>(std::floor(q.x()) + std::floor(q.y()) + std::floor(q.z())) & 1;
+    const double w = shade::checker(t.scale[0] * p.x() + t.offset[0], t.scale[1] * p.y() + t.offset[1]);
+    BOOST_TEST(static_cast<double>(parity) == w, "at (" << p.x() << ", " << p.y() << ")");
+  }
+}
+
 BOOST_AUTO_TEST_CASE(povray_puts_the_box_where_the_camera_says) {
   if (!have_povray()) {
     BOOST_TEST_MESSAGE("povray not on PATH: the handedness render is skipped");
     return;
   }
   // A red box right of the view centre, seen from the south (−y) with z up: a mirrored export
-  // would put it in the left half.
+  // would put it in the left half, where the black box is.
   Scene scene;
   Material red;
   red.color = {1, 0, 0};
   red.kt = 1;
   red.kr = 0;
   add_mesh(scene, test::box(1.5, -0.5, -0.5, 2.5, 0.5, 0.5, "red"), red);
-  CameraSpec spec;
-  spec.eye = {0, -10, 0};
-  spec.target = {0, 0, 0};
-  spec.up = {0, 0, 1};
-  spec.fov_deg = 40;
-  spec.width = 64;
-  spec.height = 48;
-  const Camera cam = make_camera(spec);
-  test::TempDir dir("povray-hand");
-  TraceOptions opt;
-  opt.background = {0, 0, 0};
-  const io::LoadedImage img = run_povray(temp_pov(dir, scene, cam, opt), "");
-  BOOST_REQUIRE_EQUAL(img.width, 64);
-  const auto at = cam.to_pixel(cam.image(Point3(2, -0.5, 0)));  // the front face's centre
-  const int x = static_cast<int>(at[0]), y = static_cast<int>(at[1]);
-  BOOST_TEST(x > 32);
-  BOOST_TEST(img.at(x, y, 0) > 0.9f);
-  BOOST_TEST(img.at(x, y, 1) < 0.1f);
-  BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is background
+  // A black box as far left, so that the parallel camera (centred on the scene) has the red box
+  // right of its centre too.
+  Material black;
+  black.kt = black.kr = 0;
+  add_mesh(scene, test::box(-2.5, -0.5, -0.5, -1.5, 0.5, 0.5, "black"), black);
+  for (const bool parallel : {false, true}) {
+    CameraSpec spec;
+    spec.eye = {0, -10, 0};
+    spec.target = {0, 0, 0};
+    spec.up = {0, 0, 1};
+    spec.fov_deg = 40;
+    if (parallel) {  // POV's orthographic camera, its location moved back behind the scene
+      spec.type = CameraSpec::Type::Parallel;
+      spec.direction = {0, 1, 0};
+      spec.ortho_height = 6;
+    }
+    spec.width = 64;
+    spec.height = 48;
+    const Camera cam = make_camera(spec, &scene);
+    test::TempDir dir("povray-hand");
+    TraceOptions opt;
+    opt.background = {0, 0, 0};
+    const io::LoadedImage img = run_povray(temp_pov(dir, scene, cam, opt), "");
+    BOOST_REQUIRE_EQUAL(img.width, 64);
+    const auto at = cam.to_pixel(cam.image(Point3(2, -0.5, 0)));  // the front face's centre
+    const int x = static_cast<int>(at[0]), y = static_cast<int>(at[1]);
+    BOOST_TEST_CONTEXT((parallel ? "parallel" : "perspective")) {
+      BOOST_TEST(x > 32);
+      BOOST_TEST(img.at(x, y, 0) > 0.9f);
+      BOOST_TEST(img.at(x, y, 1) < 0.1f);
+      BOOST_TEST(img.at(64 - 1 - x, y, 0) < 0.1f);  // the mirrored pixel is the black box
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
