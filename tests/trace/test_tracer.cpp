@@ -18,6 +18,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -190,18 +191,20 @@ BOOST_AUTO_TEST_CASE(no_acne_under_grazing_light) {
 
 // The pruning bound: each branch not cast would have added its weight times a radiance of at most
 // max_local_radiance, so two traces differ per pixel by at most the sum of their pruned weights
-// times that bound. Two facing mirrors make long trees; a weight threshold of 0.05 prunes many.
+// times that bound. In a room of mirrors the trees are long; a weight threshold of 0.5 prunes them.
 BOOST_AUTO_TEST_CASE(pruning_changes_pixels_within_its_bound) {
+  // A closed room of mirrors (faces turned inward), a block and a lamp inside: every ray bounces
+  // until the tree stops it.
   Scene s;
   Material mirror = flat_material(0.1, 0.3, {0.9, 0.8, 0.7});
   mirror.mirror = 0.85;
-  add_mesh(s, test::ground(0, 0, 10, 10, 0), mirror);
-  Material ceiling = mirror;
-  add_mesh(s, test::ground(0, 0, 10, 10, 3, /*down=*/true), ceiling);
+  RawMesh room = test::box(0, 0, 0, 10, 10, 3, "mirror room");
+  for (auto& f : room.faces) std::reverse(f.begin(), f.end());
+  add_mesh(s, room, mirror);
   add_mesh(s, test::box(4, 4, 0, 6, 6, 1.5, "block"), flat_material(0.2, 0.6, {0.2, 0.6, 0.9}));
   s.lights.push_back(point_light({5, 2, 2.5}, 3.0));
   CameraSpec c;
-  c.eye = {-4, 5, 1.5};
+  c.eye = {1, 5, 1.5};
   c.target = {5, 5, 1.2};
   c.up = {0, 0, 1};
   c.fov_deg = 60;
@@ -212,7 +215,7 @@ BOOST_AUTO_TEST_CASE(pruning_changes_pixels_within_its_bound) {
   deep.max_depth = 24;
   deep.min_weight = 0;
   pruned.max_depth = 24;
-  pruned.min_weight = 0.05;
+  pruned.min_weight = 0.5;  // 0.85^5 < 0.5: the fifth bounce between the mirrors is not cast
   const auto a = trace::trace(s, cam, deep), b = trace::trace(s, cam, pruned);
   BOOST_TEST(b.stats.pruned_weight > 0);
   BOOST_TEST(b.stats.rays() < a.stats.rays());

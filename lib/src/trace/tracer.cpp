@@ -59,6 +59,9 @@ Vec3 unit(const Vec3& v) {
 // A face in doubles (the threads read only these).
 struct FaceT {
   Vec3 n{0, 0, 1};  // unit front normal
+  double c = 0;     // n·X on the face's plane
+  double c_tol = 0; // the rounding of n·X − c at the face's points (see on_plane)
+  bool cull_back = false;  // an opaque one-sided face of a closed solid: its back never occludes
   const Material* mat = nullptr;
   bool two_sided = false;
   bool textured = false;
@@ -126,9 +129,14 @@ struct Tracer {
       const Face& f = scene.faces[i];
       FaceT& ft = faces[i];
       ft.n = unit(to_vec(f.normal));
+      ft.c = ft.n.dot(to_vec(f.vertices[0]));
+      double extent = 0;
+      for (const Point3& p : f.vertices) extent = std::max(extent, to_vec(p).lpNorm<Eigen::Infinity>());
+      ft.c_tol = 1e-12 * (extent + 1);
       ft.mat = &scene.material_of(f);
       ft.two_sided = ft.mat->two_sided;
       ft.textured = uses_textures(*ft.mat);
+      ft.cull_back = !ft.two_sided && ft.mat->kp <= 0 && scene.solids[static_cast<std::size_t>(f.solid)].closed;
       if (ft.textured) ft.uv = shade::fit_face_uv(f);
       any_transparent = any_transparent || ft.mat->kp > 0 ||
                         (ft.textured && std::any_of(ft.mat->textures.begin(), ft.mat->textures.end(), [](const TextureSpec& ts) {
@@ -193,6 +201,41 @@ struct Tracer {
     st.seconds_build = since(t0);
   }
 
+  // Does point X lie on face f's plane, to within the rounding of a hit point there?
+  // (c_tol: 1e-12 of the coordinates' magnitude, some 4,000 roundings of the hit point o + t·d and
+  // of n·X.)
+  bool on_plane(const FaceT& f, const Vec3& X) const { return std::abs(f.n.dot(X) - f.c) <= f.c_tol; }
+
+  // Where a secondary ray starts: the point and the normal of the face (or surface) it leaves.
+  struct Origin {
+    Vec3 p, n;
+  };
+  Origin origin_of(const Vec3& X, const Hit& h) const {
+    return {X, h.face >= 0 ? faces[static_cast<std::size_t>(h.face)].n : surfaces->normal(h.surface, X)};
+  }
+
+  // The closest hit that counts: past the back faces of closed opaque solids (never the first
+  // thing seen or an occluder, as in the exact passes) and, for a ray leaving a surface point, past
+  // the root at its origin on a neighbouring face: a ray from X meets the plane of a face G that
+  // holds X only at X itself, and when it leaves G's plane to the same side as it leaves its
+  // origin face's (d·n_G and d·n_F of one sign: coplanar neighbours across an edge, faces meeting
+  // at a vertex) it enters neither — that hit is dropped, as the origin face itself is skipped.
+  // A ray that leaves its face into the front of a face touching it (a glass block standing on
+  // the floor: out of the block's bottom, into the floor) keeps the hit at its origin.
+  Hit closest(RayQuery q, const Origin* origin, Tally& tl) const {
+    const double dn_origin = origin ? q.d.dot(origin->n) : 0;
+    for (int guard = 0;; ++guard) {
+      const Hit h = accel->closest(q, &tl.accel);
+      if (!h.hit() || h.face < 0 || guard > 64) return h;
+      const FaceT& f = faces[static_cast<std::size_t>(h.face)];
+      const double dn = q.d.dot(f.n);
+      const bool culled = f.cull_back && dn > 0;
+      const bool at_origin = origin && ((dn > 0 && dn_origin > 0) || (dn < 0 && dn_origin < 0)) && on_plane(f, origin->p);
+      if (!culled && !at_origin) return h;
+      q.tmin = h.t;
+    }
+  }
+
   const Material& material_of(const Hit& h) const {
     return h.face >= 0 ? *faces[static_cast<std::size_t>(h.face)].mat : surfaces->surface(h.surface).material;
   }
@@ -212,16 +255,19 @@ struct Tracer {
       q.tmax = 1;
     }
     ++tl.shadow;
-    if (!any_transparent) return accel->occluded(q, &tl.accel) ? 0.0 : 1.0;
+    // Opaque scenes: the any-hit query, confirmed by the filtered closest hit when it says blocked.
+    if (!any_transparent && !accel->occluded(q, &tl.accel)) return 1.0;
     double T = 1;
+    Origin origin = origin_of(X, from);
     for (int guard = 0; guard < 1000; ++guard) {
-      const Hit h = accel->closest(q, &tl.accel);
+      const Hit h = closest(q, &origin, tl);
       if (!h.hit()) return T;
       const double kp = material_of(h).kp;
       if (kp <= 0) return 0;
       T *= kp;
       // Go on from the crossing: the remaining segment toward the light.
       const Vec3 Y = q.o + h.t * q.d;
+      origin = origin_of(Y, h);
       q.o = Y;
       q.skip_face = h.face;
       q.origin_surface = h.surface;
@@ -239,9 +285,9 @@ struct Tracer {
   // Radiance along the ray (o, unit d) of tree level `depth` and weight `weight`; `prim` (primary
   // rays only) receives the hit face and lit flags; `pruned` sums the weights of branches not cast.
   Rgb radiance(const RayQuery& q, int depth, double weight, Tally& tl, double& pruned, Primary* prim,
-               const Vec3* dpdx_dir = nullptr, const Vec3* dpdy_dir = nullptr) const {
+               const Vec3* dpdx_dir = nullptr, const Vec3* dpdy_dir = nullptr, const Origin* origin = nullptr) const {
     ++tl.rays[static_cast<std::size_t>(depth)];
-    const Hit h = accel->closest(q, &tl.accel);
+    const Hit h = closest(q, origin, tl);
     if (!h.hit()) {
       ++tl.misses;
       return background;
@@ -364,7 +410,8 @@ struct Tracer {
       c.tmax = kInf;
       c.skip_face = h.face;
       c.origin_surface = h.surface;
-      I += w * radiance(c, depth + 1, cw, tl, pruned, nullptr);
+      const Origin org{X, ng};
+      I += w * radiance(c, depth + 1, cw, tl, pruned, nullptr, nullptr, nullptr, &org);
     };
     child(wr, reflect(q.d, nv));
     if (can_refract) child(wt, dt);
@@ -377,8 +424,10 @@ struct Tracer {
     RayQuery q;
     q.o = o;
     q.d = unit(d);
+    Tally tl;
+    Origin org;
     for (int k = 0; k < max_hits; ++k) {
-      const Hit h = accel->closest(q);
+      const Hit h = closest(q, k > 0 ? &org : nullptr, tl);
       if (!h.hit()) break;
       PathPoint pp;
       pp.p = q.o + h.t * q.d;
@@ -401,6 +450,7 @@ struct Tracer {
       }
       pp.d_out = unit(dt);
       out.push_back(pp);
+      org = {pp.p, ng};
       q.o = pp.p;
       q.d = pp.d_out;
       q.skip_face = h.face;
