@@ -95,7 +95,9 @@ def glass():
                       "k_psi": "fresnel", "color": [0.85, 0.95, 0.9]},
         },
         "meshes": [plane("floor", -5, -4, 5, 5, 0, "floor"),
-                   box("slab", [-3, -0.2, 0], [-0.5, 0.2, 2], "glass")],
+                   # 2 cm above the floor: a glass face coincident with the floor would leave the
+                   # order of the two hits to rounding (docs/trace.md, "Coincident faces").
+                   box("slab", [-3, -0.2, 0.02], [-0.5, 0.2, 2], "glass")],
         "surfaces": [{"name": "glass sphere", "type": "sphere", "centre": [1.8, 0.5, 1.0], "radius": 1.0,
                       "material": "glass", "tessellation": 16}],
         "lights": lights(160, 50, [0, -4, 4]),
@@ -165,7 +167,8 @@ def mirrors():
              "tessellation": 12},
         ],
         "lights": lights(200, 50, [0, -2.5, 3]),
-        "camera": camera([0.8, -7, 2.2], [0, 0, 1.0]),
+        # From beside the west mirror toward the east one: the reflections of reflections show.
+        "camera": camera([-2.4, -4.6, 1.7], [2.6, 0.6, 1.0]),
     }
 
 
