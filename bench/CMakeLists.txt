@@ -21,6 +21,3 @@ target_include_directories(trace_rays PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(trace_rays PRIVATE SCIAGRAPH_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(trace_rays PRIVATE sciagraph::sciagraph Threads::Threads ${SCIAGRAPH_MALLOC_LIB})
 
-# The POV-Ray export of any input, for bench/trace.sh until `sciagraph trace --povray` lands.
-add_executable(pov_export pov_export.cpp)
-target_link_libraries(pov_export PRIVATE sciagraph::sciagraph)

@@ -3,8 +3,7 @@
 # a 1,000-box city at 1024×768, the same depth (5), weight threshold (10⁻³), lights and camera,
 # one ray per pixel. Each scene: `sciagraph trace SCENE -o OUT --povray` (the whole process, which
 # also writes OUT/scene.pov through trace/povray.h), then `povray OUT/scene.ini +WT2` (the whole
-# process: parse, bounding, trace, PNG). Both at 2 threads. While `trace --povray` writes no
-# scene.pov yet, bench/pov_export (a build with -DSCIAGRAPH_BUILD_BENCH=ON) writes it, untimed.
+# process: parse, bounding, trace, PNG). Both at 2 threads.
 # Prints a table and writes docs/bench/trace.csv.
 #   bash bench/trace.sh [BUILD_DIR] [--quick]     (--quick: 256×192)
 # POV-Ray is Debian's povray, an optional bench package (installed here, never by CI).
@@ -13,7 +12,6 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 quick=${2:-}
 sg=$build/tools/sciagraph
-exporter=$build/bench/pov_export
 width=1024 height=768
 [ "$quick" = --quick ] && { width=256; height=192; }
 threads=2
@@ -34,7 +32,6 @@ run() {  # name input [extra args: --camera P, --sun-angles A,B ...]
   "$sg" trace "$input" -o "$dir" --povray --width "$width" --height "$height" --threads "$threads" "$@" > "$dir/trace.log"
   t1=$(now)
   sg_s=$(python3 -c "print(round($t1 - $t0, 3))")
-  [ -f "$dir/scene.pov" ] || "$exporter" "$input" "$dir/scene.pov" --width "$width" --height "$height" "$@" > "$dir/export.log"
   t0=$(now)
   povray "$dir/scene.ini" +WT$threads > "$dir/povray.log" 2>&1
   t1=$(now)
@@ -66,4 +63,34 @@ run city1000 "$out/city1000.obj" --camera perspective --sun-angles 135,40 --sun-
 mkdir -p "$here/docs/bench"
 cp "$csv" "$here/docs/bench/trace.csv"
 column -s, -t < "$csv"
+
+# The acceleration structures inside the tracer (the whole command, --depth 0: primary rays and
+# their shadow rays): the 1,000-box city with Embree, the own BVH and bounding spheres only, 1 and
+# 2 threads; and primary rays alone (no lights: one closest-hit query and the ambient term per pixel).
+accel_csv=$here/docs/bench/trace_accel.csv
+echo "scene,accel,threads,lights,rays,shadow_rays,trace_s,total_s,mrays_per_s" > "$accel_csv"
+accel_run() {  # accel threads lights-args...
+  local accel=$1 th=$2
+  shift 2
+  local log
+  log=$("$sg" trace "$out/city1000.obj" -q -o "$out/accel" --camera perspective --width "$width" --height "$height" \
+        --depth 0 --accel "$accel" --threads "$th" "$@")
+  python3 - "$log" "$accel" "$th" "$#" >> "$accel_csv" <<'PY'
+import re, sys
+log, accel, th, nargs = sys.argv[1:5]
+rays = int(re.search(r"rays per level (\d+)", log).group(1))
+shadow = int(re.search(r"(\d+) shadow rays", log).group(1))
+trace = float(re.search(r"trace ([0-9.e+-]+) s", log).group(1))
+total = float(re.search(r"total ([0-9.e+-]+) s", log).group(1))
+lights = int(nargs) // 2
+print(f"city1000,{accel},{th},{lights},{rays},{shadow},{trace},{total},{round((rays + shadow) / trace / 1e6, 2)}")
+PY
+}
+for th in 1 2; do
+  for accel in embree bvh spheres; do
+    accel_run "$accel" "$th" --sun-angles 135,40 --sun-angles 225,25
+    accel_run "$accel" "$th"
+  done
+done
+column -s, -t < "$accel_csv"
 echo "trace benchmark: $(($(wc -l < "$csv") - 1)) scenes; table in docs/bench/trace.csv; files in $out"
