@@ -19,6 +19,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
 
 namespace sciagraph::tools {
 
@@ -50,6 +51,9 @@ std::string fmt(const char* f, double v) {
 int run(const TraceCmdArgs& a) {
   const auto t0 = Clock::now();
   const shade::RenderOptions enc = render_options(a.encode);
+  if (a.samples < 1 || a.samples > 16) throw InputError("", "--samples", "must be 1..16, got " + std::to_string(a.samples));
+  if (a.depth < 0 || a.depth > 64) throw InputError("", "--depth", "must be 0..64, got " + std::to_string(a.depth));
+  if (!(a.min_weight >= 0 && a.min_weight <= 1)) throw InputError("", "--min-weight", "must be in [0, 1]");
   trace::TraceOptions to;
   to.samples = a.samples;
   to.max_depth = a.depth;
@@ -98,7 +102,9 @@ int run(const TraceCmdArgs& a) {
     const trace::CrossCheck cc = trace::cross_check(scene, camera, vm, res);
     disagree = !cc.agrees();
     check << "; check against the exact map: " << cc.compared << " pixel centres compared, "
-          << cc.face_mismatches << " face and " << cc.lit_mismatches << " shadow disagreements, "
+          << cc.face_mismatches << " face and "
+          << (cc.shadows_compared ? std::to_string(cc.lit_mismatches) + " shadow disagreements, "
+                                  : std::string("no shadows compared (curved surfaces cast them), "))
           << cc.boundary << " boundary pixels (" << fmt("%.2f", 100 * cc.boundary_fraction) << " %, bound "
           << fmt("%.2f", 100 * cc.boundary_bound) << " %; " << cc.boundary_disagreements << " differ), "
           << cc.transparent << " transparent, " << cc.curved << " curved skipped (" << fmt("%.3g s", since(tc)) << ")";

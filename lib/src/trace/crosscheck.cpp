@@ -23,6 +23,8 @@ CrossCheck cross_check(const Scene& scene, const Camera& camera, const VisibleMa
   };
   CrossCheck cc;
   cc.pixels = static_cast<long long>(N);
+  // Curved surfaces cast curved shadows in the tracer and their tessellations' in the exact map.
+  cc.shadows_compared = scene.surfaces.empty();
   for (std::size_t p = 0; p < N; ++p) {
     const int ri = rp.region[p];
     const int ef = ri >= 0 ? map.regions[static_cast<std::size_t>(ri)].face : -1;
@@ -31,7 +33,7 @@ CrossCheck cross_check(const Scene& scene, const Camera& camera, const VisibleMa
     const bool transparent = tf >= 0 && scene.material_of(scene.faces[static_cast<std::size_t>(tf)]).kp > 0;
     if (rp.boundary[p]) {
       ++cc.boundary;
-      if (ef != tf || el != res.lit[p]) ++cc.boundary_disagreements;
+      if (ef != tf || (cc.shadows_compared && el != res.lit[p])) ++cc.boundary_disagreements;
       continue;
     }
     if (transparent) {
@@ -44,7 +46,7 @@ CrossCheck cross_check(const Scene& scene, const Camera& camera, const VisibleMa
     }
     ++cc.compared;
     if (ef != tf) ++cc.face_mismatches;
-    else if (el != res.lit[p]) ++cc.lit_mismatches;
+    else if (cc.shadows_compared && el != res.lit[p]) ++cc.lit_mismatches;
   }
   cc.boundary_fraction = N ? static_cast<double>(cc.boundary) / static_cast<double>(N) : 0;
   cc.boundary_bound = N ? rp.boundary_cells_bound / static_cast<double>(N) : 0;

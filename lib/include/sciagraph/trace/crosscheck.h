@@ -10,7 +10,9 @@
 // exact shadow-ray semantics) gives it. On boundary pixels a float ray may land on either side; they
 // are counted, not compared. Pixels where the tracer sees a transparent face first (kp > 0: the
 // exact map puts those in overlays, straight through) are skipped and counted, and so are pixels
-// of algebraic surfaces (the tracer hits the surface, the exact map its tessellation).
+// of algebraic surfaces (the tracer hits the surface, the exact map its tessellation); in a scene
+// with algebraic surfaces the lit flags are not compared at all (the surfaces' shadows are curved
+// in the tracer, their tessellations' polygonal in the exact map): `shadows_compared` says so.
 // Output: the counts and fractions; `boundary_fraction` ≤ `boundary_bound` (from the boundary's
 // length, render/raster.h) always.
 #pragma once
@@ -34,6 +36,7 @@ struct CrossCheck {
   long long boundary_disagreements = 0;  ///< boundary pixels where the two differ (allowed)
   double boundary_fraction = 0;  ///< boundary / pixels
   double boundary_bound = 0;     ///< Σ edges (|dx| + 2|dy| + 6) / pixels ≥ boundary_fraction
+  bool shadows_compared = true;  ///< false in scenes with algebraic surfaces (see the contract)
   bool agrees() const { return face_mismatches == 0 && lit_mismatches == 0; }
 };
 
