@@ -84,6 +84,18 @@ void fill_even_odd(const std::vector<Ring>& rings, int W, int H, Span&& span) {
   }
 }
 
+// The rings of a visible region (outer boundary, then holes) in pixel coordinates, appended.
+void region_rings(const Camera& camera, const VisibleRegion& reg, std::vector<Ring>& rings) {
+  auto add = [&](const Polygon2& ring) {
+    Ring r;
+    r.reserve(ring.size());
+    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) r.push_back(camera.to_pixel(*v));
+    rings.push_back(std::move(r));
+  };
+  add(reg.image.outer_boundary());
+  for (auto h = reg.image.holes_begin(); h != reg.image.holes_end(); ++h) add(*h);
+}
+
 using shading::diffuse;
 using shading::to_byte;
 
@@ -265,12 +277,6 @@ Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap&
   std::vector<int> shade_of(scene.faces.size(), -1);
   std::vector<shading::FaceShade> shades;
 
-  auto to_pixels = [&](const Polygon2& ring) {
-    Ring r;
-    r.reserve(ring.size());
-    for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) r.push_back(camera.to_pixel(*v));
-    return r;
-  };
   std::vector<Ring> rings;
   for (const VisibleRegion& reg : map.regions) {
     if (reg.face < 0 || reg.face >= static_cast<int>(scene.faces.size()))
@@ -283,8 +289,7 @@ Image rasterize_view(const Scene& scene, const Camera& camera, const VisibleMap&
     }
     const std::array<std::uint8_t, 3> c = shades[si].bytes(reg.lit);
     rings.clear();
-    rings.push_back(to_pixels(reg.image.outer_boundary()));
-    for (auto h = reg.image.holes_begin(); h != reg.image.holes_end(); ++h) rings.push_back(to_pixels(*h));
+    region_rings(camera, reg, rings);
     fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
       std::uint8_t* out = &img.rgb[(static_cast<std::size_t>(row) * W + c0) * 3];
       for (int x = c0; x < c1; ++x, out += 3) {
@@ -311,13 +316,7 @@ RegionPixels region_pixels(const Camera& camera, const VisibleMap& map) {
   for (std::size_t ri = 0; ri < map.regions.size(); ++ri) {
     const VisibleRegion& reg = map.regions[ri];
     rings.clear();
-    auto add = [&](const Polygon2& ring) {
-      Ring r;
-      for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) r.push_back(camera.to_pixel(*v));
-      rings.push_back(std::move(r));
-    };
-    add(reg.image.outer_boundary());
-    for (auto h = reg.image.holes_begin(); h != reg.image.holes_end(); ++h) add(*h);
+    region_rings(camera, reg, rings);
     fill_even_odd(rings, W, H, [&](int row, int c0, int c1) {
       int* o = &out.region[static_cast<std::size_t>(row) * W + c0];
       for (int x = c0; x < c1; ++x) *o++ = static_cast<int>(ri);

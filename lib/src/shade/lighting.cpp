@@ -52,25 +52,37 @@ double torrance_sparrow_numerator(const SurfacePoint& s, const Vec3& l, double n
 
 }  // namespace
 
-LightSample sample_light(const Light& light, const Vec3& p) {
-  LightSample out;
+LightD light_in_doubles(const Light& light) {
+  LightD out;
+  out.sun = light.is_sun();
   out.radiance = light.intensity * to_rgb(light.color);
-  if (light.is_sun()) {
-    out.sun = true;
+  if (out.sun) {
     const Vec3 d{to_double(light.direction.x()), to_double(light.direction.y()), to_double(light.direction.z())};
     const double len = d.norm();
     out.l = len > 0 ? Vec3(d / len) : Vec3(0, 0, 1);
+  } else {
+    out.position = {to_double(light.position.x()), to_double(light.position.y()), to_double(light.position.z())};
+  }
+  return out;
+}
+
+LightSample sample_light(const LightD& light, const Vec3& p) {
+  LightSample out;
+  out.radiance = light.radiance;
+  out.sun = light.sun;
+  if (light.sun) {
+    out.l = light.l;
     out.distance = 0;
     return out;
   }
-  out.sun = false;
-  const Vec3 q{to_double(light.position.x()), to_double(light.position.y()), to_double(light.position.z())};
-  const Vec3 d = q - p;
+  const Vec3 d = light.position - p;
   out.distance = d.norm();
   // A light at p itself has no direction: l = +z, the header's default (d = 0 then).
   out.l = out.distance > 0 ? Vec3(d / out.distance) : Vec3(0, 0, 1);
   return out;
 }
+
+LightSample sample_light(const Light& light, const Vec3& p) { return sample_light(light_in_doubles(light), p); }
 
 SurfacePoint surface_from(const Material& mat) {
   SurfacePoint s;

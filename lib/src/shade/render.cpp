@@ -47,15 +47,6 @@ using Ring = std::vector<Pt>;
 Vec3 to_vec(const Point3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
 Vec3 to_vec(const Vector3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
 
-// A light in doubles, read by the shading threads: they must not touch exact numbers (Epeck's
-// lazy numbers are not thread-safe in this build, and even a copy changes a reference count).
-struct LightD {
-  bool sun = true;
-  LightSample sun_sample;  // suns: the same everywhere
-  Vec3 position{0, 0, 0};  // point lights
-  Rgb radiance{1, 1, 1};
-};
-
 // A visible face in doubles.
 struct FaceD {
   int face = -1;
@@ -326,29 +317,10 @@ struct Renderer {
     return s;
   }
 
-  // sample_light's point-light case, in doubles only.
-  static LightSample light_at(const LightD& L, const Vec3& X) {
-    if (L.sun) return L.sun_sample;
-    LightSample s;
-    s.sun = false;
-    const Vec3 d = L.position - X;
-    s.distance = d.norm();
-    s.l = s.distance > 0 ? Vec3(d / s.distance) : Vec3(0, 0, 1);
-    s.radiance = L.radiance;
-    return s;
-  }
-
+  // The lights in doubles (shade/lighting.h LightD); the map's shadow maps name the lights their
+  // flags refer to (VisibleMap::shadows[k].light).
   void prepare_lights() {
-    for (const Light& l : scene.lights) {
-      LightD d;
-      d.sun = l.is_sun();
-      const LightSample s = sample_light(l, Vec3(0, 0, 0));
-      if (d.sun) d.sun_sample = s;
-      d.radiance = s.radiance;
-      if (!d.sun) d.position = to_vec(l.position);
-      lights.push_back(d);
-    }
-    // The map's shadow maps name the lights their flags refer to (VisibleMap::shadows[k].light).
+    for (const Light& l : scene.lights) lights.push_back(light_in_doubles(l));
   }
 
   int prepare_face(int fi, const VertexNormals* vn) {
@@ -373,7 +345,7 @@ struct Renderer {
     if (opt.shading == Shading::Flat) {
       const SurfacePoint s = surface(fd, fd.centroid, n);
       fd.flat_ambient = ambient_term(s, set);
-      for (int k = 0; k < L; ++k) fd.flat_light.push_back(light_term(s, light_at(lights[light_of(k)], fd.centroid), set));
+      for (int k = 0; k < L; ++k) fd.flat_light.push_back(light_term(s, sample_light(lights[light_of(k)], fd.centroid), set));
     } else {
       // Corner attributes: Gouraud = ambient (colour factored out), per light diffuse and
       // specular; Phong = the corner normal.
@@ -398,7 +370,7 @@ struct Renderer {
           const Rgb amb = ambient_term(s, set);
           at.insert(at.end(), {amb[0], amb[1], amb[2]});
           for (int k = 0; k < L; ++k) {
-            const LightSample ls = light_at(lights[light_of(k)], X);
+            const LightSample ls = sample_light(lights[light_of(k)], X);
             const Rgb d = diffuse_term(s, ls, set), sp = specular_term(s, ls, set);
             at.insert(at.end(), {d[0], d[1], d[2], sp[0], sp[1], sp[2]});
           }
@@ -565,7 +537,7 @@ struct Renderer {
       const double w = rd.factor[static_cast<std::size_t>(k)];
       if (!(w > 0)) continue;
       const Vec3 at = opt.shading == Shading::Flat ? fd.centroid : X;
-      c += w * light_term(s, light_at(lights[light_of(k)], at), set);
+      c += w * light_term(s, sample_light(lights[light_of(k)], at), set);
     }
     return c;
   }

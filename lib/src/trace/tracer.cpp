@@ -68,13 +68,16 @@ struct FaceT {
   shade::FaceUv uv;
 };
 
-// A light in doubles.
-struct LightT {
-  bool sun = true;
-  Vec3 l{0, 0, 1};         // suns: unit toward the sun
-  Vec3 position{0, 0, 0};  // point lights
-  Rgb radiance{1, 1, 1};
-};
+// The transmitted direction at an interface of index r, the ray arriving on the front (entering:
+// 1 → r) or the back (leaving: r → 1) with nv the normal on its side: unbent for r = 1 (a thin
+// sheet), Snell's otherwise; false under total internal reflection.
+bool transmitted(const Vec3& d, const Vec3& nv, bool front, double r, Vec3& dt) {
+  if (r == 1.0) {
+    dt = d;
+    return true;
+  }
+  return refract(d, nv, front ? 1.0 : r, front ? r : 1.0, dt);
+}
 
 // Per-thread tallies, summed at the end.
 struct Tally {
@@ -99,7 +102,7 @@ struct Tracer {
   shade::PixelCamera pc;
   shade::LightingSettings set;
   std::vector<FaceT> faces;
-  std::vector<LightT> lights;
+  std::vector<shade::LightD> lights;
   Rgb background{1, 1, 1};
   bool any_transparent = false;
   double parallel_back = 0;  // parallel cameras: how far behind the window plane rays start
@@ -147,16 +150,9 @@ struct Tracer {
   }
 
   void prepare_lights() {
-    for (const Light& l : scene.lights) {
-      LightT d;
-      d.sun = l.is_sun();
-      const LightSample s = shade::sample_light(l, Vec3(0, 0, 0));
-      d.radiance = s.radiance;
-      if (d.sun) d.l = s.l;
-      else d.position = to_vec(l.position);
-      lights.push_back(d);
-    }
+    for (const Light& l : scene.lights) lights.push_back(shade::light_in_doubles(l));
   }
+
 
   // The scene's box: faces and the surfaces' own bounds (those without one are clipped to it).
   std::array<double, 6> scene_box() const {
@@ -242,7 +238,7 @@ struct Tracer {
 
   // Fraction of light `li` reaching X (leaving the hit `from`): 0 behind an opaque face, the
   // product of kp of the transparent ones crossed.
-  double transmission(const Vec3& X, const Hit& from, const LightT& L, Tally& tl) const {
+  double transmission(const Vec3& X, const Hit& from, const shade::LightD& L, Tally& tl) const {
     RayQuery q;
     q.o = X;
     q.skip_face = from.face;
@@ -338,17 +334,8 @@ struct Tracer {
     Rgb I0 = shade::ambient_term(s, set);
     std::uint32_t lit = 0;
     for (std::size_t li = 0; li < lights.size(); ++li) {
-      const LightT& L = lights[li];
-      LightSample ls;
-      ls.sun = L.sun;
-      ls.radiance = L.radiance;
-      if (L.sun) {
-        ls.l = L.l;
-      } else {
-        const Vec3 dl = L.position - X;
-        ls.distance = dl.norm();
-        ls.l = ls.distance > 0 ? Vec3(dl / ls.distance) : Vec3(0, 0, 1);
-      }
+      const shade::LightD& L = lights[li];
+      LightSample ls = shade::sample_light(L, X);
       const double nl = ls.l.dot(ng);
       // The exact passes' rule: a one-sided face is lit only on its front; a two-sided one on
       // either side.
@@ -371,21 +358,16 @@ struct Tracer {
     const double kp = std::clamp(s.kp, 0.0, 1.0), mu = std::clamp(mat->mirror, 0.0, 1.0);
     if (kp <= 0 && mu <= 0) return I0;
     const double r = mat->refractive_index;
-    const double n1 = front ? 1.0 : r, n2 = front ? r : 1.0;
-    const double cos_i = std::min(1.0, -q.d.dot(nv));
     double F = 0;
     Vec3 dt;
     bool can_refract = true;
     if (kp > 0) {
-      F = r == 1.0 ? 0.0 : shade::fresnel_dielectric(cos_i, n2 / n1);
-      if (r == 1.0) {
-        dt = q.d;
-      } else {
-        can_refract = refract(q.d, nv, n1, n2, dt);
-        if (!can_refract) {
-          F = 1;
-          ++tl.tir;
-        }
+      const double eta = front ? r : 1.0 / r;  // n2 / n1 at the interface
+      F = r == 1.0 ? 0.0 : shade::fresnel_dielectric(std::min(1.0, -q.d.dot(nv)), eta);
+      can_refract = transmitted(q.d, nv, front, r, dt);
+      if (!can_refract) {
+        F = 1;
+        ++tl.tir;
       }
     }
     const double wl = (1 - kp) * (1 - mu), wr = (1 - kp) * mu + kp * F, wt = kp * (1 - F);
@@ -442,9 +424,8 @@ struct Tracer {
         out.push_back(pp);
         break;
       }
-      const double r = m.refractive_index, n1 = front ? 1.0 : r, n2 = front ? r : 1.0;
-      Vec3 dt = q.d;
-      if (r != 1.0 && !refract(q.d, nv, n1, n2, dt)) {
+      Vec3 dt;
+      if (!transmitted(q.d, nv, front, m.refractive_index, dt)) {
         pp.tir = true;
         dt = reflect(q.d, nv);
       }
@@ -472,7 +453,7 @@ struct Tracer {
         const double f0 = shade::fresnel_dielectric(1.0, m.refractive_index);
         kz = f0 > 0 ? m.kz / f0 : m.kz;
       }
-      for (const LightT& L : lights) {
+      for (const shade::LightD& L : lights) {
         const double a = L.sun ? 1.0 : set.attenuation == shade::Attenuation::Linear ? set.d0 : 0.0;
         if (a <= 0 && !L.sun) return kInf;
         v += L.radiance.maxCoeff() * (m.kr * C + kz * S) / a;

@@ -57,8 +57,20 @@ struct LightSample {
   Rgb radiance{1, 1, 1};    ///< IZ · light colour
 };
 
-/// The light `light` seen from point p (unit l, distance, IZ·colour).
+/// A light in doubles, for the shading and tracing threads (they must not touch exact numbers:
+/// Epeck's lazy numbers are not thread-safe in this build, and even a copy changes a reference
+/// count): converted once in the calling thread by light_in_doubles.
+struct LightD {
+  bool sun = true;
+  Vec3 l{0, 0, 1};         ///< suns: unit vector toward the sun
+  Vec3 position{0, 0, 0};  ///< point lights
+  Rgb radiance{1, 1, 1};   ///< IZ · light colour
+};
+LightD light_in_doubles(const Light& light);
+
+/// The light seen from point p (unit l, distance, IZ·colour); the second form reads doubles only.
 LightSample sample_light(const Light& light, const Vec3& p);
+LightSample sample_light(const LightD& light, const Vec3& p);
 
 /// The material at one surface point (textures already applied by shade/texture.h).
 struct SurfacePoint {
