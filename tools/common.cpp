@@ -1,5 +1,8 @@
 #include "common.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/select.h"
 #include "sciagraph/io/load.h"
@@ -227,6 +230,17 @@ shade::RenderOptions render_options(const RenderArgs& a) {
   if (o.bits != 8 && o.bits != 16) throw InputError("", "--bits", "must be 8 or 16");
   if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InputError("", "--crease", "must be in [0, 180] degrees");
   return o;
+}
+
+int finish(int code) {
+#if defined(__SANITIZE_ADDRESS__)
+  return code;
+#else
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
+#endif
 }
 
 }  // namespace sciagraph::tools

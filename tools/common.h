@@ -30,6 +30,13 @@ struct InputArgs {
 };
 void add_input_options(CLI::App* sub, InputArgs& args);
 
+/// The successful end of a command that holds a big exact scene and maps: flushes the streams and
+/// exits with `code` without running destructors. Freeing the lazy exact numbers of a city (one
+/// allocation per node) took 0.35-0.4 s of the whole command on the 3DBAG tile and on a 10,000-box
+/// city (measured: the process's wall time minus the printed total). Returns `code` normally in
+/// sanitized builds, whose leak check runs at exit.
+int finish(int code);
+
 /// Any input (io/load.h load_input): a scene file, a mesh, a CityJSON or GeoJSON file.
 io::SceneFile load_input(const std::string& path, const InputArgs& args = {});
 

@@ -90,7 +90,7 @@ int run(const ShadowsArgs& a) {
             << (jobs == 1 ? " process" : " processes") << "), writing " << writing << " s, total " << total
             << " s; wrote " << joined(wrote)
             << "\n";
-  return 0;
+  return finish(0);
 }
 
 }  // namespace

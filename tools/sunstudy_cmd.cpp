@@ -172,7 +172,7 @@ int run_sunstudy(const StudyArgs& a) {
             << " h of sun at most; " << standards_summary(std_out) << "reading " << L.seconds << " s, light passes " << st.seconds_light << " s, overlay "
             << st.seconds_overlay + st.seconds_merge << " s (" << st.jobs << (st.jobs == 1 ? " process" : " processes")
             << "), writing " << writing << " s, total " << since(t0) << " s; wrote " << joined(wrote) << "\n";
-  return 0;
+  return finish(0);
 }
 
 struct MergeArgs {

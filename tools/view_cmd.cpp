@@ -97,7 +97,7 @@ int run(const ViewArgs& a) {
             << (vm.from_eye.stats.jobs == 1 ? " process" : " processes") << "), lights " << sec(vm.stats.seconds_lights)
             << ", regions " << sec(vm.stats.seconds_regions) << ", depth order " << sec(t_depth) << ", writing "
             << sec(t_write) << ", total " << sec(total) << "; wrote " << joined(wrote) << "\n";
-  return 0;
+  return finish(0);
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ LightPassInput decode(const std::uint8_t* data, std::size_t size) {
   in.fast.convex_hulls = !(flags & 4);
   in.fast.fast_booleans = !(flags & 8);
   in.fast.early_cover = flags & 16;
+  in.fast.interval_overlaps = !(flags & 128);
   if (flags & 2) in.offset = 1048576.5;  // 2^20 + 1/2: large coordinates, still exact
   for (double& c : in.light) {
     const std::uint8_t b = r.next();
@@ -192,6 +193,7 @@ int fuzz_light_pass_one(const std::uint8_t* data, std::size_t size) {
   generic.parallel = false;
   generic.convex_hulls = false;
   generic.fast_booleans = false;
+  generic.interval_overlaps = false;
   const OcclusionMap slow = compute_shadows(scene, 0, generic);
   check_map(scene, slow, light, "generic");
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
@@ -209,7 +211,7 @@ std::string describe_light_pass_input(const std::uint8_t* data, std::size_t size
   std::ostringstream os;
   os << "{\n  \"version\": 1,\n  \"comment\": \"fuzz_light_pass input; options convex_hulls="
      << in.fast.convex_hulls << " fast_booleans=" << in.fast.fast_booleans
-     << " early_cover=" << in.fast.early_cover << "\",\n  \"meshes\": [";
+     << " early_cover=" << in.fast.early_cover << " interval_overlaps=" << in.fast.interval_overlaps << "\",\n  \"meshes\": [";
   for (std::size_t m = 0; m < in.meshes.size(); ++m) {
     const RawMesh& raw = in.meshes[m];
     os << (m ? "," : "") << "\n    {\"name\": \"" << raw.name << "\",\n     \"vertices\": [";

@@ -2,11 +2,16 @@
 #include "support.h"
 
 #include "sciagraph/core/generate.h"
+#include "light/receiver.h"
+
+#include <CGAL/convex_hull_2.h>
 
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <random>
 
 using namespace sciagraph;
 using namespace sciagraph::test;
@@ -690,6 +695,119 @@ BOOST_AUTO_TEST_CASE(a_200000_vertex_face_under_a_square) {
   BOOST_CHECK(disc.exposed_area.planar == area(s.faces[0].polygon) - 36);
   BOOST_CHECK(disc.area.planar == area(s.faces[0].polygon));
   BOOST_CHECK(disc.state == FaceState::Facing && !s.faces[0].convex && s.faces[0].triangles.size() > 1000);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The interval pre-test of the casts' overlap test (light/receiver.h): where it decides, it must
+// give the exact test's answer; shared scene vertices (equal ids) decide touching neighbours; and
+// the pass gives the same map, occluder lists included, with and without it.
+BOOST_AUTO_TEST_SUITE(interval_overlap_pretest)
+
+namespace {
+
+using detail::IntervalPoint;
+
+std::vector<IntervalPoint> interval_loop(const Polygon2& p, const std::vector<std::ptrdiff_t>& ids = {}) {
+  std::vector<IntervalPoint> out;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const auto& a = CGAL::approx(p[k]);
+    out.push_back({a.x(), a.y(), ids.empty() ? 0 : ids[k]});
+  }
+  return out;
+}
+
+int meet_interval(const std::vector<IntervalPoint>& a, const std::vector<IntervalPoint>& b) {
+  CGAL::Protect_FPU_rounding<true> upward;
+  return detail::convex_interiors_meet_interval(a, b);
+}
+
+Polygon2 hull(const std::vector<Point2>& pts) {
+  std::vector<Point2> h;
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(h));
+  return Polygon2(h.begin(), h.end());
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(decided_answers_are_the_exact_ones) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> small(-6, 6);
+  // Three coordinate kinds: small integers (point intervals, many exact ties), doubles near 1e7
+  // a few ulps apart (point intervals whose products round), thirds (wide intervals).
+  const double big = 1e7, ulp = std::nextafter(big, 2 * big) - big;
+  auto coord = [&](int kind, int v) {
+    if (kind == 0) return FT(v);
+    if (kind == 1) return FT(big + v * ulp);
+    return FT(v) / FT(3);
+  };
+  int decided = 0, undecided = 0, touching = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int kind = trial % 3;
+    auto poly = [&]() {
+      std::vector<Point2> pts;
+      for (int k = 0; k < 4; ++k) pts.emplace_back(coord(kind, small(rng)), coord(kind, small(rng)));
+      return hull(pts);
+    };
+    const Polygon2 a = poly(), b = poly();
+    if (a.size() < 3 || b.size() < 3) continue;
+    const bool exact = detail::convex_interiors_meet(a, b);
+    const int iv = meet_interval(interval_loop(a), interval_loop(b));
+    BOOST_TEST_CONTEXT("trial " << trial) {
+      if (iv == 1) BOOST_CHECK(exact);
+      if (iv == -1) BOOST_CHECK(!exact);
+    }
+    (iv == 0 ? undecided : decided) += 1;
+    // b rebuilt on an edge of a, on its outer side: shares two vertices (ids), never overlaps.
+    const Point2 &s = a[0], &t = a[1];
+    const Point2 out(s.x() + t.x() - a[2].x() + (t.y() - s.y()), s.y() + t.y() - a[2].y() - (t.x() - s.x()));
+    if (CGAL::orientation(s, t, out) != CGAL::RIGHT_TURN) continue;
+    const Polygon2 nb = hull({t, s, out});
+    if (nb.size() != 3) continue;
+    std::vector<std::ptrdiff_t> ida(a.size(), 0), idb(3, 0);
+    ida[0] = 1;
+    ida[1] = 2;
+    for (std::size_t k = 0; k < 3; ++k) idb[k] = nb[k] == s ? 1 : nb[k] == t ? 2 : 0;
+    BOOST_CHECK(!detail::convex_interiors_meet(a, nb));
+    const int shared = meet_interval(interval_loop(a, ida), interval_loop(nb, idb));
+    BOOST_CHECK(shared != 1);
+    if (kind != 1) BOOST_CHECK_EQUAL(shared, -1);  // the shared edge separates, by ids alone
+    touching += shared == -1;
+  }
+  BOOST_TEST_MESSAGE("decided " << decided << ", undecided " << undecided << ", touching decided " << touching);
+  BOOST_CHECK_GT(decided, 1000);
+  BOOST_CHECK_GT(undecided, 10);  // the exact test is still needed at exact ties with wide intervals
+  BOOST_CHECK_GT(touching, 500);
+}
+
+BOOST_AUTO_TEST_CASE(the_map_is_the_exact_tests_map) {
+  RealisticCityOptions o;
+  o.buildings = 12;
+  o.seed = 3;
+  o.triangulate = true;  // neighbouring triangles share vertices: the ids decide their contacts
+  o.one_mesh = true;
+  Scene s = generate_realistic_city(o);
+  s.lights.push_back(sun_from_direction({0.4, -0.7, 0.6}));
+  s.lights.push_back(sun_from_direction({-3, 2, 2}));
+  s.lights.push_back(point_light({37.5, 41.25, 45}));
+  OcclusionOptions exact_only;
+  exact_only.interval_overlaps = false;
+  long long pairs = 0;
+  for (int l = 0; l < 3; ++l) {
+    const OcclusionMap a = compute_shadows(s, l), b = compute_shadows(s, l, exact_only);
+    BOOST_CHECK_EQUAL(a.stats.exact_pairs, b.stats.exact_pairs);
+    pairs += a.stats.exact_pairs;
+    for (std::size_t i = 0; i < s.faces.size(); ++i) {
+      BOOST_TEST_CONTEXT("light " << l << ", face " << i) {
+        BOOST_CHECK(a.faces[i].state == b.faces[i].state);
+        BOOST_CHECK(a.faces[i].hidden_area == b.faces[i].hidden_area);
+        BOOST_CHECK(a.faces[i].exposed_area == b.faces[i].exposed_area);
+        BOOST_CHECK(symmetric_difference_area(a.faces[i].hidden, b.faces[i].hidden) == 0);
+        BOOST_CHECK(a.faces[i].occluders == b.faces[i].occluders);
+      }
+    }
+  }
+  BOOST_CHECK_GT(pairs, 100);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -72,20 +72,23 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
 }
 
 // The same map from the light pass's other code paths: generic per-face casts instead of convex
-// hulls, generic Polygon_set_2 instead of the convex-receiver shortcuts, early stop on cover. The
+// hulls, generic Polygon_set_2 instead of the convex-receiver shortcuts, early stop on cover, the
+// exact overlap test without its interval pre-test. The
 // answers must be identical (states, exact areas, regions as sets), so a bug shows which path.
 void check_paths(const Scene& scene, const OcclusionMap& map, int light, const std::string& where, Sink& sink) {
   struct Alt {
     const char* name;
     OcclusionOptions opt;
   };
-  std::vector<Alt> alts(3);
+  std::vector<Alt> alts(4);
   alts[0].name = "convex_hulls=false";
   alts[0].opt.convex_hulls = false;
   alts[1].name = "fast_booleans=false";
   alts[1].opt.fast_booleans = false;
   alts[2].name = "early_cover=true";
   alts[2].opt.early_cover = true;
+  alts[3].name = "interval_overlaps=false";
+  alts[3].opt.interval_overlaps = false;
   for (const Alt& alt : alts) {
     const OcclusionMap other = compute_shadows(scene, light, alt.opt);
     for (std::size_t i = 0; i < scene.faces.size(); ++i) {

@@ -117,7 +117,10 @@ ExactArea exact_area_of(const std::vector<PolygonWithHoles2>& ps, const FT& scal
   for (std::size_t width = 1; width < terms.size(); width *= 2)
     for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] += terms[i + width];
   const mpq_class twice = terms.empty() ? mpq_class(0) : terms[0];
-  return ExactArea{FT(mpq_class(twice / 2)), scale_sq};
+  // scale_sq as a leaf too: value()'s double then comes from the tightest intervals, the same
+  // whatever was evaluated before (a lazy scale_sq's interval tightens once its exact value is
+  // known, and moved the last digit of irrational areas in summary.json between runs).
+  return ExactArea{FT(mpq_class(twice / 2)), FT(CGAL::exact(scale_sq))};
 }
 
 double nearest_double(const FT& x) {

@@ -24,7 +24,11 @@ using Box2 = CGAL::Box_intersection_d::Box_with_info_d<double, 2, int>;
 using Box3 = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
 using Candidates = std::vector<std::vector<int>>;
 
-// A 2D box growing over interval pairs.
+// A 2D box growing over interval pairs. The intervals are Interval_nt<false>: each operation
+// assumes the FPU rounds toward +infinity, so every computation of them runs inside a
+// Protect_FPU_rounding<true> scope. Without one (before 2026-12-17) the bounds were rounded to
+// nearest and could miss the exact value by half an ulp per operation: a cast one ulp from its
+// receiver could have been dropped.
 struct Bounds2 {
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   void add(const Interval& u, const Interval& v) {
@@ -56,9 +60,12 @@ void sun_candidates(const Scene& scene, const Light& light, const std::vector<in
     return bb.box(info);
   };
   std::vector<Box2> rb, ub;
-  for (int i : receivers) rb.push_back(box_of(scene.faces[i].vertices, i));
-  for (std::size_t u = 0; u < units.units.size(); ++u)
-    ub.push_back(box_of(units.points(scene, units.units[u]), static_cast<int>(u)));
+  {
+    CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> needs it (see Bounds2)
+    for (int i : receivers) rb.push_back(box_of(scene.faces[i].vertices, i));
+    for (std::size_t u = 0; u < units.units.size(); ++u)
+      ub.push_back(box_of(units.points(scene, units.units[u]), static_cast<int>(u)));
+  }
   CGAL::box_intersection_d(rb.begin(), rb.end(), ub.begin(), ub.end(),
                            [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); });
 }
@@ -112,9 +119,11 @@ class PointFrame {
 
 void point_candidates(const Scene& scene, const Light& light, const OcclusionOptions& opt,
                       const std::vector<int>& receivers, const OccluderUnits& units, Candidates& cand) {
-  const PointFrame pf(light, opt.point_frame);
   std::vector<Box2> r_down, r_up, u_down, u_up;
   std::vector<Box3> r_mixed, r_sided, u_mixed, u_all;
+  {
+  CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> (see Bounds2)
+  const PointFrame pf(light, opt.point_frame);
   for (int i : receivers) {
     const auto& pts = scene.faces[i].vertices;
     const int side = pf.side_of(pts);
@@ -131,6 +140,7 @@ void point_candidates(const Scene& scene, const Light& light, const OcclusionOpt
     u_all.push_back(pf.box3(pts, info, false));
     if (side == 0) u_mixed.push_back(u_all.back());
     else (side > 0 ? u_down : u_up).push_back(pf.gnomonic(pts, side, info));
+  }
   }
   auto add2 = [&](const Box2& r, const Box2& u) { cand[r.info()].push_back(u.info()); };
   auto add3 = [&](const Box3& r, const Box3& u) { cand[r.info()].push_back(u.info()); };

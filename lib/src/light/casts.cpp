@@ -49,8 +49,8 @@ bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
   return !separated_by_edges_of(a, b) && !separated_by_edges_of(b, a);
 }
 
-Receiver::Receiver(const Face& face, const Light& light, bool back)
-    : R_(face), L_(light), sun_(light.is_sun()), back_(back), P_(back ? face.plane.opposite() : face.plane) {
+Receiver::Receiver(const Face& face, const Light& light, bool back, bool interval_pretest)
+    : R_(face), L_(light), sun_(light.is_sun()), back_(back), pretest_(interval_pretest), P_(back ? face.plane.opposite() : face.plane) {
   if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
   box_ = face.polygon.bbox();
   auto leaf = [](const FT& x) { return FT(CGAL::exact(x)); };
@@ -80,14 +80,84 @@ Receiver::Receiver(const Face& face, const Light& light, bool back)
     ilb_ = CGAL::to_interval(lb_);
     ihl_ = CGAL::to_interval(hl_);
   }
+  auto ipoint = [](const Point2& p, const Point3* q) {
+    const auto& a = CGAL::approx(p);
+    return IntervalPoint{a.x(), a.y(), q ? q->rep().id() : 0};
+  };
   if (face.convex) {
     convex_parts_.push_back(face.polygon);
+    const bool same = face.polygon.size() == face.vertices.size();  // chart(vertices[k]) = polygon[k]
+    std::vector<IntervalPoint> ip;
+    for (std::size_t k = 0; k < face.polygon.size(); ++k) ip.push_back(ipoint(face.polygon[k], same ? &face.vertices[k] : nullptr));
+    interval_parts_.push_back(std::move(ip));
   } else {
     for (const auto& t : face.triangles) {
       Point2 p[3] = {face.chart_corner(t[0]), face.chart_corner(t[1]), face.chart_corner(t[2])};
       convex_parts_.emplace_back(p, p + 3);
+      interval_parts_.push_back({ipoint(p[0], &face.corner(t[0])), ipoint(p[1], &face.corner(t[1])),
+                                 ipoint(p[2], &face.corner(t[2]))});
     }
   }
+}
+
+namespace {
+
+using IPoint = IntervalPoint;
+
+// Does edge (s, t) of a convex counter-clockwise loop separate loop `b` (no vertex of b strictly
+// to its left)? 1 certainly, -1 certainly not, 0 undecided. A vertex of b that is s or t (the
+// same scene vertex: equal ids) has the exact orientation 0. \pre rounding toward +infinity.
+int edge_separates(const IPoint& s, const IPoint& t, const std::vector<IPoint>& b) {
+  bool undecided = false;
+  for (const IPoint& v : b) {
+    if (v.id != 0 && (v.id == s.id || v.id == t.id)) continue;
+    const CGAL::Interval_nt<false> o = (t.x - s.x) * (v.y - s.y) - (t.y - s.y) * (v.x - s.x);
+    if (!(o.inf() <= o.sup())) { undecided = true; continue; }  // NaN (unbounded terms)
+    if (o.inf() > 0) return -1;  // certainly to the left
+    if (o.sup() > 0) undecided = true;
+  }
+  return undecided ? 0 : 1;
+}
+
+// Some edge of a separates b: 1 certainly, -1 certainly none, 0 undecided.
+int some_edge_separates(const std::vector<IPoint>& a, const std::vector<IPoint>& b) {
+  bool undecided = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const int r = edge_separates(a[i], a[(i + 1) % a.size()], b);
+    if (r == 1) return 1;
+    if (r == 0) undecided = true;
+  }
+  return undecided ? 0 : -1;
+}
+
+}  // namespace
+
+int convex_interiors_meet_interval(const std::vector<IntervalPoint>& a, const std::vector<IntervalPoint>& b) {
+  const int ab = some_edge_separates(a, b);
+  if (ab == 1) return -1;
+  const int ba = some_edge_separates(b, a);
+  if (ba == 1) return -1;
+  return ab == -1 && ba == -1 ? 1 : 0;
+}
+
+int Receiver::overlaps_interval(const std::vector<IntervalPoint>& c) const {
+  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
+  for (const IPoint& p : c) {
+    lo0 = std::min(lo0, p.x.inf());
+    hi0 = std::max(hi0, p.x.sup());
+    lo1 = std::min(lo1, p.y.inf());
+    hi1 = std::max(hi1, p.y.sup());
+  }
+  if (lo0 <= hi0 && lo1 <= hi1 &&
+      (hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1))
+    return -1;  // boxes strictly apart (NaN bounds fail the first test: no decision)
+  bool undecided = false;
+  for (const auto& part : interval_parts_) {
+    const int m = convex_interiors_meet_interval(c, part);
+    if (m == 1) return 1;
+    if (m == 0) undecided = true;
+  }
+  return undecided ? 0 : -1;
 }
 
 Point2 Receiver::project(const Point3& q) const {
@@ -119,6 +189,7 @@ bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector
   // light's side enters by its chart, not by its projection — found on a real city model, where
   // this filter dropped a wall 7.5 cm from the receiver.)
   const bool any_behind = std::find(side.begin(), side.end(), CGAL::ON_NEGATIVE_SIDE) != side.end();
+  CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> arithmetic (broad_phase.cpp's Bounds2)
   double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
   auto add = [&](const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) {
     lo0 = std::min(lo0, u.inf());
@@ -207,6 +278,43 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
   const std::size_t n = piece.size();
   std::vector<CGAL::Oriented_side> s(n);
   for (std::size_t k = 0; k < n; ++k) s[k] = P_.oriented_side(piece[k]);
+  auto crosses = [&](std::size_t i, std::size_t k) {
+    return (s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
+           (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE);
+  };
+  // The same loop in interval arithmetic first, each point of P marked with its scene vertex: the
+  // overlap test decided there (most candidates are rejected, touching neighbours by their shared
+  // corners) needs no lazy construction at all. Measured on the 3DBAG tile (docs/benchmarks.md).
+  int pre = 0;
+  if (pretest_) {
+    using I = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;
+    std::vector<IntervalPoint> ip;
+    ip.reserve(n + 2);
+    auto height_i = [&](const CGAL::Point_3<CGAL::Simple_cartesian<I>>& q) {
+      return ipa_ * q.x() + ipb_ * q.y() + ipc_ * q.z() + ipd_;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      const auto& a = CGAL::approx(piece[i]);
+      if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) ip.push_back({a.cartesian(R_.ua), a.cartesian(R_.ub), piece[i].rep().id()});
+      else if (s[i] == CGAL::ON_POSITIVE_SIDE) {
+        const auto [u, v] = project_interval(piece[i]);
+        ip.push_back({u, v, 0});
+      }
+      if (crosses(i, k)) {
+        const auto& b = CGAL::approx(piece[k]);
+        const I ha = height_i(a), hb = height_i(b);
+        const I t = ha / (ha - hb);
+        ip.push_back({a.cartesian(R_.ua) + t * (b.cartesian(R_.ua) - a.cartesian(R_.ua)),
+                      a.cartesian(R_.ub) + t * (b.cartesian(R_.ub) - a.cartesian(R_.ub)), 0});
+      }
+    }
+    if (ip.size() < 3) return;  // as proj's below: the same points
+    if (orient == CGAL::NEGATIVE) std::reverse(ip.begin(), ip.end());
+    pre = overlaps_interval(ip);
+  }
+  if (pre < 0) return;
   std::vector<Point2> proj;
   proj.reserve(n + 2);
   for (std::size_t i = 0; i < n; ++i) {
@@ -214,9 +322,7 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
     const Point3& a = piece[i];
     if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) proj.push_back(R_.chart(a));
     else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(clip_q ? project(a) : project_vertex(a));
-    if ((s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
-        (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE))
-      proj.push_back(R_.chart(crossing(a, piece[k])));  // on P: its own projection
+    if (crosses(i, k)) proj.push_back(R_.chart(crossing(a, piece[k])));  // on P: its own projection
   }
   if (proj.size() < 3) return;
   // The projection is injective on the piece's plane (the occluder is not edge-on: orient != 0)
@@ -225,7 +331,10 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
   // the projected points.
   if (orient == CGAL::NEGATIVE) std::reverse(proj.begin(), proj.end());
   Polygon2 cast(proj.begin(), proj.end());
-  if (!overlaps(cast)) return;
+  if (pre == 0 && !overlaps(cast)) return;
+#ifdef SCIAGRAPH_PARANOID
+  if (pre == 1 && !overlaps(cast)) throw std::logic_error("interval overlap pre-test disagrees with the exact test");
+#endif
   casts.push_back(std::move(cast));
   any = true;
 }

@@ -90,7 +90,7 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   const Face& R = in.scene.faces[i];
   out.state = FaceState::Facing;
   const bool back = in.sgn[i] == CGAL::NEGATIVE;  // a two-sided face lit from behind
-  const detail::Receiver rec(R, in.light, back);
+  const detail::Receiver rec(R, in.light, back, in.opt.interval_overlaps);
   std::vector<Polygon2> casts;
   std::vector<int> occ;
   ReceiverCounts c;

@@ -20,10 +20,25 @@
 
 namespace sciagraph::detail {
 
+/// A point of a cast's loop or of a receiver's convex part in interval arithmetic, with the id of
+/// the scene vertex whose chart point it is (0: none). Equal non-zero ids: the same exact point.
+struct IntervalPoint {
+  CGAL::Interval_nt<false> x, y;
+  std::ptrdiff_t id = 0;
+};
+
+/// convex_interiors_meet in interval arithmetic (separating axes; an orientation with a vertex
+/// that is an end of the edge, by id, is exactly 0): 1 the interiors certainly meet, -1 they
+/// certainly do not, 0 undecided. Convex counter-clockwise loops. \pre FPU rounding toward
+/// +infinity (CGAL::Protect_FPU_rounding<true>).
+int convex_interiors_meet_interval(const std::vector<IntervalPoint>& a, const std::vector<IntervalPoint>& b);
+
 class Receiver {
  public:
   /// \pre face faces the light (or is two-sided and lit from behind: back = true).
-  Receiver(const Face& face, const Light& light, bool back);
+  /// `interval_pretest`: decide the casts' overlap test in interval arithmetic where it can
+  /// (OcclusionOptions::interval_overlaps).
+  Receiver(const Face& face, const Light& light, bool back, bool interval_pretest = true);
   bool back() const { return back_; }
 
   /// Append the cast of face F (index j; `facing`: its facing sign, phases.h) to `casts` and j to
@@ -49,6 +64,11 @@ class Receiver {
   /// receiver's box?
   bool certainly_apart(const std::vector<Point3>& pts, const std::vector<CGAL::Oriented_side>& side) const;
   bool overlaps(const Polygon2& convex_cast) const;
+
+  /// The interval pre-test of `overlaps` (separating axes in interval arithmetic, with the exact
+  /// zeros of shared scene vertices): -1 the interiors certainly do not meet, 1 they certainly
+  /// do, 0 undecided (then the exact test decides). \pre FPU rounding toward +infinity.
+  int overlaps_interval(const std::vector<IntervalPoint>& convex_cast) const;
   /// The cast of a convex piece of an occluder face, its points scene vertices (`clip_q`: to be
   /// clipped by the pyramid and Q first; `orient`: the sign of its projection's orientation in
   /// the receiver's chart).
@@ -72,6 +92,7 @@ class Receiver {
   const Light& L_;
   bool sun_;
   bool back_;
+  bool pretest_;
   Plane3 P_;  // receiver plane, light on its positive side
   Plane3 Q_;  // point light: parallel through the light, receiver on its positive side
   CGAL::Bbox_2 box_;
@@ -83,6 +104,7 @@ class Receiver {
   CGAL::Interval_nt<false> ipa_, ipb_, ipc_, ipd_, ira_, irb_, ila_, ilb_, ihl_;
   FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
   std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
+  std::vector<std::vector<IntervalPoint>> interval_parts_;  // the same, as interval points with ids
   mutable std::vector<Plane3> pyramid_;
   mutable std::unordered_map<std::ptrdiff_t, Point2> projected_;  // project_vertex's cache
 };

@@ -91,6 +91,10 @@ struct OcclusionOptions {
   bool convex_hulls = true;    ///< closed convex solids cast one hull instead of one shadow per face
   bool occluder_lists = true;  ///< fill FaceOcclusion::occluders
   bool fast_booleans = true;   ///< convex-receiver shortcuts; false: generic Polygon_set_2 only
+  /// Decide whether a cast overlaps its receiver in interval arithmetic first (separating axes;
+  /// shared scene vertices give exact zeros), the exact test only where that is undecided;
+  /// false: the exact test always (the reference the tests compare with). The map is the same.
+  bool interval_overlaps = true;
   /// One-sided faces turned away from the source still occlude (true: physical light). The view
   /// pass sets false: a one-sided face seen from behind is culled, and hides nothing.
   bool back_faces_occlude = true;
