@@ -237,9 +237,16 @@ const std::vector<Plane3>& Receiver::pyramid() const {
   return pyramid_;
 }
 
-Point3 Receiver::crossing(const Point3& a, const Point3& b) const {
+Point2 Receiver::crossing_chart(const Point3& a, const Point3& b) const {
+  // a + t (b − a) with t = h(a) / (h(a) − h(b)), in R's chart. A chart coordinate that a and b
+  // share (an edge parallel to that axis: a wall's vertical edges crossing a roof's or the
+  // ground's plane, a box's edges) is that coordinate of the scene vertex itself, a leaf: the
+  // expression's interval would force exact evaluations at every tie with it (1,000- and
+  // 10,000-box cities, docs/benchmarks.md). The same value either way.
   const FT ha = height(a), hb = height(b);
-  return a + (ha / (ha - hb)) * (b - a);
+  const FT t = ha / (ha - hb);
+  const FT au = a.cartesian(R_.ua), av = a.cartesian(R_.ub), bu = b.cartesian(R_.ua), bv = b.cartesian(R_.ub);
+  return Point2(au == bu ? au : au + t * (bu - au), av == bv ? av : av + t * (bv - av));
 }
 
 Point2 Receiver::project_vertex(const Point3& q) const {
@@ -322,7 +329,7 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
     const Point3& a = piece[i];
     if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) proj.push_back(R_.chart(a));
     else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(clip_q ? project(a) : project_vertex(a));
-    if (crosses(i, k)) proj.push_back(R_.chart(crossing(a, piece[k])));  // on P: its own projection
+    if (crosses(i, k)) proj.push_back(crossing_chart(a, piece[k]));  // on P: its own projection
   }
   if (proj.size() < 3) return;
   // The projection is injective on the piece's plane (the occluder is not edge-on: orient != 0)
@@ -385,34 +392,28 @@ std::vector<Receiver::Crossing> Receiver::crossing_points(const Solid& S, const 
     if (!cross) return;
     for (const auto& c : crossings)
       if (c.first == std::make_pair(a, b)) return;
-    crossings.push_back({{a, b}, R_.chart(crossing(S.vertices[a], S.vertices[b]))});  // on P: its own projection
+    crossings.push_back({{a, b}, crossing_chart(S.vertices[a], S.vertices[b])});  // on P: its own projection
     pts.push_back(crossings.back().second);
   });
   return crossings;
 }
 
-void Receiver::convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn,
-                                      const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
-                                      const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
-                                      std::vector<int>& occ) const {
+void Receiver::convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn, std::vector<int>& occ) const {
+  // Each front face's own occluding part, cast as cast_face casts it (a convex face: its loop
+  // projected in order, no hull; the interval pre-test first). The hull of its projected points
+  // (before 2026-12-17) cost 10.6 % of a 10,000-box city's pass (perf), for the lists alone.
+  std::vector<Polygon2> scratch;
+  const CGAL::Sign orient = back_ ? CGAL::NEGATIVE : CGAL::POSITIVE;  // front faces face the light
   for (std::size_t k = 0; k < S.faces.size(); ++k) {
     const int j = S.faces[k];
     if (sgn[j] != CGAL::POSITIVE) continue;
-    const auto& vi = S.loops[k];
-    std::vector<Point2> fp, fh;
-    bool pos = false;
-    for (std::size_t e = 0; e < vi.size(); ++e) {
-      const int v = vi[e];
-      pos |= side[v] == CGAL::ON_POSITIVE_SIDE;
-      if (used[v]) fp.push_back(proj[v]);
-      int a = v, b = vi[(e + 1) % vi.size()];
-      if (a > b) std::swap(a, b);
-      for (const auto& c : crossings)
-        if (c.first == std::make_pair(a, b)) fp.push_back(c.second);
-    }
-    if (!pos) continue;
-    CGAL::convex_hull_2(fp.begin(), fp.end(), std::back_inserter(fh));
-    if (fh.size() >= 3 && overlaps(Polygon2(fh.begin(), fh.end()))) occ.push_back(j);
+    std::vector<Point3> piece;
+    piece.reserve(S.loops[k].size());
+    for (int v : S.loops[k]) piece.push_back(S.vertices[v]);
+    bool any = false;
+    scratch.clear();
+    cast_piece(std::move(piece), false, orient, scratch, any);
+    if (any) occ.push_back(j);
   }
 }
 
@@ -437,13 +438,13 @@ bool Receiver::cast_convex_solid(const Solid& S, const std::vector<CGAL::Sign>& 
   if (!any_pos) return true;  // on or behind the plane: casts nothing of area
   if (certainly_apart(V, side)) return true;  // filtered, before any construction
   std::vector<Point2> proj(nv);
-  std::vector<char> used(nv, 0);
   std::vector<Point2> pts;
   pts.reserve(nv + 8);
   for (std::size_t v = 0; v < nv; ++v)
     if (side[v] != CGAL::ON_NEGATIVE_SIDE) {
-      proj[v] = project(V[v]);
-      used[v] = 1;
+      // On P: its own chart point (as cast_piece); else the cached projection, shared with the
+      // per-face casts of the occluder lists below.
+      proj[v] = side[v] == CGAL::ON_ORIENTED_BOUNDARY ? R_.chart(V[v]) : project_vertex(V[v]);
       pts.push_back(proj[v]);
     }
   // Wholly on the light's side and a silhouette known: the cast is the projected silhouette,
@@ -462,9 +463,7 @@ bool Receiver::cast_convex_solid(const Solid& S, const std::vector<CGAL::Sign>& 
       throw std::logic_error("silhouette cast is not a counter-clockwise simple polygon");
 #endif
   }
-  // Crossing edges (each once: a < b), cached for the per-face occluder tests below.
-  std::vector<Crossing> crossings;
-  if (any_neg) crossings = crossing_points(S, side, pts);
+  if (any_neg) crossing_points(S, side, pts);  // each crossing edge once
   if (!use_silhouette) {
     std::vector<Point2> hull;
     CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
@@ -474,7 +473,7 @@ bool Receiver::cast_convex_solid(const Solid& S, const std::vector<CGAL::Sign>& 
   if (!overlaps(cast)) return true;
   casts.push_back(std::move(cast));
   if (!lists) return true;
-  convex_solid_occluders(S, sgn, side, used, proj, crossings, occ);
+  convex_solid_occluders(S, sgn, occ);
   return true;
 }
 

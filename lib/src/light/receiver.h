@@ -74,8 +74,9 @@ class Receiver {
   /// the receiver's chart).
   void cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign orient, std::vector<Polygon2>& casts,
                   bool& any) const;
-  /// Where segment ab crosses P (a and b strictly on either side).
-  Point3 crossing(const Point3& a, const Point3& b) const;
+  /// Where segment ab crosses P (a and b strictly on either side), in R's chart (on P: its own
+  /// projection).
+  Point2 crossing_chart(const Point3& a, const Point3& b) const;
   const std::vector<Plane3>& pyramid() const;
   /// A convex solid's edges crossing plane(R) (each once, as (a, b) with a < b, indices into
   /// S.vertices) and the crossing points in R's chart, also appended to `pts`.
@@ -83,10 +84,7 @@ class Receiver {
   std::vector<Crossing> crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
                                         std::vector<Point2>& pts) const;
   /// The front faces of a convex solid whose own occluding part overlaps the receiver, into `occ`.
-  void convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn,
-                              const std::vector<CGAL::Oriented_side>& side, const std::vector<char>& used,
-                              const std::vector<Point2>& proj, const std::vector<Crossing>& crossings,
-                              std::vector<int>& occ) const;
+  void convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn, std::vector<int>& occ) const;
 
   const Face& R_;
   const Light& L_;
