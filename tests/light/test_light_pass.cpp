@@ -811,3 +811,63 @@ BOOST_AUTO_TEST_CASE(the_map_is_the_exact_tests_map) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The clustered Booleans of many casts on one convex receiver (booleans.cpp, a ground under a
+// city): the same regions as the generic join and difference, and the oracle's answer, for every
+// kind of cluster: lone casts, chains, casts sharing an edge, a union with a hole and a cast in
+// it, a pair touching at one vertex inside another hole (general: forces its ring general too),
+// casts touching the receiver's boundary.
+BOOST_AUTO_TEST_SUITE(clustered_ground_booleans)
+
+BOOST_AUTO_TEST_CASE(every_kind_of_cluster_equals_the_generic_path) {
+  Scene s;
+  add_mesh(s, ground(0, 0, 100, 60));
+  std::vector<std::vector<Vec3d>> faces;
+  auto square = [&](double x0, double y0, double x1, double y1, double z = 1) {
+    faces.push_back({{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}});
+  };
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 9; ++j) square(2 + 6 * i, 2 + 6 * j, 5 + 6 * i, 4.5 + 6 * j);  // 72 lone casts
+  for (int k = 0; k < 5; ++k) square(52 + 2 * k, 2 + k, 55 + 2 * k, 5 + k);           // a chain
+  square(52, 12, 55, 15);
+  square(55, 12, 58, 15);  // sharing an edge
+  // a ring (one union with a hole) and a lone cast inside its hole
+  square(60, 20, 80, 22);
+  square(60, 38, 80, 40);
+  square(60, 22, 62, 38);
+  square(78, 22, 80, 38);
+  square(68, 28, 72, 32, 2);
+  // a second ring with a pair touching at one vertex inside
+  square(60, 44, 80, 46);
+  square(60, 56, 80, 58);
+  square(60, 46, 62, 56);
+  square(78, 46, 80, 56);
+  square(66, 48, 70, 51);
+  square(70, 51, 74, 54);
+  // touching the receiver's boundary, and crossing it
+  square(90, 0, 94, 3);
+  square(96, 20, 100, 24);
+  square(95, 50, 105, 55);
+  add_mesh(s, polygons(faces));
+  s.lights.push_back(sun_from_direction({0, 0, 1}));
+  s.lights.push_back(sun_from_direction({1, 2, 8}));
+  OcclusionOptions generic;
+  generic.fast_booleans = false;
+  for (int l = 0; l < 2; ++l) {
+    const OcclusionMap a = compute_shadows(s, l), b = compute_shadows(s, l, generic);
+    BOOST_TEST_CONTEXT("light " << l) {
+      BOOST_REQUIRE_GT(a.faces[0].occluders.size(), 64u);  // the clustered path runs
+      BOOST_CHECK(a.faces[0].exposed_area == b.faces[0].exposed_area);
+      BOOST_CHECK(a.faces[0].hidden_area == b.faces[0].hidden_area);
+      BOOST_CHECK(symmetric_difference_area(a.faces[0].exposed, b.faces[0].exposed) == 0);
+      BOOST_CHECK(symmetric_difference_area(a.faces[0].hidden, b.faces[0].hidden) == 0);
+      std::size_t holes = 0;
+      for (const auto& p : a.faces[0].exposed) holes += p.number_of_holes();
+      BOOST_CHECK_GE(holes, 70u);
+      BOOST_CHECK_GE(a.faces[0].exposed.size(), 2u);  // an island in the first ring's hole
+      BOOST_CHECK_EQUAL(check_map(s, a, 400, 9).disagreements, 0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -4,10 +4,13 @@
 #include "light/receiver.h"
 
 #include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_set_2.h>
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <tuple>
 #include <stdexcept>
 
@@ -182,6 +185,162 @@ bool convex_minus_contained_convex(const Polygon2& R, const std::vector<Point2>&
   return true;
 }
 
+namespace {
+
+// Strictly inside the convex counter-clockwise polygon R (every vertex strictly left of every edge).
+bool strictly_inside_convex(const Polygon2& R, const Polygon2& p) {
+  const std::size_t m = R.size();
+  for (const auto& v : p.container())
+    for (std::size_t e = 0; e < m; ++e)
+      if (CGAL::orientation(R[e], R[(e + 1) % m], v) != CGAL::LEFT_TURN) return false;
+  return true;
+}
+
+// The Booleans of many casts clipped to a convex receiver R (a ground under a city), cluster by
+// cluster. Casts whose boxes (interval enclosures) overlap or touch, transitively, form a
+// cluster; clusters are strictly apart. A cluster whose union is one polygon without holes,
+// strictly inside R, is a shadow piece and a hole of R's lit piece as it is; the other clusters
+// go through one join and one difference, and the holes are then placed in the lit piece that
+// holds them. The same regions as one join of every cast and one difference (the generic path),
+// whose sweeps over the whole ground were 44 % of a 10,000-box city's pass (docs/benchmarks.md).
+void clustered_booleans(const Polygon2& R, const std::vector<Polygon2>& clipped,
+                        std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow) {
+  const std::size_t n = clipped.size();
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) boxes.emplace_back(clipped[k].bbox(), k);
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  // Two convex casts are in one cluster when they meet as closed sets (touching counts): no edge
+  // of either has the other strictly on its right (for convex polygons, separating axes among
+  // the edges' normals decide).
+  auto strictly_right_of_an_edge = [](const Polygon2& p, const Polygon2& q) {
+    const std::size_t m = p.size();
+    for (std::size_t e = 0; e < m; ++e) {
+      bool all = true;
+      for (const auto& v : q.container())
+        if (CGAL::orientation(p[e], p[(e + 1) % m], v) != CGAL::RIGHT_TURN) { all = false; break; }
+      if (all) return true;
+    }
+    return false;
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    const std::size_t ra = find(a.info()), rb = find(b.info());
+    if (ra == rb) return;
+    const Polygon2 &p = clipped[a.info()], &q = clipped[b.info()];
+    if (strictly_right_of_an_edge(p, q) || strictly_right_of_an_edge(q, p)) return;  // apart
+    parent[std::max(ra, rb)] = std::min(ra, rb);
+  });
+  std::vector<std::vector<std::size_t>> clusters(n);
+  for (std::size_t k = 0; k < n; ++k) clusters[find(k)].push_back(k);
+  // Each cluster's union. One component strictly inside R: its outline becomes a hole of the lit
+  // piece around it, its holes lit islands (pieces of their own); otherwise the cluster goes to
+  // the general join and difference.
+  struct Union {
+    std::vector<std::size_t> casts;
+    std::vector<PolygonWithHoles2> u;
+    CGAL::Bbox_2 box;
+    bool general = false;
+  };
+  std::vector<Union> unions;
+  for (auto& c : clusters) {
+    if (c.empty()) continue;
+    Union un;
+    un.casts = std::move(c);
+    if (un.casts.size() == 1) {
+      un.u.emplace_back(clipped[un.casts[0]]);
+    } else {
+      std::vector<Polygon2> members;
+      for (std::size_t k : un.casts) members.push_back(clipped[k]);
+      PolygonSet S;
+      S.join(members.begin(), members.end());
+      S.polygons_with_holes(std::back_inserter(un.u));
+    }
+    for (std::size_t k : un.casts) un.box += clipped[k].bbox();
+    un.general = !(un.u.size() == 1 && strictly_inside_convex(R, un.u[0].outer_boundary()));
+    unions.push_back(std::move(un));
+  }
+  // A general cluster inside a holed one's hole would be missed by its island: such holed
+  // clusters (boxes meeting a general one's) go general too, until none is left.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const Union& g : unions) {
+      if (!g.general) continue;
+      for (Union& h : unions)
+        if (!h.general && h.u[0].has_holes() && CGAL::do_overlap(g.box, h.box)) h.general = changed = true;
+    }
+  }
+  std::vector<Polygon2> outlines, general;
+  std::vector<PolygonWithHoles2> islands;
+  for (Union& un : unions) {
+    if (un.general) {
+      for (std::size_t k : un.casts) general.push_back(clipped[k]);
+      continue;
+    }
+    PolygonWithHoles2& w = un.u[0];
+    outlines.push_back(w.outer_boundary());
+    for (auto h = w.holes_begin(); h != w.holes_end(); ++h)
+      islands.emplace_back(Polygon2(h->vertices().rbegin(), h->vertices().rend()));  // holes are clockwise
+    shadow.push_back(std::move(w));
+  }
+  std::vector<PolygonWithHoles2> pieces;
+  if (general.empty()) {
+    pieces.emplace_back(R);
+  } else {
+    PolygonSet S;
+    S.join(general.begin(), general.end());
+    S.polygons_with_holes(std::back_inserter(shadow));
+    PolygonSet L(R);
+    L.difference(S);
+    L.polygons_with_holes(std::back_inserter(pieces));
+  }
+  for (auto& i : islands) pieces.push_back(std::move(i));
+  // Each outline lies strictly inside R and strictly apart from every other cluster, so strictly
+  // inside the lit pieces that hold its first vertex (inside the outer boundary, outside the
+  // holes); those are nested, and it belongs to the innermost: the smallest box.
+  std::vector<CGAL::Bbox_2> piece_box;
+  for (const auto& p : pieces) piece_box.push_back(p.outer_boundary().bbox());
+  std::vector<std::vector<Polygon2>> holes(pieces.size());
+  for (const Polygon2& o : outlines) {
+    const Point2& v = o[0];
+    const CGAL::Bbox_2 vb = v.bbox();
+    std::size_t at = pieces.size();
+    double at_area = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const CGAL::Bbox_2& pb = piece_box[p];
+      if (!CGAL::do_overlap(pb, vb)) continue;
+      const double area = (pb.xmax() - pb.xmin()) * (pb.ymax() - pb.ymin());
+      if (at < pieces.size() && area >= at_area) continue;
+      if (pieces.size() > 1) {
+        if (pieces[p].outer_boundary().bounded_side(v) != CGAL::ON_BOUNDED_SIDE) continue;
+        bool in_hole = false;
+        for (auto h = pieces[p].holes_begin(); h != pieces[p].holes_end() && !in_hole; ++h)
+          in_hole = h->bounded_side(v) != CGAL::ON_UNBOUNDED_SIDE;
+        if (in_hole) continue;
+      }
+      at = p;
+      at_area = area;
+    }
+    if (at == pieces.size()) throw std::logic_error("clustered Booleans: a shadow outline in no lit piece");
+    holes[at].emplace_back(o.vertices().rbegin(), o.vertices().rend());  // holes are clockwise
+  }
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    if (holes[p].empty()) {
+      lit.push_back(std::move(pieces[p]));
+      continue;
+    }
+    for (auto h = pieces[p].holes_begin(); h != pieces[p].holes_end(); ++h) holes[p].push_back(*h);
+    lit.emplace_back(pieces[p].outer_boundary(), holes[p].begin(), holes[p].end());
+  }
+}
+
+}  // namespace
+
 void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
                      bool fast) {
@@ -227,8 +386,8 @@ void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2
       }
       S = PolygonSet(clipped.front());
     } else {
-      S.join(clipped.begin(), clipped.end());
-      S.polygons_with_holes(std::back_inserter(shadow));
+      clustered_booleans(R, clipped, lit, shadow);
+      return;
     }
   } else {
     S.join(casts.begin(), casts.end());
