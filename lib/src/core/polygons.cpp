@@ -15,6 +15,11 @@ PolygonSet make_set(const Region& r) {
   if (!r.empty()) s.join(r.begin(), r.end());
   return s;
 }
+PolygonSet disjoint_set(const Region& r) {
+  PolygonSet s;
+  if (!r.empty()) s.insert(r.begin(), r.end());
+  return s;
+}
 FT set_area(const PolygonSet& s) {
   Region out;
   s.polygons_with_holes(std::back_inserter(out));
@@ -47,6 +52,21 @@ Region intersection(const Region& a, const Region& b) {
   Region out;
   s.polygons_with_holes(std::back_inserter(out));
   return out;
+}
+
+void split_regions(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
+                   std::vector<Region>& out) {
+  in.assign(cells.size(), {});
+  out.assign(cells.size(), {});
+  const PolygonSet B = disjoint_set(by);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    PolygonSet c = disjoint_set(cells[k]);
+    PolygonSet i = c;
+    i.intersection(B);
+    i.polygons_with_holes(std::back_inserter(in[k]));
+    c.difference(B);
+    c.polygons_with_holes(std::back_inserter(out[k]));
+  }
 }
 
 Region difference(const Region& a, const Region& b) {

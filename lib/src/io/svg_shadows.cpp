@@ -162,14 +162,26 @@ struct Cell {
 std::vector<Cell> split_cells(const std::vector<Cell>& cells, const FaceOcclusion& fs, std::vector<Cell>& painted) {
   std::vector<Cell> next;
   painted.clear();
-  for (const Cell& c : cells) {
+  // The cells to split by l's lit pieces, all at once (core/polygons.h split_regions).
+  const bool split = !fs.exposed.empty() && !fs.hidden.empty() && cells.size() > 1;
+  std::vector<Region> ins, outs;
+  if (split) {
+    std::vector<Region> regions;
+    for (const Cell& c : cells) regions.push_back(c.region);
+    split_regions(regions, fs.exposed, ins, outs);
+  }
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Cell& c = cells[k];
     Region in, out;
     if (fs.exposed.empty())
       out = c.region;
     else if (fs.hidden.empty())
       in = c.region;
-    else
-      svg_common::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/cells.size() == 1, in, out);
+    else if (split) {
+      in = std::move(ins[k]);
+      out = std::move(outs[k]);
+    } else
+      svg_common::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/true, in, out);
     std::vector<char> lit = c.lit;
     lit.push_back(1);
     if (!in.empty()) {

@@ -24,6 +24,13 @@ Region union_region(const Region& r);
 Region intersection(const Region& a, const Region& b);
 /// a − b, exactly.
 Region difference(const Region& a, const Region& b);
+/// in[k] = cells[k] ∩ by and out[k] = cells[k] − by, exactly, for every k. The pieces of each
+/// region must have pairwise disjoint interiors (a map's lit or shadow pieces, cells of an earlier
+/// split): they are inserted into the polygon sets as they are, without a join's sweep, and `by`'s
+/// set is built once for all cells. (The SVG of a ground under 4,000 buildings and two lights
+/// spent 14.6 s in per-cell joins, intersections and differences; docs/benchmarks.md.)
+void split_regions(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
+                   std::vector<Region>& out);
 
 /// Exact symmetric-difference area of two regions (0 iff equal as regularized sets).
 FT symmetric_difference_area(const Region& a, const Region& b);
