@@ -68,6 +68,8 @@ struct LightPassInput {
 // Layout: flags; the light (3 bytes); a box (6 bytes) if flags bit 5; a mesh count (0..3); per
 // mesh: a byte (bit 0 two-sided, vertex count 3 + (b>>1)%6, face count 1 + (b>>4)%6), its
 // vertices (3 bytes each), its faces (a byte: 3 + b%3 corners, then one byte per corner index).
+// Flags: bit 0 point light, 1 large offset, 2 no convex hulls, 3 generic Booleans, 4 early cover,
+// 5 a box, 6 the box open, 7 the exact overlap test without its interval pre-test.
 LightPassInput decode(const std::uint8_t* data, std::size_t size) {
   ByteReader r{data, size};
   LightPassInput in;
