@@ -197,11 +197,12 @@ bool strictly_inside_convex(const Polygon2& R, const Polygon2& p) {
 }
 
 // The Booleans of many casts clipped to a convex receiver R (a ground under a city), cluster by
-// cluster. Casts whose boxes (interval enclosures) overlap or touch, transitively, form a
-// cluster; clusters are strictly apart. A cluster whose union is one polygon without holes,
-// strictly inside R, is a shadow piece and a hole of R's lit piece as it is; the other clusters
-// go through one join and one difference, and the holes are then placed in the lit piece that
-// holds them. The same regions as one join of every cast and one difference (the generic path),
+// cluster. Casts that meet as closed sets (touching counts; candidates from overlapping interval
+// boxes), transitively, form a cluster; clusters are strictly apart. A cluster whose union is one
+// polygon strictly inside R is a shadow piece as it is, its outline a hole of the lit piece
+// around it and its own holes lit islands; the other clusters (and holed ones whose box meets
+// theirs) go through one join and one difference, and the holes are then placed in the innermost
+// lit piece that holds them. The same regions as one join of every cast and one difference (the generic path),
 // whose sweeps over the whole ground were 44 % of a 10,000-box city's pass (docs/benchmarks.md).
 void clustered_booleans(const Polygon2& R, const std::vector<Polygon2>& clipped,
                         std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow) {
@@ -216,24 +217,10 @@ void clustered_booleans(const Polygon2& R, const std::vector<Polygon2>& clipped,
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  // Two convex casts are in one cluster when they meet as closed sets (touching counts): no edge
-  // of either has the other strictly on its right (for convex polygons, separating axes among
-  // the edges' normals decide).
-  auto strictly_right_of_an_edge = [](const Polygon2& p, const Polygon2& q) {
-    const std::size_t m = p.size();
-    for (std::size_t e = 0; e < m; ++e) {
-      bool all = true;
-      for (const auto& v : q.container())
-        if (CGAL::orientation(p[e], p[(e + 1) % m], v) != CGAL::RIGHT_TURN) { all = false; break; }
-      if (all) return true;
-    }
-    return false;
-  };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
     const std::size_t ra = find(a.info()), rb = find(b.info());
     if (ra == rb) return;
-    const Polygon2 &p = clipped[a.info()], &q = clipped[b.info()];
-    if (strictly_right_of_an_edge(p, q) || strictly_right_of_an_edge(q, p)) return;  // apart
+    if (!convex_polygons_meet(clipped[a.info()], clipped[b.info()])) return;  // strictly apart
     parent[std::max(ra, rb)] = std::min(ra, rb);
   });
   std::vector<std::vector<std::size_t>> clusters(n);

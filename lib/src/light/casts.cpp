@@ -16,6 +16,23 @@ namespace {
 
 CGAL::Bbox_2 bbox(const Polygon2& p) { return p.bbox(); }
 
+// A 2D box growing over interval pairs (\pre rounding toward +infinity, as every
+// Interval_nt<false> computation here).
+struct IntervalBox {
+  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
+  void add(const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) {
+    lo0 = std::min(lo0, u.inf());
+    hi0 = std::max(hi0, u.sup());
+    lo1 = std::min(lo1, v.inf());
+    hi1 = std::max(hi1, v.sup());
+  }
+  /// Strictly apart from `box`; false when a bound is NaN or unbounded (no decision).
+  bool certainly_apart(const CGAL::Bbox_2& box) const {
+    if (!(lo0 <= hi0 && lo1 <= hi1)) return false;
+    return hi0 < box.xmin() || box.xmax() < lo0 || hi1 < box.ymin() || box.ymax() < lo1;
+  }
+};
+
 bool boxes_strictly_apart(const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
   return a.xmax() < b.xmin() || b.xmax() < a.xmin() || a.ymax() < b.ymin() || b.ymax() < a.ymin();
 }
@@ -33,20 +50,33 @@ bool covers(const Polygon2& cast, const Polygon2& p) {
   return true;
 }
 
-bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
-  auto separated_by_edges_of = [](const Polygon2& p, const Polygon2& q) {
-    const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point2& s = p[i];
-      const Point2& t = p[(i + 1) % n];
-      bool all_right = true;
-      for (const auto& v : q.container())
-        if (CGAL::orientation(s, t, v) == CGAL::LEFT_TURN) { all_right = false; break; }
-      if (all_right) return true;
+namespace {
+
+// Some edge of convex counter-clockwise p has all of q's vertices on its right: strictly
+// (`closed`: the closed polygons are apart) or on it too (their interiors are apart).
+bool separated_by_an_edge_of(const Polygon2& p, const Polygon2& q, bool closed) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& s = p[i];
+    const Point2& t = p[(i + 1) % n];
+    bool all_right = true;
+    for (const auto& v : q.container()) {
+      const CGAL::Orientation o = CGAL::orientation(s, t, v);
+      if (o == CGAL::LEFT_TURN || (closed && o == CGAL::COLLINEAR)) { all_right = false; break; }
     }
-    return false;
-  };
-  return !separated_by_edges_of(a, b) && !separated_by_edges_of(b, a);
+    if (all_right) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool convex_interiors_meet(const Polygon2& a, const Polygon2& b) {
+  return !separated_by_an_edge_of(a, b, false) && !separated_by_an_edge_of(b, a, false);
+}
+
+bool convex_polygons_meet(const Polygon2& a, const Polygon2& b) {
+  return !separated_by_an_edge_of(a, b, true) && !separated_by_an_edge_of(b, a, true);
 }
 
 Receiver::Receiver(const Face& face, const Light& light, bool back, bool interval_pretest)
@@ -141,16 +171,9 @@ int convex_interiors_meet_interval(const std::vector<IntervalPoint>& a, const st
 }
 
 int Receiver::overlaps_interval(const std::vector<IntervalPoint>& c) const {
-  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
-  for (const IPoint& p : c) {
-    lo0 = std::min(lo0, p.x.inf());
-    hi0 = std::max(hi0, p.x.sup());
-    lo1 = std::min(lo1, p.y.inf());
-    hi1 = std::max(hi1, p.y.sup());
-  }
-  if (lo0 <= hi0 && lo1 <= hi1 &&
-      (hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1))
-    return -1;  // boxes strictly apart (NaN bounds fail the first test: no decision)
+  IntervalBox b;
+  for (const IPoint& p : c) b.add(p.x, p.y);
+  if (b.certainly_apart(box_)) return -1;
   bool undecided = false;
   for (const auto& part : interval_parts_) {
     const int m = convex_interiors_meet_interval(c, part);
@@ -171,10 +194,9 @@ Point2 Receiver::project(const Point3& q) const {
 
 std::pair<CGAL::Interval_nt<false>, CGAL::Interval_nt<false>> Receiver::project_interval(const Point3& q) const {
   using I = CGAL::Interval_nt<false>;
-  const I x = CGAL::to_interval(q.x()), y = CGAL::to_interval(q.y()), z = CGAL::to_interval(q.z());
-  const I c[3] = {x, y, z};
-  const I hq = ipa_ * x + ipb_ * y + ipc_ * z + ipd_;
-  const I qa = c[R_.ua], qb = c[R_.ub];
+  const auto& a = CGAL::approx(q);
+  const I hq = height_interval(a);
+  const I qa = a.cartesian(R_.ua), qb = a.cartesian(R_.ub);
   if (sun_) return {qa - hq * ira_, qb - hq * irb_};
   const I s = ihl_ / (ihl_ - hq);  // throws nothing: Interval_nt<false> division by an interval
                                    // containing 0 gives an unbounded interval
@@ -190,22 +212,18 @@ bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector
   // this filter dropped a wall 7.5 cm from the receiver.)
   const bool any_behind = std::find(side.begin(), side.end(), CGAL::ON_NEGATIVE_SIDE) != side.end();
   CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> arithmetic (broad_phase.cpp's Bounds2)
-  double lo0 = 1e300, lo1 = 1e300, hi0 = -1e300, hi1 = -1e300;
-  auto add = [&](const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) {
-    lo0 = std::min(lo0, u.inf());
-    hi0 = std::max(hi0, u.sup());
-    lo1 = std::min(lo1, v.inf());
-    hi1 = std::max(hi1, v.sup());
-  };
+  IntervalBox b;
   for (std::size_t k = 0; k < pts.size(); ++k) {
     if (side[k] != CGAL::ON_NEGATIVE_SIDE) {
       const auto [u, v] = project_interval(pts[k]);
-      add(u, v);
+      b.add(u, v);
     }
-    if (any_behind) add(CGAL::to_interval(pts[k].cartesian(R_.ua)), CGAL::to_interval(pts[k].cartesian(R_.ub)));
+    if (any_behind) {
+      const auto& a = CGAL::approx(pts[k]);
+      b.add(a.cartesian(R_.ua), a.cartesian(R_.ub));
+    }
   }
-  if (!(lo0 <= hi0 && lo1 <= hi1)) return false;  // NaN or unbounded: no decision
-  return hi0 < box_.xmin() || box_.xmax() < lo0 || hi1 < box_.ymin() || box_.ymax() < lo1;
+  return b.certainly_apart(box_);
 }
 
 bool Receiver::overlaps(const Polygon2& cast) const {
@@ -298,9 +316,6 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
     CGAL::Protect_FPU_rounding<true> upward;
     std::vector<IntervalPoint> ip;
     ip.reserve(n + 2);
-    auto height_i = [&](const CGAL::Point_3<CGAL::Simple_cartesian<I>>& q) {
-      return ipa_ * q.x() + ipb_ * q.y() + ipc_ * q.z() + ipd_;
-    };
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = (i + 1) % n;
       const auto& a = CGAL::approx(piece[i]);
@@ -311,7 +326,7 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
       }
       if (crosses(i, k)) {
         const auto& b = CGAL::approx(piece[k]);
-        const I ha = height_i(a), hb = height_i(b);
+        const I ha = height_interval(a), hb = height_interval(b);
         const I t = ha / (ha - hb);
         ip.push_back({a.cartesian(R_.ua) + t * (b.cartesian(R_.ua) - a.cartesian(R_.ua)),
                       a.cartesian(R_.ub) + t * (b.cartesian(R_.ub) - a.cartesian(R_.ub)), 0});
@@ -382,20 +397,17 @@ void Receiver::cast_face(int j, const Face& F, CGAL::Sign facing, std::vector<Po
   if (any) occ.push_back(j);
 }
 
-std::vector<Receiver::Crossing> Receiver::crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
-                                                          std::vector<Point2>& pts) const {
-  std::vector<Crossing> crossings;
+void Receiver::crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
+                               std::vector<Point2>& pts) const {
+  std::vector<std::pair<int, int>> done;  // each edge once (its two rings list it twice)
   S.for_each_edge([&](int, int a, int b) {
     if (a > b) std::swap(a, b);
     const bool cross = (side[a] == CGAL::ON_POSITIVE_SIDE && side[b] == CGAL::ON_NEGATIVE_SIDE) ||
                        (side[a] == CGAL::ON_NEGATIVE_SIDE && side[b] == CGAL::ON_POSITIVE_SIDE);
-    if (!cross) return;
-    for (const auto& c : crossings)
-      if (c.first == std::make_pair(a, b)) return;
-    crossings.push_back({{a, b}, crossing_chart(S.vertices[a], S.vertices[b])});  // on P: its own projection
-    pts.push_back(crossings.back().second);
+    if (!cross || std::find(done.begin(), done.end(), std::make_pair(a, b)) != done.end()) return;
+    done.emplace_back(a, b);
+    pts.push_back(crossing_chart(S.vertices[a], S.vertices[b]));  // on P: its own projection
   });
-  return crossings;
 }
 
 void Receiver::convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn, std::vector<int>& occ) const {

@@ -78,11 +78,9 @@ class Receiver {
   /// projection).
   Point2 crossing_chart(const Point3& a, const Point3& b) const;
   const std::vector<Plane3>& pyramid() const;
-  /// A convex solid's edges crossing plane(R) (each once, as (a, b) with a < b, indices into
-  /// S.vertices) and the crossing points in R's chart, also appended to `pts`.
-  using Crossing = std::pair<std::pair<int, int>, Point2>;
-  std::vector<Crossing> crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side,
-                                        std::vector<Point2>& pts) const;
+  /// The points where a convex solid's edges cross plane(R) (each edge once), in R's chart,
+  /// appended to `pts`.
+  void crossing_points(const Solid& S, const std::vector<CGAL::Oriented_side>& side, std::vector<Point2>& pts) const;
   /// The front faces of a convex solid whose own occluding part overlaps the receiver, into `occ`.
   void convex_solid_occluders(const Solid& S, const std::vector<CGAL::Sign>& sgn, std::vector<int>& occ) const;
 
@@ -101,6 +99,10 @@ class Receiver {
   FT la_, lb_, hl_;  // point light: L[ua], L[ub], h(L)
   CGAL::Interval_nt<false> ipa_, ipb_, ipc_, ipd_, ira_, irb_, ila_, ilb_, ihl_;
   FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
+  /// height in interval arithmetic, of a point's interval enclosure. \pre rounding toward +infinity.
+  CGAL::Interval_nt<false> height_interval(const CGAL::Point_3<CGAL::Simple_cartesian<CGAL::Interval_nt<false>>>& q) const {
+    return ipa_ * q.x() + ipb_ * q.y() + ipc_ * q.z() + ipd_;
+  }
   std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
   std::vector<std::vector<IntervalPoint>> interval_parts_;  // the same, as interval points with ids
   mutable std::vector<Plane3> pyramid_;
@@ -120,5 +122,8 @@ bool covers(const Polygon2& cast, const Polygon2& p);
 
 /// Exact: do the interiors of two convex counter-clockwise polygons meet?
 bool convex_interiors_meet(const Polygon2& a, const Polygon2& b);
+
+/// Exact: do two convex counter-clockwise polygons meet as closed sets (touching counts)?
+bool convex_polygons_meet(const Polygon2& a, const Polygon2& b);
 
 }  // namespace sciagraph::detail
