@@ -30,9 +30,21 @@ using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_intersections_tag>;
 
-void insert_ring(Cdt& cdt, const Polygon2& ring) {
+// The same insertions, in the same order, as cdt.insert_constraint(ring[k], ring[k + 1]) for every
+// k, but each point is located from the previous one: without a hint every insertion walked from
+// the triangulation's first face, O(√n) steps each, and the walk was 40 % of the triangulation of
+// a ground lit piece with 10,000 holes (perf, .vtp of a one-mesh city of 10,000 boxes).
+template <class Ring>
+void insert_ring(Cdt& cdt, const Ring& ring, Cdt::Face_handle& hint) {
   const std::size_t n = ring.size();
-  for (std::size_t k = 0; k < n; ++k) cdt.insert_constraint(ring[k], ring[(k + 1) % n]);
+  if (n == 0) return;
+  Cdt::Vertex_handle va = cdt.insert(ring[0], hint);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Cdt::Vertex_handle vb = cdt.insert(ring[(k + 1) % n], va->face());
+    if (va != vb) cdt.insert_constraint(va, vb);
+    va = vb;
+  }
+  hint = va->face();
 }
 
 // Breadth-first over faces: the nesting level of every face (CGAL's polygon triangulation example).
@@ -60,7 +72,7 @@ bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<
   Cdt cdt;
   std::vector<Cdt::Vertex_handle> vh(n);
   for (std::size_t k = 0; k < n; ++k) {
-    vh[k] = cdt.insert(loop[k]);
+    vh[k] = cdt.insert(loop[k], k == 0 ? Cdt::Face_handle() : vh[k - 1]->face());  // walk from the last point
     vh[k]->info() = static_cast<int>(k);
   }
   for (std::size_t k = 0; k < n; ++k)
@@ -85,10 +97,12 @@ bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::
   Cdt cdt;
   std::vector<std::vector<Cdt::Vertex_handle>> vh(rings.size());
   int index = 0;
+  Cdt::Face_handle hint;  // each point located from the last (insert_ring's comment)
   for (std::size_t r = 0; r < rings.size(); ++r)
     for (const auto& p : rings[r]) {
       const std::size_t before = cdt.number_of_vertices();
-      vh[r].push_back(cdt.insert(p));
+      vh[r].push_back(cdt.insert(p, hint));
+      hint = vh[r].back()->face();
       if (cdt.number_of_vertices() > before) vh[r].back()->info() = index;  // the first corner at a point
       ++index;
     }
@@ -113,9 +127,8 @@ bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::
 
 std::vector<Polygon2> even_odd_triangles(const std::vector<std::vector<Point2>>& loops) {
   Cdt cdt;
-  for (const auto& loop : loops)
-    for (std::size_t k = 0; k < loop.size(); ++k)
-      if (loop[k] != loop[(k + 1) % loop.size()]) cdt.insert_constraint(loop[k], loop[(k + 1) % loop.size()]);
+  Cdt::Face_handle hint;
+  for (const auto& loop : loops) insert_ring(cdt, loop, hint);
   mark_nesting(cdt);
   std::vector<Polygon2> out;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
@@ -132,8 +145,9 @@ void hole_free_cells(const PolygonWithHoles2& p, std::vector<Polygon2>& out) {
     return;
   }
   Cdt cdt;
-  insert_ring(cdt, p.outer_boundary());
-  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(cdt, *h);
+  Cdt::Face_handle hint;
+  insert_ring(cdt, p.outer_boundary(), hint);
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(cdt, *h, hint);
   mark_nesting(cdt);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;

@@ -48,9 +48,9 @@ struct Cells {
     area->SetName("area");
   }
 
-  void add(const Face& f, const detail::LiftFrame& frame, const Polygon2& ring, int light, bool is_lit) {
+  void add(const Face& f, detail::SharedCorners& corners, const Polygon2& ring, int light, bool is_lit) {
     if (ring.size() < 3) return;
-    const double a = detail::add_lifted_cell(points, polys, frame, ring);
+    const double a = corners.add(ring);
     faces.add(f);
     light_id->InsertNextValue(light);
     lit->InsertNextValue(is_lit ? 1 : 0);
@@ -81,7 +81,8 @@ vtkSmartPointer<vtkPolyData> shadows_polydata(const Scene& scene, const std::vec
         for (const PolygonWithHoles2& p : kind == 0 ? fs.exposed : fs.hidden) {
           parts.clear();
           detail::hole_free_cells(p, parts);
-          for (const Polygon2& q : parts) c.add(f, frame, q, light, kind == 0);
+          detail::SharedCorners corners(c.points, c.polys, frame);  // the piece's triangles share corners
+          for (const Polygon2& q : parts) c.add(f, corners, q, light, kind == 0);
         }
       }
     }

@@ -61,9 +61,10 @@ vtkSmartPointer<vtkPolyData> sun_hours_polydata(const Scene& scene, const study:
       const double hr = h.has_regions ? static_cast<double>(r.seconds) / 3600.0 : to_double(h.mean_seconds) / 3600.0;
       parts.clear();
       detail::hole_free_cells(r.polygon, parts);
+      detail::SharedCorners corners(points, polys, frame);
       for (const Polygon2& q : parts) {
         if (q.size() < 3) continue;
-        area->InsertNextValue(detail::add_lifted_cell(points, polys, frame, q));
+        area->InsertNextValue(corners.add(q));
         faces.add(face);
         hours->InsertNextValue(hr);
         seconds->InsertNextValue(static_cast<int>(r.seconds));

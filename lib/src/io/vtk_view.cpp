@@ -72,9 +72,10 @@ vtkSmartPointer<vtkPolyData> view_polydata(const Scene& scene, const VisibleMap&
     const detail::LiftFrame frame(f);
     cells.clear();
     detail::hole_free_cells(r.chart, cells);
+    detail::SharedCorners corners(points, polys, frame);
     for (const Polygon2& ring : cells) {
       if (ring.size() < 3) continue;
-      const double a = detail::add_lifted_cell(points, polys, frame, ring);
+      const double a = corners.add(ring);
       faces.add(f);
       for (std::size_t l = 0; l < nl; ++l) lit_l[l]->InsertNextValue(r.lit[l] ? 1 : 0);
       if (nl > 0) lit->InsertNextValue(r.lit[0] ? 1 : 0);

@@ -47,6 +47,8 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
 // lazy approximations: those are tighter or wider depending on what forced the exact value
 // before (a light pass does for the faces' planes, a merge of shards' partial maps does not), and
 // the same exact map must give the same doubles (sun_hours.vtp of a merge and of one run).
+// Every interval operation runs with the FPU rounding toward +∞ that Interval_nt<false> assumes
+// (Protect_FPU_rounding); the doubles are taken from the intervals after it, rounding to nearest.
 LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
   const auto& pl = CGAL::exact(f.plane);
   a_[0] = CGAL::to_interval(pl.a());
@@ -58,41 +60,59 @@ LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
 
 namespace {
 
+using I = CGAL::Interval_nt<false>;
+
 /// Coordinate i of p as the tightest interval around its exact value (see LiftFrame's comment).
-CGAL::Interval_nt<false> exact_interval(const Point2& p, int i) {
+/// A lazy approximation that is a single double is that value (it encloses the exact one): a
+/// scene vertex's chart coordinate, read as a double, is not evaluated exactly.
+I exact_interval(const Point2& p, int i) {
+  const I a = i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
+  if (a.is_point()) return a;
   const auto& e = CGAL::exact(p);  // no lazy node per coordinate (p.x() would make one)
   return CGAL::to_interval(i == 0 ? e.x() : e.y());
 }
 
 }  // namespace
 
-std::array<double, 3> LiftFrame::lift(const Point2& p) const {
-  using I = CGAL::Interval_nt<false>;
-  const I u = exact_interval(p, 0), v = exact_interval(p, 1);
+std::array<double, 3> LiftFrame::lift(const Point2& p) const { return lift(exact_interval(p, 0), exact_interval(p, 1)); }
+
+std::array<double, 3> LiftFrame::lift(const I& u, const I& v) const {
   I x[3];
   x[ua_] = u;
   x[ub_] = v;
-  x[axis_] = -(a_[ua_] * u + a_[ub_] * v + d_) / a_[axis_];
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    x[axis_] = -(a_[ua_] * u + a_[ub_] * v + d_) / a_[axis_];
+  }
   // + 0.0: an exact 0 comes out as -0.0 or 0.0 depending on the signs of the terms' intervals
   // (the plane z = 0: -(0·u + 0·v + 0)/c); -0.0 + 0.0 is 0.0.
   return {CGAL::to_double(x[0]) + 0.0, CGAL::to_double(x[1]) + 0.0, CGAL::to_double(x[2]) + 0.0};
 }
 
-double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f, const Polygon2& ring) {
-  using I = CGAL::Interval_nt<false>;
+double SharedCorners::add(const Polygon2& ring) {
   const std::size_t n = ring.size();
   std::vector<vtkIdType> ids(n);
-  std::vector<I> u(n), v(n);
+  std::vector<const Corner*> c(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::array<double, 3> p = f.lift(ring[k]);
-    ids[k] = points->InsertNextPoint(p[0], p[1], p[2]);
-    u[k] = exact_interval(ring[k], 0);
-    v[k] = exact_interval(ring[k], 1);
+    auto [it, fresh] = corners_.try_emplace(ring[k].id());
+    if (fresh) {
+      Corner& q = it->second;
+      q.u = exact_interval(ring[k], 0);
+      q.v = exact_interval(ring[k], 1);
+      const std::array<double, 3> p = f_.lift(q.u, q.v);
+      q.id = points_->InsertNextPoint(p[0], p[1], p[2]);
+    }
+    ids[k] = static_cast<vtkIdType>(it->second.id);
+    c[k] = &it->second;
   }
-  polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  polys_->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
   I twice(0);  // relative to the first vertex: less cancellation far from the origin
-  for (std::size_t k = 1; k + 1 < n; ++k) twice += (u[k] - u[0]) * (v[k + 1] - v[0]) - (u[k + 1] - u[0]) * (v[k] - v[0]);
-  return std::abs(CGAL::to_double(twice)) / 2 * f.scale();
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      twice += (c[k]->u - c[0]->u) * (c[k + 1]->v - c[0]->v) - (c[k + 1]->u - c[0]->u) * (c[k]->v - c[0]->v);
+  }
+  return std::abs(CGAL::to_double(twice)) / 2 * f_.scale();
 }
 
 FaceArrays::FaceArrays(const Scene& scene) : object_of_mesh_(io::attrs::object_indices(scene)) {

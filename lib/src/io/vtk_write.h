@@ -11,7 +11,9 @@
 #include <vtkNew.h>
 
 #include <array>
+#include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 class vtkCellArray;
@@ -35,6 +37,8 @@ class LiftFrame {
   /// evaluated if p is still lazy — so that the same exact point gives the same doubles however
   /// it was computed (a merged sun-hours map and one run's; zeros without sign).
   std::array<double, 3> lift(const Point2& p) const;
+  /// The same from p's coordinate intervals (u, v) = (the tightest around p.x(), p.y()).
+  std::array<double, 3> lift(const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) const;
   double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) as a double
 
  private:
@@ -43,10 +47,29 @@ class LiftFrame {
   double scale_;
 };
 
-/// Appends chart ring `ring` of face f (>= 3 vertices) as one polygon cell: every vertex lifted
-/// (LiftFrame) and appended to `points`, in ring order. \returns the cell's 3D area as a double
-/// (the chart area in interval arithmetic times the face's factor).
-double add_lifted_cell(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f, const Polygon2& ring);
+/// The cells of one polygon with holes (its outer ring, or hole_free_cells' triangles, which share
+/// their corners) as polygon cells of `points` and `polys`. A ring of >= 3 vertices is one cell,
+/// every vertex lifted (LiftFrame) in ring order; a corner seen before (the same lazy point, by
+/// handle) reuses its point. Measured: the ground's lit piece of a one-mesh city of 10,000 boxes
+/// is ~80,000 triangles, and lifting every triangle's corners anew (an exact evaluation and an
+/// MPFR conversion each) was 60 % of writing its .vtp.
+class SharedCorners {
+ public:
+  SharedCorners(vtkPoints* points, vtkCellArray* polys, const LiftFrame& f) : points_(points), polys_(polys), f_(f) {}
+  /// Appends one cell. \returns its 3D area as a double (the chart area in interval arithmetic
+  /// times the face's factor).
+  double add(const Polygon2& ring);
+
+ private:
+  struct Corner {
+    long long id;
+    CGAL::Interval_nt<false> u, v;
+  };
+  vtkPoints* points_;
+  vtkCellArray* polys_;
+  const LiftFrame& f_;
+  std::unordered_map<std::ptrdiff_t, Corner> corners_;  ///< by the point's handle (Handle::id)
+};
 
 /// The cell data naming the face of every cell: face_id, part, mesh_id, object (index into the
 /// field data object_ids, -1 when the mesh is not a city object), semantic (index into the field
