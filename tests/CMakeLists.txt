@@ -51,7 +51,7 @@ endforeach()
 # (-n: the search for a free display starts from the shell's pid, as the command does.)
 add_test(NAME show_pictures
          COMMAND sh -c "exec xvfb-run -a -n $((100 + $$ % 20000)) -s '-screen 0 1280x1024x24' $<TARGET_FILE:sciagraph_tests> --run_test=show_pictures --log_level=test_suite")
-set_tests_properties(show_pictures PROPERTIES LABELS xvfb TIMEOUT 120)
+set_tests_properties(show_pictures PROPERTIES LABELS xvfb TIMEOUT 120 RESOURCE_LOCK xvfb)
 
 # The exact stages' tests link no VTK, OpenMesh, PNG or Embree (issue: the house).
 add_test(NAME layering:exact-link
@@ -176,8 +176,11 @@ if(TARGET sciagraph_cli)
                      ${CMAKE_CURRENT_BINARY_DIR}/cli-show)
     set_tests_properties(cli:show-${case} PROPERTIES TIMEOUT 120)
   endforeach()
+  # One at a time (RESOURCE_LOCK): two `xvfb-run -a` starting together can pick the same display
+  # number, and the later Xvfb fails; cli:show-pvd-day failed so twice in full `ctest -j2` runs
+  # and never alone.
   set_tests_properties(cli:show-scene-size cli:show-sun-hours-vtp cli:show-pvd-day cli:show-turntable
-                       PROPERTIES LABELS xvfb)
+                       PROPERTIES LABELS xvfb RESOURCE_LOCK xvfb)
 endif()
 
 # The Python module's tests (pytest, Debian's python3-pytest): one CTest per tests/python/test_*.py,

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
+
+#include <gmpxx.h>
 
 using namespace sciagraph;
 using namespace sciagraph::test;
@@ -39,6 +42,97 @@ BOOST_AUTO_TEST_CASE(area_of_polygon_with_hole) {
   p.add_hole(Polygon2(hole, hole + 4));
   BOOST_CHECK(area(p) == 15);
   BOOST_CHECK(area(std::vector<PolygonWithHoles2>{p, p}) == 30);
+}
+
+// exact_area_of and the faces' Newell normals sum products of doubles in 128-bit integers when
+// the coordinates are known doubles (core/dyadic.h), and in rationals otherwise. Both must give
+// the rational sum computed here from the exact coordinates: rings of up to 150 vertices (the
+// integer sums are flushed every 64 edges; Newell's integers serve up to 32), coordinates whose
+// bits spread over 30 to 80 bits (beyond 60 the rationals take over), negative and zero ones, and
+// constructed vertices (thirds: not doubles) among double ones.
+namespace {
+
+mpq_class twice_area_here(const Polygon2& p) {
+  mpq_class s;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& a = CGAL::exact(p[static_cast<int>(i)]);
+    const auto& b = CGAL::exact(p[static_cast<int>((i + 1) % p.size())]);
+    s += a.x() * b.y() - b.x() * a.y();
+  }
+  return s;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(sums_of_double_products_are_the_rational_sums) {
+  std::mt19937_64 rng(17);
+  int cases = 0, with_thirds = 0;
+  for (int n : {3, 4, 5, 31, 32, 33, 63, 64, 65, 129, 150})
+    for (double offset : {0.0, -3.0, 1e5, -7.3e6})
+      for (int grid : {0, 20, 30, 52, 60})
+        for (int thirds = 0; thirds < 2; ++thirds) {
+          // A regular n-gon of radius 1000 around (offset, -offset/2), rounded to a grid of 2^-grid
+          // (0: full doubles), in the ground's chart.
+          std::vector<Point2> pts;
+          const double phase = std::uniform_real_distribution<double>(0, 1)(rng);
+          for (int k = 0; k < n; ++k) {
+            const double t = 2 * M_PI * (k + phase) / n;
+            double x = offset + 1000 * std::cos(t), y = -offset / 2 + 1000 * std::sin(t);
+            if (grid > 0) {
+              x = std::ldexp(std::nearbyint(std::ldexp(x, grid)), -grid);
+              y = std::ldexp(std::nearbyint(std::ldexp(y, grid)), -grid);
+            }
+            if (thirds && k % 3 == 1) pts.emplace_back(FT(x) * 3 / 3 + FT(1) / 3 - FT(1) / 3, FT(y) / 3 * 3);
+            else if (thirds && k % 7 == 2) pts.emplace_back(FT(x) + FT(1) / 3, FT(y));  // off the grid: a crossing point
+            else pts.emplace_back(x, y);
+          }
+          const Polygon2 ring(pts.begin(), pts.end());
+          const ExactArea a = exact_area_of({PolygonWithHoles2(ring)}, FT(1));
+          BOOST_CHECK(CGAL::exact(a.planar) == mpq_class(twice_area_here(ring) / 2));
+          ++cases;
+          with_thirds += thirds;
+        }
+  BOOST_CHECK_EQUAL(cases, 440);
+  BOOST_CHECK_EQUAL(with_thirds, 220);
+}
+
+BOOST_AUTO_TEST_CASE(newell_normals_of_double_vertices_are_the_rational_sums) {
+  int faces = 0;
+  for (int n : {3, 4, 17, 32, 33, 60})
+    for (double offset : {0.0, 1e5, -7.3e6})
+      for (int grid : {10, 20, 26, -1}) {
+        // A planar n-gon on z = x/2 + y/4 + 3 (exact in doubles on these grids), tilted so that
+        // every component of the normal is non-zero; grid -1: on z = x/2 + 3 with the first
+        // vertex's y = 2^-70, so that the y coordinates spread over 80 bits (the rationals' case).
+        RawMesh m;
+        m.name = m.source = "ngon";
+        const int g = grid < 0 ? 20 : grid;
+        for (int k = 0; k < n; ++k) {
+          const double t = 2 * M_PI * k / n;
+          const double x = std::ldexp(std::nearbyint(std::ldexp(offset + 1000 * std::cos(t), g)), -g);
+          double y = std::ldexp(std::nearbyint(std::ldexp(1000 * std::sin(t), g)), -g);
+          if (grid < 0 && k == 0) y = std::ldexp(1.0, -70);
+          m.vertices.push_back({x, y, grid < 0 ? x / 2 + 3 : x / 2 + y / 4 + 3});
+        }
+        m.faces.emplace_back();
+        for (int k = 0; k < n; ++k) m.faces.back().push_back(k);
+        Scene s;
+        add_mesh(s, m);
+        BOOST_REQUIRE_EQUAL(s.faces.size(), 1u);
+        mpq_class nx, ny, nz;
+        for (int k = 0; k < n; ++k) {
+          const Vec3d& a = m.vertices[static_cast<std::size_t>(k)];
+          const Vec3d& b = m.vertices[static_cast<std::size_t>((k + 1) % n)];
+          nx += (mpq_class(a[1]) - mpq_class(b[1])) * (mpq_class(a[2]) + mpq_class(b[2]));
+          ny += (mpq_class(a[2]) - mpq_class(b[2])) * (mpq_class(a[0]) + mpq_class(b[0]));
+          nz += (mpq_class(a[0]) - mpq_class(b[0])) * (mpq_class(a[1]) + mpq_class(b[1]));
+        }
+        const Vector3& got = s.faces[0].normal;
+        BOOST_CHECK(CGAL::exact(got.x()) == nx && CGAL::exact(got.y()) == ny && CGAL::exact(got.z()) == nz);
+        BOOST_CHECK(nx != 0 && (ny != 0) == (grid >= 0) && nz != 0);
+        ++faces;
+      }
+  BOOST_CHECK_EQUAL(faces, 72);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

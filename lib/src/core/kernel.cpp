@@ -1,5 +1,7 @@
 #include "sciagraph/core/kernel.h"
 
+#include "core/dyadic.h"
+
 #include <gmpxx.h>
 
 #include <cmath>
@@ -93,15 +95,47 @@ FT area(const std::vector<PolygonWithHoles2>& ps) {
 
 namespace {
 
-// Twice the signed area of a ring: its terms, in rationals, appended to `terms`.
+// Twice the signed area of a ring: its terms, in rationals, appended to `terms`. The edges
+// between two vertices known to be doubles (scene vertices, and the ground's corners; dyadic.h)
+// are summed in 128-bit integers, 64 at a time (products below 2^120, differences below 2^121);
+// an edge with a constructed end (a crossing point) is one rational term. Measured (perf,
+// summary.json of a one-mesh OBJ city of 10,000 boxes): the rational products and sums were half
+// of the writer.
 void twice_area_terms(const Polygon2& p, std::vector<mpq_class>& terms) {
   const std::size_t n = p.size();
   if (n < 3) return;
+  std::vector<char> known(n);
+  std::vector<double> x(n), y(n), xs, ys;
   for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = CGAL::approx(p[i]);
+    known[i] = detail::known_double(a.x(), x[i]) && detail::known_double(a.y(), y[i]);
+    if (known[i]) {
+      xs.push_back(x[i]);
+      ys.push_back(y[i]);
+    }
+  }
+  long ex = 0, ey = 0;
+  const bool integers = xs.size() >= 2 && detail::common_exponent(xs, ex) && detail::common_exponent(ys, ey);
+  __int128 sum = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (integers && known[i] && known[j]) {
+      const __int128 xi = detail::scaled_integer(x[i], ex), yi = detail::scaled_integer(y[i], ey);
+      const __int128 xj = detail::scaled_integer(x[j], ex), yj = detail::scaled_integer(y[j], ey);
+      sum += xi * yj - xj * yi;
+      if (++count == 64) {
+        terms.push_back(detail::to_rational(sum, ex + ey));
+        sum = 0;
+        count = 0;
+      }
+      continue;
+    }
     const auto& a = CGAL::exact(p[i]);
-    const auto& b = CGAL::exact(p[(i + 1) % n]);
+    const auto& b = CGAL::exact(p[j]);
     terms.emplace_back(a.x() * b.y() - b.x() * a.y());
   }
+  if (count > 0) terms.push_back(detail::to_rational(sum, ex + ey));
 }
 
 }  // namespace

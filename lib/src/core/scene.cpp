@@ -2,6 +2,7 @@
 
 #include "sciagraph/core/convex_cells.h"
 #include "sciagraph/core/polygons.h"
+#include "core/dyadic.h"
 #include "core/solids.h"
 
 #include <gmpxx.h>
@@ -29,8 +30,46 @@ std::string where(const RawMesh& raw, int f) {
 // lazy running sum over a 200,000-vertex face was a DAG whose exact evaluation overflowed the
 // stack, and even summed pairwise the lazy nodes (and the interval conversion of each through
 // MPFR) made newell 35 % of reading a one-mesh OBJ city of 10,000 boxes (perf).
+//
+// Read vertices are doubles (core/dyadic.h): then the same exact sum is taken in 128-bit integers
+// (each axis's coordinates below 2^60 after one power-of-two scale: differences and sums below
+// 2^61, products below 2^122, up to 32 terms below 2^127). Measured (perf, reading a one-mesh OBJ
+// city of 10,000 boxes): the rationals' sums were half of reading.
+constexpr std::size_t kNewellIntegerMax = 32;
+
+// The loop's coordinates as integers c[axis][i], coordinate = c · 2^e[axis]; false when one is not
+// known to be a double or they spread too wide.
+bool integer_coordinates(const std::vector<Point3>& v, std::vector<long long> (&c)[3], long (&e)[3]) {
+  const std::size_t n = v.size();
+  std::vector<double> d(n);
+  for (int a = 0; a < 3; ++a) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (!detail::known_double(CGAL::approx(v[i]).cartesian(a), d[i])) return false;
+    if (!detail::common_exponent(d, e[a])) return false;
+    c[a].resize(n);
+    for (std::size_t i = 0; i < n; ++i) c[a][i] = detail::scaled_integer(d[i], e[a]);
+  }
+  return true;
+}
+
 Vector3 newell(const std::vector<Point3>& v) {
   const std::size_t n = v.size();
+  if (n <= kNewellIntegerMax) {
+    std::vector<long long> c[3];
+    long e[3];
+    if (integer_coordinates(v, c, e)) {
+      __int128 s[3] = {0, 0, 0};
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = (i + 1) % n;
+        for (int a = 0; a < 3; ++a) {
+          const int b = (a + 1) % 3, d = (a + 2) % 3;
+          s[a] += static_cast<__int128>(c[b][i] - c[b][j]) * static_cast<__int128>(c[d][i] + c[d][j]);
+        }
+      }
+      return Vector3(FT(detail::to_rational(s[0], e[1] + e[2])), FT(detail::to_rational(s[1], e[2] + e[0])),
+                     FT(detail::to_rational(s[2], e[0] + e[1])));
+    }
+  }
   mpq_class x, y, z;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& a = CGAL::exact(v[i]);
@@ -704,6 +743,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   mesh.vertices = exact_vertices(raw, xf);
 
   std::vector<Face> faces;
+  faces.reserve(raw.faces.size());  // Face's move may throw: a reallocation copies every face
   for (std::size_t fi = 0; fi < raw.faces.size(); ++fi) {
     const int i = static_cast<int>(fi);
     add_input_face({raw, i, mesh.first_face_id + i, mesh_id, raw.source + ": " + where(raw, i)}, mesh.vertices,

@@ -253,13 +253,12 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
     lights.push_back(std::move(l));
   }
   root["lights"] = std::move(lights);
-  Json faces = Json::array();
-  for (std::size_t i = 0; i < scene.faces.size(); ++i) faces.push_back(face_json(scene, i, maps, ea, q));
-  root["faces"] = std::move(faces);
+  root["faces"] = nullptr;  // streamed below, face by face, in this place
   Json diags = Json::array();
   for (const Diagnostic& d : scene.diagnostics) diags.push_back({{"where", d.where}, {"what", d.what}});
   root["diagnostics"] = std::move(diags);
-  jsonw::write_json(path, root, 2);
+  jsonw::write_json_streamed(path, root, "faces", scene.faces.size(),
+                             [&](std::size_t i) { return face_json(scene, i, maps, ea, q); }, 2);
 }
 
 }  // namespace sciagraph::io
