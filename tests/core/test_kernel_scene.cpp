@@ -2,6 +2,7 @@
 #include "support.h"
 
 #include "sciagraph/core/generate.h"
+#include "sciagraph/core/polygons.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -133,6 +134,48 @@ BOOST_AUTO_TEST_CASE(newell_normals_of_double_vertices_are_the_rational_sums) {
         ++faces;
       }
   BOOST_CHECK_EQUAL(faces, 72);
+}
+
+// split_regions splits each piece of each cell by the pieces and holes of `by` near it (by
+// boxes). Against intersection() and difference() of the whole regions: cells of many small
+// pieces and one large holed piece; `by` a large piece with a hole per grid square, islands in
+// some holes, and a piece outside everything; coordinates in thirds, so that no box is exact.
+BOOST_AUTO_TEST_CASE(split_regions_equals_whole_region_booleans) {
+  auto square = [](FT x, FT y, FT s) {
+    Point2 p[] = {{x, y}, {x + s, y}, {x + s, y + s}, {x, y + s}};
+    return Polygon2(p, p + 4);
+  };
+  auto hole = [&](FT x, FT y, FT s) {
+    Polygon2 q = square(x, y, s);
+    q.reverse_orientation();
+    return q;
+  };
+  const FT third = FT(1) / 3;
+  Region by;
+  PolygonWithHoles2 big(square(0, 0, 30));
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) big.add_hole(hole(FT(3 * i + 1) + third, FT(3 * j + 1), FT(1) + third));
+  by.push_back(big);
+  for (int i = 0; i < 9; i += 2) by.push_back(PolygonWithHoles2(square(FT(3 * i + 1) + 2 * third, FT(3 * 4 + 1) + third, third)));  // islands
+  by.push_back(PolygonWithHoles2(square(40, 40, 2)));  // outside every cell
+  std::vector<Region> cells(3);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      cells[(i + j) % 2].push_back(PolygonWithHoles2(square(FT(5 * i) / 2 - 1, FT(5 * j) / 2 - 1, FT(2) - third)));
+  cells[2].push_back(PolygonWithHoles2(square(50, 50, 1)));  // meets nothing of `by`
+  PolygonWithHoles2 frame(square(-2, 28, 45));  // over the top of `by`'s large piece and the far piece
+  frame.add_hole(hole(0, 35, 10));
+  cells[2].push_back(frame);
+  std::vector<Region> in, out;
+  split_regions(cells, by, in, out);
+  BOOST_REQUIRE_EQUAL(in.size(), 3u);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    BOOST_CHECK(symmetric_difference_area(in[k], intersection(cells[k], by)) == 0);
+    BOOST_CHECK(symmetric_difference_area(out[k], difference(cells[k], by)) == 0);
+    BOOST_CHECK(area(in[k]) + area(out[k]) == area(cells[k]));
+  }
+  BOOST_CHECK(area(in[0]) > 0 && area(out[0]) > 0 && area(in[1]) > 0 && area(out[1]) > 0);
+  BOOST_CHECK(area(in[2]) > 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
