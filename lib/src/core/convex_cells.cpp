@@ -33,7 +33,10 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_
 // The same insertions, in the same order, as cdt.insert_constraint(ring[k], ring[k + 1]) for every
 // k, but each point is located from the previous one: without a hint every insertion walked from
 // the triangulation's first face, O(√n) steps each, and the walk was 40 % of the triangulation of
-// a ground lit piece with 10,000 holes (perf, .vtp of a one-mesh city of 10,000 boxes).
+// a ground lit piece with 10,000 holes (perf, .vtp of a one-mesh city of 10,000 boxes). The same
+// triangles, created in another order: the triangulations that make scene faces (the parts of
+// non-planar or self-crossing input faces, numbered in creation order) keep the unhinted walk, so
+// that a face's part numbers stay what they were.
 template <class Ring>
 void insert_ring(Cdt& cdt, const Ring& ring, Cdt::Face_handle& hint) {
   const std::size_t n = ring.size();
@@ -72,7 +75,7 @@ bool triangulate_simple(const std::vector<Point2>& loop, std::vector<std::array<
   Cdt cdt;
   std::vector<Cdt::Vertex_handle> vh(n);
   for (std::size_t k = 0; k < n; ++k) {
-    vh[k] = cdt.insert(loop[k], k == 0 ? Cdt::Face_handle() : vh[k - 1]->face());  // walk from the last point
+    vh[k] = cdt.insert(loop[k]);
     vh[k]->info() = static_cast<int>(k);
   }
   for (std::size_t k = 0; k < n; ++k)
@@ -97,12 +100,10 @@ bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::
   Cdt cdt;
   std::vector<std::vector<Cdt::Vertex_handle>> vh(rings.size());
   int index = 0;
-  Cdt::Face_handle hint;  // each point located from the last (insert_ring's comment)
   for (std::size_t r = 0; r < rings.size(); ++r)
     for (const auto& p : rings[r]) {
       const std::size_t before = cdt.number_of_vertices();
-      vh[r].push_back(cdt.insert(p, hint));
-      hint = vh[r].back()->face();
+      vh[r].push_back(cdt.insert(p));
       if (cdt.number_of_vertices() > before) vh[r].back()->info() = index;  // the first corner at a point
       ++index;
     }
@@ -127,8 +128,9 @@ bool triangulate_with_holes(const std::vector<std::vector<Point2>>& rings, std::
 
 std::vector<Polygon2> even_odd_triangles(const std::vector<std::vector<Point2>>& loops) {
   Cdt cdt;
-  Cdt::Face_handle hint;
-  for (const auto& loop : loops) insert_ring(cdt, loop, hint);
+  for (const auto& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      if (loop[k] != loop[(k + 1) % loop.size()]) cdt.insert_constraint(loop[k], loop[(k + 1) % loop.size()]);
   mark_nesting(cdt);
   std::vector<Polygon2> out;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
