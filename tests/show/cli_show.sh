@@ -31,6 +31,25 @@ must_fail() {
   echo "cli_show $case_: one line, exit 2"
 }
 
+# `sciagraph show ARGS` for the rendering cases, its stdout and stderr passed on. Once, when the
+# command's own Xvfb did not take the connection (VTK: "bad X server connection"), it runs again:
+# cli:show-pvd-day and cli:show-turntable failed so, at the same second, in a full `ctest -j2`
+# while another build's tests ran beside it, and passed alone (the cause is not known; the
+# display number comes from the pid and the tests run one at a time, RESOURCE_LOCK xvfb).
+render() {
+  local err rc=0
+  err=$(mktemp)
+  "$sciagraph" show "$@" 2>"$err" || rc=$?
+  if [ "$rc" -ne 0 ] && grep -q "bad X server connection" "$err"; then
+    echo "cli_show $case_: Xvfb refused the connection; running the command once more" >&2
+    rc=0
+    "$sciagraph" show "$@" 2>"$err" || rc=$?
+  fi
+  cat "$err" >&2
+  rm -f "$err"
+  return "$rc"
+}
+
 # A small study: the lecture's blocks on 21 June every 2 hours (a few steps), with the .pvd.
 small_study() {
   cat > small.study.json <<JSON
@@ -44,7 +63,7 @@ JSON
 
 case $case_ in
   scene-size)
-    out=$("$sciagraph" show "$lecture" --size 320x240 -q -o lecture.png)
+    out=$(render "$lecture" --size 320x240 -q -o lecture.png)
     echo "$out"
     echo "$out" | grep -qE '^show: .*lecture.json \([0-9]+ cells, colour lit/shadow\), perspective camera 320x240, .* wrote lecture.png$' ||
       fail "summary line"
@@ -52,7 +71,7 @@ case $case_ in
     ;;
   sun-hours-vtp)
     small_study
-    out=$("$sciagraph" show study/sun_hours.vtp --camera plan --size 400x300 -q -o hours.png)
+    out=$(render study/sun_hours.vtp --camera plan --size 400x300 -q -o hours.png)
     echo "$out"
     echo "$out" | grep -qE 'colour sun hours\), parallel camera 400x300, .* wrote hours.png$' || fail "summary line"
     [ "$(png_size hours.png)" = 400x300 ] || fail "hours.png is $(png_size hours.png)"
@@ -61,7 +80,7 @@ case $case_ in
     small_study
     steps=$(grep -c '<DataSet' study/sun_hours_steps.pvd)
     [ "$steps" -ge 3 ] || fail "only $steps steps in the .pvd"
-    out=$("$sciagraph" show study/sun_hours_steps.pvd --size 200x150 -o frames/day.png 2>progress.txt) || fail "exit $?"
+    out=$(render study/sun_hours_steps.pvd --size 200x150 -o frames/day.png 2>progress.txt) || fail "exit $?"
     echo "$out"
     n=$(find frames -name 'day_*.png' | wc -l)
     [ "$n" -eq "$steps" ] || fail "$n frames for $steps steps"
@@ -101,7 +120,7 @@ PY
     ! cmp -s frames/day_0000.png "frames/day_$(printf %04d $((steps - 1))).png" || fail "first and last frames are the same"
     ;;
   turntable)
-    out=$("$sciagraph" show "$lecture" --turntable 3 --size 160x120 -q -o spin.png)
+    out=$(render "$lecture" --turntable 3 --size 160x120 -q -o spin.png)
     echo "$out"
     for f in spin_0000.png spin_0001.png spin_0002.png; do [ -s "$f" ] || fail "$f missing"; done
     [ ! -e spin_0003.png ] || fail "a fourth frame"
