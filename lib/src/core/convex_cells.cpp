@@ -37,8 +37,7 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_
 // triangles, created in another order: the triangulations that make scene faces (the parts of
 // non-planar or self-crossing input faces, numbered in creation order) keep the unhinted walk, so
 // that a face's part numbers stay what they were.
-template <class Ring>
-void insert_ring(Cdt& cdt, const Ring& ring, Cdt::Face_handle& hint) {
+void insert_ring(Cdt& cdt, const Polygon2& ring, Cdt::Face_handle& hint) {
   const std::size_t n = ring.size();
   if (n == 0) return;
   Cdt::Vertex_handle va = cdt.insert(ring[0], hint);

@@ -116,14 +116,19 @@ void twice_area_terms(const Polygon2& p, std::vector<mpq_class>& terms) {
   }
   long ex = 0, ey = 0;
   const bool integers = xs.size() >= 2 && detail::common_exponent(xs, ex) && detail::common_exponent(ys, ey);
+  std::vector<long long> X(n), Y(n);  // the known vertices' scaled integers, once each
+  if (integers)
+    for (std::size_t i = 0; i < n; ++i)
+      if (known[i]) {
+        X[i] = detail::scaled_integer(x[i], ex);
+        Y[i] = detail::scaled_integer(y[i], ey);
+      }
   __int128 sum = 0;
   int count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     if (integers && known[i] && known[j]) {
-      const __int128 xi = detail::scaled_integer(x[i], ex), yi = detail::scaled_integer(y[i], ey);
-      const __int128 xj = detail::scaled_integer(x[j], ex), yj = detail::scaled_integer(y[j], ey);
-      sum += xi * yj - xj * yi;
+      sum += static_cast<__int128>(X[i]) * Y[j] - static_cast<__int128>(X[j]) * Y[i];
       if (++count == 64) {
         terms.push_back(detail::to_rational(sum, ex + ey));
         sum = 0;
