@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cstdlib>
 
 namespace sciagraph::test {
@@ -31,6 +32,18 @@ RawMesh box(double x0, double y0, double z0, double x1, double y1, double z1, st
 
 RawMesh ground(double x0, double y0, double x1, double y1, double z, bool down) {
   return make_quad(x0, y0, x1, y1, z, down, "ground");
+}
+
+RawMesh triangulated_cube(double x0, double y0, double z0, double e, Vec3d corner, std::string name) {
+  RawMesh m;
+  m.name = m.source = name;
+  for (int i = 0; i < 8; ++i) m.vertices.push_back({x0 + e * (i & 1), y0 + e * ((i >> 1) & 1), z0 + e * ((i >> 2) & 1)});
+  m.vertices[7] = corner;
+  for (const auto& q : std::vector<std::array<int, 4>>{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+    m.faces.push_back({q[0], q[1], q[2]});
+    m.faces.push_back({q[0], q[2], q[3]});
+  }
+  return m;
 }
 
 RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name) {

@@ -29,6 +29,10 @@ struct TempDir {
 RawMesh box(double x0, double y0, double z0, double x1, double y1, double z1, std::string name = "box");
 /// Quad (x0,y0)-(x1,y1) at height z, normal +z (or -z when down).
 RawMesh ground(double x0, double y0, double x1, double y1, double z = 0, bool down = false);
+/// A cube of 12 triangles, [x0, x0 + e] × [y0, y0 + e] × [z0, z0 + e], outward, its corner
+/// (x0 + e, y0 + e, z0 + e) moved to `corner`: still closed and consistently oriented; pushed down
+/// through the bottom face, it intersects itself.
+RawMesh triangulated_cube(double x0, double y0, double z0, double e, Vec3d corner, std::string name = "cube");
 /// Any polygon list as an open mesh.
 RawMesh polygons(const std::vector<std::vector<Vec3d>>& faces, std::string name = "polys");
 

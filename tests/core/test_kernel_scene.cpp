@@ -3,6 +3,7 @@
 
 #include "sciagraph/core/generate.h"
 #include "sciagraph/core/polygons.h"
+#include "core/shells.h"
 
 #include <boost/test/unit_test.hpp>
 
@@ -377,6 +378,129 @@ BOOST_AUTO_TEST_CASE(edges_of_more_than_two_faces_do_not_join_solids) {
   BOOST_CHECK(rest.faces.size() == 5u && rest.capped && rest.convex);
   BOOST_REQUIRE_EQUAL(rest.caps.size(), 1u);
   BOOST_CHECK(rest.caps[0] * s.faces[f2].normal < 0);
+}
+
+// core/shells.h: first_crossing against CGAL's intersection construction. Triangles on a small
+// integer grid share corners by index (as a welded solid's do), so that shared edges, shared
+// vertices, coplanar overlaps and touching contacts are frequent. Two triangles meet improperly
+// iff their intersection (a point, segment, triangle or polygon, constructed exactly) has a point
+// outside the feature they share (a vertex or an edge; nothing when they share none).
+BOOST_AUTO_TEST_CASE(shell_crossings_are_contacts_outside_the_shared_feature) {
+  using detail::ShellTriangle;
+  std::vector<Point3> pts;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 2; ++z) pts.emplace_back(x, y, z);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(pts.size()) - 1);
+  auto random_triangle = [&](int owner) {
+    for (;;) {
+      ShellTriangle t{{pick(rng), pick(rng), pick(rng)}, owner};
+      if (!CGAL::collinear(pts[t.v[0]], pts[t.v[1]], pts[t.v[2]])) return t;
+    }
+  };
+  // Independent verdict: every point of the constructed intersection lies in the shared feature.
+  auto expected = [&](const ShellTriangle& s, const ShellTriangle& t) {
+    std::vector<int> shared;
+    for (int a : s.v)
+      if (std::find(t.v.begin(), t.v.end(), a) != t.v.end()) shared.push_back(a);
+    const Kernel::Triangle_3 ts(pts[s.v[0]], pts[s.v[1]], pts[s.v[2]]), tt(pts[t.v[0]], pts[t.v[1]], pts[t.v[2]]);
+    const auto x = CGAL::intersection(ts, tt);
+    if (!x) return false;
+    auto in_shared = [&](const Point3& q) {
+      if (shared.size() == 1) return q == pts[shared[0]];
+      if (shared.size() == 2) return Segment3(pts[shared[0]], pts[shared[1]]).has_on(q);
+      return false;  // none shared: any contact; all three: the same triangle twice
+    };
+    std::vector<Point3> corners;
+    if (const Point3* q = boost::get<Point3>(&*x)) corners = {*q};
+    else if (const Segment3* e = boost::get<Segment3>(&*x)) corners = {e->source(), e->target()};
+    else if (const auto* tr = boost::get<Kernel::Triangle_3>(&*x)) corners = {tr->vertex(0), tr->vertex(1), tr->vertex(2)};
+    else corners = boost::get<std::vector<Point3>>(*x);
+    return !std::all_of(corners.begin(), corners.end(), in_shared);
+  };
+  int crossing = 0, tested = 0;
+  int by_shared[4][2] = {};
+  for (int trial = 0; trial < 3000; ++trial) {
+    ShellTriangle s = random_triangle(0), t = random_triangle(1);
+    // Make shared corners frequent: copy 0-2 of s's corners into t.
+    const int copy = trial % 3;
+    for (int k = 0; k < copy; ++k) t.v[k] = s.v[(k + trial / 3) % 3];
+    if (CGAL::collinear(pts[t.v[0]], pts[t.v[1]], pts[t.v[2]]) ||
+        (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[0] == t.v[2]))
+      continue;
+    int shared = 0;
+    for (int a : s.v) shared += std::find(t.v.begin(), t.v.end(), a) != t.v.end();
+    const bool want = expected(s, t);
+    const bool got = detail::first_crossing(pts, {s, t}).has_value();
+    BOOST_CHECK_MESSAGE(got == want, "trial " << trial << ": shared " << shared << ", first_crossing " << got
+                                             << ", intersection " << want);
+    crossing += got;
+    ++tested;
+    ++by_shared[shared][want];
+  }
+  // Every case occurs both ways (else the comparison proves little).
+  for (int k = 0; k < 3; ++k)
+    BOOST_CHECK_MESSAGE(by_shared[k][0] > 20 && by_shared[k][1] > 20,
+                        k << " shared: " << by_shared[k][0] << " proper, " << by_shared[k][1] << " crossing");
+  BOOST_TEST_MESSAGE("shell pairs: " << tested << " tested, " << crossing << " crossing");
+  // Triangles of one owner are never compared; the smallest crossing pair is reported.
+  const ShellTriangle a{{0, 2, 12}, 0}, b{{0, 2, 12}, 0};
+  BOOST_CHECK(!detail::first_crossing(pts, {a, b}));
+  const ShellTriangle c{{0, 2, 12}, 5}, d{{0, 2, 12}, 3}, e{{0, 2, 12}, 4};
+  BOOST_CHECK(detail::first_crossing(pts, {c, d, e}) == std::make_pair(3, 4));
+}
+
+// Solid::encloses: closed or capped solids that intersect themselves or point inward are taken as
+// open, and reported; valid ones (convex or not, closed or capped) and flat sheets are not reported.
+BOOST_AUTO_TEST_CASE(closed_solids_that_bound_no_volume_are_open) {
+  // A cube of 12 triangles, one top corner pushed down through the bottom face: still closed and
+  // consistently oriented, but its faces at that corner pierce the bottom.
+  // An L outline extruded: closed, not convex, valid; without its bottom: capped, valid.
+  auto l_prism = [](bool bottom) {
+    RawMesh m;
+    m.name = "L";
+    m.source = "test";
+    const std::vector<std::array<double, 2>> outline{{0, 0}, {6, 0}, {6, 2}, {2, 2}, {2, 5}, {0, 5}};
+    const int n = static_cast<int>(outline.size());
+    for (const auto& p : outline) m.vertices.push_back({p[0], p[1], 0});
+    for (const auto& p : outline) m.vertices.push_back({p[0], p[1], 4});
+    std::vector<int> low, top;
+    for (int i = n - 1; i >= 0; --i) low.push_back(i);
+    for (int i = 0; i < n; ++i) top.push_back(n + i);
+    if (bottom) m.faces.push_back(low);
+    m.faces.push_back(top);
+    for (int i = 0; i < n; ++i) m.faces.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+    return m;
+  };
+  Scene s;
+  // A cube of 12 triangles (convex), and one whose top corner is pushed down through its bottom:
+  // still closed and consistently oriented, but its faces at that corner pierce the bottom.
+  add_mesh(s, triangulated_cube(0, 0, 0, 1, {1, 1, 1}, "test"));         // 0
+  add_mesh(s, triangulated_cube(0, 0, 0, 1, {0.75, 0.75, -1}, "test"));  // 1: pierced
+  RawMesh inward = make_box(0, 0, 0, 1, 1, 1, true);    // 2: inside out
+  for (auto& f : inward.faces) std::reverse(f.begin(), f.end());
+  add_mesh(s, inward);
+  add_mesh(s, l_prism(true));                           // 3
+  add_mesh(s, l_prism(false));                          // 4
+  add_mesh(s, make_quad(0, 0, 1, 1));                   // 5: flat, capped by its back side
+  std::vector<bool> closed, encloses;
+  for (const Mesh& m : s.meshes) {
+    BOOST_REQUIRE_EQUAL(m.solid_count, 1);
+    closed.push_back(s.solids[m.first_solid].closed || s.solids[m.first_solid].capped);
+    encloses.push_back(s.solids[m.first_solid].encloses);
+  }
+  BOOST_CHECK(closed == std::vector<bool>(6, true));
+  BOOST_CHECK(encloses == (std::vector<bool>{true, false, false, true, true, false}));
+  BOOST_CHECK(s.solids[0].convex && !s.solids[1].convex && s.solids[4].capped);
+  std::vector<std::string> what;
+  for (const auto& d : s.diagnostics) what.push_back(d.what);
+  BOOST_REQUIRE_EQUAL(what.size(), 2u);
+  BOOST_CHECK_MESSAGE(what[0].find("closed solid 1: face ") == 0 &&
+                          what[0].find("meet other than along shared edges") != std::string::npos &&
+                          what[0].find("taken as open") != std::string::npos, what[0]);
+  BOOST_CHECK_MESSAGE(what[1].find("closed solid 2: encloses no positive volume") == 0, what[1]);
+  BOOST_CHECK(s.diagnostics[0].where == "test: mesh 'test'");
 }
 
 BOOST_AUTO_TEST_CASE(transforms_are_exact) {

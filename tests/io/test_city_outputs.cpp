@@ -237,6 +237,48 @@ BOOST_AUTO_TEST_CASE(depth_order_json_carries_the_attributes) {
   BOOST_CHECK_GT(walls, 0);
 }
 
+// The 3DBAG tile's closed buildings that bound no volume (Solid::encloses, core/shells.h): nine,
+// each reported, each taken as open by the light pass. The roof triangle where `sciagraph bench`'s
+// default sample points found the map lit and the oracle in shadow (input face 5753 part 40, by
+// the top of wall 3722 of the same self-intersecting building, solid 114; 2026-12-18): now in part
+// hidden, by that wall among others, and every face of that solid agrees with the oracle.
+BOOST_AUTO_TEST_CASE(tudelft_3dbag_solids_that_bound_no_volume_are_open) {
+  Scene s = io::load_input(kDir + "3dbag_tudelft_tile5910_lod22.city.json").scene;
+  std::vector<int> open;
+  for (std::size_t k = 0; k < s.solids.size(); ++k)
+    if ((s.solids[k].closed || s.solids[k].capped) && !s.solids[k].encloses) open.push_back(static_cast<int>(k));
+  // Solid 412 is a flat capped sheet (zero volume), open without a report (core/solids.cpp).
+  BOOST_CHECK(open == (std::vector<int>{108, 109, 114, 117, 141, 154, 155, 333, 334, 412}));
+  BOOST_CHECK(s.solids[412].capped && !s.solids[412].closed);
+  int reported = 0, inward = 0;
+  for (const Diagnostic& d : s.diagnostics) {
+    reported += d.what.find("closed solid ") == 0 && d.what.find("taken as open") != std::string::npos;
+    inward += d.what.find("encloses no positive volume") != std::string::npos;
+  }
+  BOOST_CHECK_EQUAL(reported, 9);
+  BOOST_CHECK_EQUAL(inward, 4);
+  s.lights = {sun_from_direction({0.4, -0.7, 0.6})};
+  int roof = -1, wall = -1;
+  OcclusionOptions opt;
+  opt.jobs = 1;
+  opt.receivers.assign(s.faces.size(), 0);
+  for (int j = 0; j < static_cast<int>(s.faces.size()); ++j) {
+    if (s.faces[j].solid == 114) opt.receivers[j] = 1;
+    if (s.faces[j].face_id == 5753 && s.faces[j].part == 40) roof = j;
+    if (s.faces[j].face_id == 3722) wall = j;
+  }
+  BOOST_REQUIRE(roof >= 0 && wall >= 0);
+  BOOST_CHECK_EQUAL(s.faces[roof].solid, 114);
+  BOOST_CHECK_EQUAL(s.faces[wall].solid, 114);
+  const OcclusionMap map = compute_shadows(s, 0, opt);
+  const FaceOcclusion& r = map.faces[roof];
+  BOOST_CHECK(CGAL::is_positive(r.hidden_area.planar));
+  BOOST_CHECK(std::find(r.occluders.begin(), r.occluders.end(), wall) != r.occluders.end());
+  const test::CheckCounts c = test::check_map(s, map, 2, 5);
+  BOOST_TEST_MESSAGE("3DBAG solid 114: " << c.points << " oracle points, " << c.disagreements << " disagreements");
+  BOOST_CHECK_GT(c.points, 5000);
+}
+
 BOOST_AUTO_TEST_CASE(receivers_by_attributes_on_a_real_sample) {
   Scene s = dh_with_sun();
   const std::vector<char> roofs =

@@ -296,6 +296,34 @@ BOOST_AUTO_TEST_CASE(point_light_inside_a_room) {
   BOOST_CHECK_GT(maps[0].faces[0].occluders.size(), 1u);
 }
 
+// Closed solids that bound no volume (Solid::encloses) under the sun, which is outside both:
+//  * a room (a box with inward faces) floating above the ground: by their normals its ceiling and
+//    two walls face away from the sun, so skipping back faces would light its floor, which the
+//    ceiling and walls shadow entirely;
+//  * a cube of triangles whose top corner is pushed down through its bottom: closed and
+//    consistently oriented, but intersecting itself.
+// Both are taken as open (every face occludes), reported, and the map agrees with the oracle.
+BOOST_AUTO_TEST_CASE(inside_out_and_self_intersecting_closed_solids_under_the_sun) {
+  Scene s;
+  add_mesh(s, ground(-10, -10, 20, 10));
+  RawMesh room = box(0, 0, 1, 4, 4, 3, "room");
+  for (auto& f : room.faces) std::reverse(f.begin(), f.end());
+  add_mesh(s, room);
+  const RawMesh cube = triangulated_cube(6, 0, 3, 2, {7.5, 1.5, 1}, "pierced");
+  add_mesh(s, cube);
+  BOOST_CHECK(s.solids[1].closed && !s.solids[1].encloses);
+  BOOST_CHECK(s.solids[2].closed && !s.solids[2].encloses);
+  BOOST_CHECK_EQUAL(s.diagnostics.size(), 2u);
+  s.lights.push_back(sun_from_direction({0.3, 0.2, 1}));
+  const auto maps = check_scene(s, 40, 43);
+  // The room's floor (z = 1, its normal up, toward the sun) is hidden entirely: 16 units².
+  int floor = -1;
+  for (int j = s.meshes[1].first_face; j < s.meshes[1].first_face + s.meshes[1].face_count; ++j)
+    if (CGAL::is_positive(s.faces[j].normal.z()) && s.faces[j].vertices[0].z() == 1) floor = j;
+  BOOST_REQUIRE_GE(floor, 0);
+  BOOST_CHECK(maps[0].faces[floor].hidden_area.planar == 16);
+}
+
 BOOST_AUTO_TEST_CASE(point_light_among_open_faces_all_around) {
   // Six open quads around the light (a cage) and one blocker: faces all around the light.
   Scene s;

@@ -414,8 +414,8 @@ std::vector<char> FloatPipeline<K>::solid_components(const Scene& scene, const F
   std::vector<char> solid(scene.solids.size(), 0);
   for (std::size_t s = 0; s < scene.solids.size(); ++s) {
     const Solid& S = scene.solids[s];
-    solid[s] = S.closed;
-    if (S.capped) {
+    solid[s] = S.closed && S.encloses;
+    if (S.capped && S.encloses) {
       bool away = true;
       for (std::size_t c = 0; c < S.caps.size() && away; ++c) {
         if (light_.sun) {

@@ -49,6 +49,7 @@ void check_map(const Scene& scene, const OcclusionMap& map, const Light& light, 
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
     const FaceOcclusion& fs = map.faces[i];
+    if (fs.state == FaceState::Skipped) continue;  // not a receiver of this map (OcclusionOptions::receivers)
     const std::string at = where + ": face " + std::to_string(i) + " (id " + std::to_string(f.face_id) +
                            (f.part ? "." + std::to_string(f.part) : std::string()) + ")";
     const FT fa = f.area().planar;

@@ -19,6 +19,9 @@
 //  5. No boundary edge: closed. Else the boundary edges are chained into loops, each capped when
 //     planar with non-zero area and the component (its own vertices only) on or behind its plane.
 //  6. Convex: every face plane has the component's vertices on or behind it, some strictly.
+//  7. Encloses (a closed or capped solid that is not convex): the exact volume of its faces and
+//     caps is positive and no two of them meet except along shared edges and at shared vertices
+//     (core/shells.h). Else it is taken as open, and reported (Scene::diagnostics).
 //
 // The one place that decides closedness, for every mesh source (mesh files, inline meshes,
 // CityJSON, GeoJSON, generators); the scene file checks a "closed" claim against it (Mesh::closed:
@@ -30,6 +33,9 @@
 // OpenMesh and open here: the exact triangulation of a non-planar roof puts a diagonal on an edge
 // two other faces share. Conservative: the pass then also tests their back faces, no result changes.
 #include "core/solids.h"
+
+#include "core/shells.h"
+#include "sciagraph/core/convex_cells.h"
 
 #include <algorithm>
 #include <map>
@@ -147,7 +153,7 @@ Boundaries component_boundaries(const std::vector<RingEdge>& e, const std::vecto
 
 // The caps of a solid from its boundary edges (indices into s.vertices): true when every loop
 // closes, is planar with non-zero area and has the solid on or behind its plane.
-bool find_caps(Solid& s, const std::vector<std::pair<int, int>>& boundary) {
+bool find_caps(Solid& s, const std::vector<std::pair<int, int>>& boundary, std::vector<std::vector<int>>& cap_loops) {
   std::map<int, int> next;
   for (const auto& [a, b] : boundary)
     if (!next.emplace(a, b).second) return false;  // two boundary edges leave a: not a loop
@@ -174,6 +180,7 @@ bool find_caps(Solid& s, const std::vector<std::pair<int, int>>& boundary) {
       if (pl.oriented_side(p) == CGAL::ON_POSITIVE_SIDE) return false;
     s.caps.push_back(n);
     s.cap_planes.push_back(pl);
+    cap_loops.emplace_back(loop.rbegin(), loop.rend());
   }
   return true;
 }
@@ -195,11 +202,97 @@ bool is_convex_solid(const Solid& s, const std::vector<Face>& faces, const std::
   return true;
 }
 
+// Triangles of loop `pts` (a face's corners or a cap, in a chart) using every point, none
+// degenerate: `given` when it is such, else the loop's constrained triangulation. False when the
+// loop cannot be triangulated so (not simple).
+bool shell_triangles(const std::vector<Point2>& pts, std::vector<std::array<int, 3>> given,
+                     std::vector<std::array<int, 3>>& out) {
+  std::vector<char> used(pts.size(), 0);
+  bool ok = !given.empty();
+  for (const auto& t : given) {
+    ok = ok && !CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]]);
+    for (int k : t) used[k] = 1;
+  }
+  ok = ok && std::find(used.begin(), used.end(), 0) == used.end();
+  if (ok) {
+    out = std::move(given);
+    return true;
+  }
+  return triangulate_simple(pts, out);
+}
+
+// Why solid s (closed or capped, not convex) bounds no volume (Solid::encloses), or "" when it
+// does, or "-" for a flat capped solid (not reported): its faces (local_faces, in `faces`; corners' local ids from `corner_id`) and caps
+// (cap_loops, local ids, outward) as triangles, tested for crossings (core/shells.h), and the sign
+// of the enclosed volume, exact.
+std::string shell_defect(const Solid& s, const std::vector<Face>& faces, const std::vector<int>& local_faces,
+                         const std::vector<std::vector<int>>& cap_loops, const std::vector<int>& canon,
+                         const std::vector<int>& local) {
+  auto face_name = [&](int k) {
+    if (k >= static_cast<int>(local_faces.size()))
+      return "the cap of boundary loop " + std::to_string(k - static_cast<int>(local_faces.size()));
+    const Face& f = faces[local_faces[k]];
+    return "face " + std::to_string(f.face_id) + (f.part ? " part " + std::to_string(f.part) : std::string());
+  };
+  // Six times the enclosed volume: Σ p·N over every ring (holes, clockwise, subtract) and cap.
+  std::vector<FT> terms;
+  for (int f : local_faces) {
+    terms.push_back(faces[f].normal * (faces[f].vertices[0] - CGAL::ORIGIN));
+    for (const auto& h : faces[f].holes) terms.push_back(newell_normal(h) * (h[0] - CGAL::ORIGIN));
+  }
+  for (std::size_t c = 0; c < cap_loops.size(); ++c)
+    terms.push_back(s.caps[c] * (s.vertices[cap_loops[c][0]] - CGAL::ORIGIN));
+  const CGAL::Sign volume = CGAL::sign(pairwise_sum(std::move(terms)));
+  // A flat capped solid (a planar sheet, capped by its own back side) encloses nothing, and says
+  // nothing: its faces face the light only when its caps do, so no back face was ever skipped.
+  if (volume == CGAL::ZERO && s.capped) return "-";
+  if (volume != CGAL::POSITIVE) return "encloses no positive volume (its faces point inward)";
+  std::vector<ShellTriangle> tris;
+  std::vector<std::array<int, 3>> t;
+  std::vector<Point2> chart;
+  std::vector<int> ids;
+  for (std::size_t k = 0; k < local_faces.size(); ++k) {
+    const Face& f = faces[local_faces[k]];
+    ids.clear();
+    chart.clear();
+    int n = 0;
+    auto corners = [&](const std::vector<int>& vidx) {
+      for (int v : vidx) ids.push_back(local[canon[v]]), chart.push_back(f.chart_corner(n++));
+    };
+    corners(f.vidx);
+    for (const auto& h : f.hole_vidx) corners(h);
+    std::vector<std::array<int, 3>> given = f.triangles;
+    if (given.empty() && f.convex && !f.has_holes())
+      for (int i = 1; i + 1 < static_cast<int>(f.vertices.size()); ++i) given.push_back({0, i, i + 1});
+    t.clear();
+    if (f.has_holes() ? given.empty() : !shell_triangles(chart, std::move(given), t))
+      return face_name(static_cast<int>(k)) + " could not be triangulated to test the surface";
+    for (const auto& tri : (f.has_holes() ? f.triangles : t))
+      tris.push_back({{ids[tri[0]], ids[tri[1]], ids[tri[2]]}, static_cast<int>(k)});
+  }
+  for (std::size_t c = 0; c < cap_loops.size(); ++c) {
+    const Vector3& n = s.caps[c];
+    const int axis = CGAL::abs(n.x()) >= CGAL::abs(n.y()) ? (CGAL::abs(n.x()) >= CGAL::abs(n.z()) ? 0 : 2)
+                                                           : (CGAL::abs(n.y()) >= CGAL::abs(n.z()) ? 1 : 2);
+    chart.clear();
+    for (int v : cap_loops[c]) chart.emplace_back(s.vertices[v].cartesian((axis + 1) % 3), s.vertices[v].cartesian((axis + 2) % 3));
+    t.clear();
+    const int owner = static_cast<int>(local_faces.size() + c);
+    if (!triangulate_simple(chart, t)) return face_name(owner) + " is not a simple loop";
+    for (const auto& tri : t) tris.push_back({{cap_loops[c][tri[0]], cap_loops[c][tri[1]], cap_loops[c][tri[2]]}, owner});
+  }
+  if (const auto crossing = first_crossing(s.vertices, tris))
+    return face_name(crossing->first) + " and " + face_name(crossing->second) +
+           " meet other than along shared edges (the surface intersects or touches itself)";
+  return "";
+}
+
 // The solid of component c: faces, vertices and rings renumbered locally, then its topology.
-// `local` maps welded ids to local ones (all -1 on entry and on return).
+// `local` maps welded ids to local ones (all -1 on entry and on return). `defect`: why a closed or
+// capped solid does not enclose a volume (Solid::encloses), else empty.
 Solid make_solid(int mesh_id, int first_face, const Mesh& mesh, const std::vector<Face>& faces,
                  const MeshRings& mr, const std::vector<int>& local_faces, const Boundaries& bnd, int c,
-                 std::vector<int>& local) {
+                 const std::vector<int>& canon, std::vector<int>& local, std::string& defect) {
   Solid s;
   s.mesh = mesh_id;
   std::vector<int> welded;  // local id -> welded id
@@ -223,17 +316,24 @@ Solid make_solid(int mesh_id, int first_face, const Mesh& mesh, const std::vecto
     for (std::size_t h = 1; h < mr.rings[f].size(); ++h)
       s.hole_loops.emplace_back(static_cast<int>(k), to_local(mr.rings[f][h]));
   }
+  std::vector<std::vector<int>> cap_loops;
   if (!bnd.non_manifold[c]) {
     if (bnd.edges[c].empty()) {
       s.closed = true;
     } else {
       std::vector<std::pair<int, int>> boundary;
       for (const auto& [a, b] : bnd.edges[c]) boundary.emplace_back(local[a], local[b]);
-      s.capped = find_caps(s, boundary);
-      if (!s.capped) s.caps.clear(), s.cap_planes.clear();
+      s.capped = find_caps(s, boundary, cap_loops);
+      if (!s.capped) s.caps.clear(), s.cap_planes.clear(), cap_loops.clear();
     }
   }
   s.convex = is_convex_solid(s, faces, local_faces);
+  // A convex solid's faces all lie on the boundary of its hull, facing out: it bounds the hull.
+  if (s.convex) s.encloses = true;
+  else if (s.closed || s.capped) {
+    defect = shell_defect(s, faces, local_faces, cap_loops, canon, local);
+    s.encloses = defect.empty();
+  }
   for (int v : welded) local[v] = -1;
   return s;
 }
@@ -264,9 +364,16 @@ void add_solids(Scene& scene, Mesh& mesh, int mesh_id, std::vector<Face>& faces)
   mesh.first_solid = static_cast<int>(scene.solids.size());
   mesh.solid_count = ncomp;
   std::vector<int> local(mesh.vertices.size(), -1);
+  std::string defect;
   for (int c = 0; c < ncomp; ++c) {
-    scene.solids.push_back(make_solid(mesh_id, mesh.first_face, mesh, faces, mr, members[c], bnd, c, local));
+    defect.clear();
+    scene.solids.push_back(make_solid(mesh_id, mesh.first_face, mesh, faces, mr, members[c], bnd, c, canon, local, defect));
     for (int f : members[c]) faces[f].solid = mesh.first_solid + c;
+    // A two-sided mesh's back faces always occlude (light/units.cpp): nothing to report.
+    if (!defect.empty() && defect != "-" && !mesh.material.two_sided)
+      scene.diagnostics.push_back({mesh.source + ": mesh '" + mesh.name + "'",
+                                   "closed solid " + std::to_string(mesh.first_solid + c) + ": " + defect +
+                                       "; taken as open (its back faces occlude)"});
   }
   mesh.closed = true;
   for (int c = 0; c < ncomp; ++c) mesh.closed = mesh.closed && scene.solids[mesh.first_solid + c].closed;

@@ -3,6 +3,10 @@
 #include "sciagraph/light/occlusion.h"
 #include "sciagraph/light/transmission.h"
 
+#include <algorithm>
+#include <array>
+#include <limits>
+
 namespace sciagraph {
 
 namespace {
@@ -46,6 +50,40 @@ bool meets(const Face& F, const Point3& X, const Vector3& v, bool ray) {
   return F.contains(F.chart(Y));
 }
 
+// A conservative box test in interval arithmetic, before the exact test: may the segment (ray)
+// from X along v, t in (0, 1) ((0, ∞) for a ray), meet F's box (Face::bbox, rounded outward)?
+// False only when the intervals prove it cannot, so the exact answer is unchanged; it makes the
+// oracle O(1) per face that is far from the segment instead of an exact plane test each (0.15 s
+// per point on the 3DBAG tile's 43,670 faces). \pre FPU rounding upward (Interval_nt<false>).
+struct IntervalSegment {
+  CGAL::Interval_nt<false> x[3], v[3];
+  bool ray;
+  bool may_meet(const std::array<double, 6>& b) const {
+    using I = CGAL::Interval_nt<false>;
+    double enter = 0, exit = ray ? std::numeric_limits<double>::infinity() : 1;
+    for (int k = 0; k < 3; ++k) {
+      const I lo = I(b[k]) - x[k], hi = I(b[k + 3]) - x[k];  // box minus start, per axis
+      if (v[k].inf() > 0 || v[k].sup() < 0) {
+        const I t0 = lo / v[k], t1 = hi / v[k];
+        const double tmin = std::min(t0.inf(), t1.inf()), tmax = std::max(t0.sup(), t1.sup());
+        enter = std::max(enter, tmin);
+        exit = std::min(exit, tmax);
+      } else if (v[k].inf() == 0 && v[k].sup() == 0) {
+        if (lo.inf() > 0 || hi.sup() < 0) return false;  // parallel to the slab, outside it
+      }
+      if (enter > exit) return false;
+    }
+    return true;
+  }
+};
+
+IntervalSegment interval_segment(const Point3& X, const Vector3& v, bool ray) {
+  IntervalSegment s;
+  s.ray = ray;
+  for (int k = 0; k < 3; ++k) s.x[k] = CGAL::approx(X).cartesian(k), s.v[k] = CGAL::approx(v).cartesian(k);
+  return s;
+}
+
 }  // namespace
 
 bool oracle_in_shadow(const Scene& scene, int face, const Point2& p, const Light& light) {
@@ -55,8 +93,11 @@ bool oracle_in_shadow(const Scene& scene, int face, const Point2& p, const Light
   Vector3 v = light.is_sun() ? light.direction : light.position - X;
   const CGAL::Sign s = CGAL::sign(R.normal * v);
   if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) return true;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const IntervalSegment seg = interval_segment(X, v, light.is_sun());
   for (std::size_t j = 0; j < scene.faces.size(); ++j) {
-    if (static_cast<int>(j) == face) continue;
+    if (static_cast<int>(j) == face || !seg.may_meet(scene.faces[j].bbox)) continue;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // the exact test as before
     if (meets(scene.faces[j], X, v, light.is_sun())) return true;
   }
   return false;

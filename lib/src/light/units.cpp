@@ -1,7 +1,8 @@
 // light/units.cpp — phase 2 of the light pass: occluder units (phases.h).
 //
 // Edge-on faces cast nothing of area; back faces of closed (or capped, with every cap facing
-// away) solids are hidden behind their front faces; a closed convex solid is cast as one hull or
+// away) solids that bound a volume (Solid::encloses: no self-intersection, not inside out) are
+// hidden behind their front faces; a closed convex solid is cast as one hull or
 // silhouette. Solids are the connected components of the meshes (core/scene.h, Solid), so a city
 // written as one mesh gives the units of a city of one mesh per building. Both shortcuts assume
 // the light outside the solid: for a point light inside a solid's bounding box the solid is
@@ -16,9 +17,10 @@ namespace sciagraph::detail {
 
 namespace {
 
-// Closed, or capped with every cap facing away from the light, and the light outside its box:
-// back faces never occlude.
+// Closed, or capped with every cap facing away from the light, bounding a volume (Solid::encloses:
+// embedded, outward), and the light outside its box: back faces never occlude.
 bool acts_as_solid(const Solid& S, const Light& light) {
+  if (!S.encloses) return false;
   bool solid = S.closed;
   if (S.capped) {
     bool away = true;

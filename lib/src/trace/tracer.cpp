@@ -61,7 +61,10 @@ struct FaceT {
   Vec3 n{0, 0, 1};  // unit front normal
   double c = 0;     // n·X on the face's plane
   double c_tol = 0; // the rounding of n·X − c at the face's points (see on_plane)
-  bool cull_back = false;  // an opaque one-sided face of a closed solid: its back never occludes
+  bool cull_back = false;  // an opaque one-sided face of a closed solid: its back is never seen
+  // ... and never shadows: a closed solid that bounds a volume (Solid::encloses), as the light pass
+  // (a self-intersecting or inside-out "closed" solid's back faces occlude there).
+  bool cull_back_shadow = false;
   const Material* mat = nullptr;
   bool two_sided = false;
   bool textured = false;
@@ -139,7 +142,9 @@ struct Tracer {
       ft.mat = &scene.material_of(f);
       ft.two_sided = ft.mat->two_sided;
       ft.textured = uses_textures(*ft.mat);
-      ft.cull_back = !ft.two_sided && ft.mat->kp <= 0 && scene.solids[static_cast<std::size_t>(f.solid)].closed;
+      const Solid& solid = scene.solids[static_cast<std::size_t>(f.solid)];
+      ft.cull_back = !ft.two_sided && ft.mat->kp <= 0 && solid.closed;
+      ft.cull_back_shadow = ft.cull_back && solid.encloses;
       if (ft.textured) ft.uv = shade::fit_face_uv(f);
       any_transparent = any_transparent || ft.mat->kp > 0 ||
                         (ft.textured && std::any_of(ft.mat->textures.begin(), ft.mat->textures.end(), [](const TextureSpec& ts) {
@@ -218,14 +223,14 @@ struct Tracer {
   // at a vertex) it enters neither — that hit is dropped, as the origin face itself is skipped.
   // A ray that leaves its face into the front of a face touching it (a glass block standing on
   // the floor: out of the block's bottom, into the floor) keeps the hit at its origin.
-  Hit closest(RayQuery q, const Origin* origin, Tally& tl) const {
+  Hit closest(RayQuery q, const Origin* origin, Tally& tl, bool shadow = false) const {
     const double dn_origin = origin ? q.d.dot(origin->n) : 0;
     for (int guard = 0;; ++guard) {
       const Hit h = accel->closest(q, &tl.accel);
       if (!h.hit() || h.face < 0 || guard > 64) return h;
       const FaceT& f = faces[static_cast<std::size_t>(h.face)];
       const double dn = q.d.dot(f.n);
-      const bool culled = f.cull_back && dn > 0;
+      const bool culled = (shadow ? f.cull_back_shadow : f.cull_back) && dn > 0;
       const bool at_origin = origin && ((dn > 0 && dn_origin > 0) || (dn < 0 && dn_origin < 0)) && on_plane(f, origin->p);
       if (!culled && !at_origin) return h;
       q.tmin = h.t;
@@ -256,7 +261,7 @@ struct Tracer {
     double T = 1;
     Origin origin = origin_of(X, from);
     for (int guard = 0; guard < 1000; ++guard) {
-      const Hit h = closest(q, &origin, tl);
+      const Hit h = closest(q, &origin, tl, true);
       if (!h.hit()) return T;
       const double kp = material_of(h).kp;
       if (kp <= 0) return 0;

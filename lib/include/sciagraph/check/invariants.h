@@ -8,7 +8,8 @@
 // exposed piece; exposed ∪ hidden == face and exposed ∩ hidden has zero area (exact Booleans);
 // and at random rational points of the face (sample_face) and of the map's convex pieces
 // (sample_piece), off the map's boundaries, exactly one of exposed and hidden holds and agrees
-// with the exact oracle (oracle_in_shadow). A violated invariant is a bug: reported through
+// with the exact oracle (oracle_in_shadow). Faces the map Skipped (outside OcclusionOptions::
+// receivers) are not checked. A violated invariant is a bug: reported through
 // `on_failure`; an oracle disagreement through `on_disagreement`. Nothing here is approximate.
 #pragma once
 

@@ -199,7 +199,7 @@ struct Solid {
   /// Holes' rings: (k, ring) for a hole of faces[k], indices into `vertices`.
   std::vector<std::pair<int, std::vector<int>>> hole_loops;
   /// Watertight and consistently oriented: every directed edge of its rings is used once and
-  /// its reverse once. Back faces never occlude (for a light outside it).
+  /// its reverse once. Back faces never occlude (for a light outside it) when it also `encloses`.
   bool closed = false;
   /// Closed once its planar boundary loops are capped (a box without its bottom): `caps` holds
   /// the outward normals of those caps. Back faces never occlude for a light that every cap
@@ -210,6 +210,12 @@ struct Solid {
   /// Every vertex on or behind every face's plane (exact), closed or capped: for a light that the
   /// caps face away from, the solid casts the hull of its projected vertices.
   bool convex = false;
+  /// Closed or capped, and the surface (with its caps) bounds a volume: no two of its faces (or
+  /// caps) meet except along the edges and at the vertices they share, and the enclosed volume is
+  /// positive (normals outward). Decided exactly (core/shells.cpp); convex solids bound theirs.
+  /// Only then do back faces never occlude and is a convex solid cast as its hull (light/units.cpp):
+  /// a real model's self-intersecting or inside-out "closed" building is taken as open.
+  bool encloses = false;
 
   /// fn(k, a, b) for every directed edge a -> b (indices into `vertices`) of every ring of
   /// faces[k]: the outer rings first, then the holes'.
