@@ -806,6 +806,10 @@ int add_exact_polygons(Scene& scene, const std::vector<std::vector<Point3>>& pol
 }
 
 Vector3 detail::newell_normal(const std::vector<Point3>& loop) { return newell(loop); }
+int detail::dominant_axis_of(const Vector3& n) { return dominant_axis(n); }
+FT detail::enclosed_volume6(const std::vector<Face>& faces, const std::vector<int>& which) {
+  return signed_volume6(faces, which);
+}
 
 Light sun_from_direction(const Vec3d& d, const std::string& name) {
   for (double c : d)

@@ -32,10 +32,6 @@ I orient2(const IPoint& p, const IPoint& q, const IPoint& r, int k) {
   return (q[u] - p[u]) * (r[v] - p[v]) - (q[v] - p[v]) * (r[u] - p[u]);
 }
 
-// Projected with axis k dropped, is there an edge line of triangle s or t with the other
-// triangle's listed points strictly beyond it (on the side away from its own third vertex)?
-// Disjoint projections mean disjoint triangles, and a shared apex's projection is the only
-// common point when the separating line runs through it.
 // Up to three corner positions of a triangle.
 struct Corners {
   int n = 0;
@@ -58,6 +54,10 @@ bool strictly_one_side(const IPoint& a, const IPoint& b, const IPoint& c, const 
   return true;
 }
 
+// Projected with axis k dropped, is there an edge line of triangle s or t with the other
+// triangle's listed points strictly beyond it (on the side away from its own third vertex)?
+// Disjoint projections mean disjoint triangles, and a shared apex's projection is the only
+// common point when the separating line runs through it.
 bool separated_in_projection(const std::array<const IPoint*, 3>& s, const std::array<const IPoint*, 3>& t, int k,
                              const Corners& t_free, const Corners& s_free, int s_apex, int t_apex) {
   // x's edge lines; with a shared apex only those through it (the apex is in both triangles).

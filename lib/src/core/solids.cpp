@@ -222,9 +222,9 @@ bool shell_triangles(const std::vector<Point2>& pts, std::vector<std::array<int,
 }
 
 // Why solid s (closed or capped, not convex) bounds no volume (Solid::encloses), or "" when it
-// does, or "-" for a flat capped solid (not reported): its faces (local_faces, in `faces`; corners' local ids from `corner_id`) and caps
-// (cap_loops, local ids, outward) as triangles, tested for crossings (core/shells.h), and the sign
-// of the enclosed volume, exact.
+// does, or "-" for a flat capped solid (not reported): the sign of the enclosed volume, exact,
+// then its faces (local_faces, in `faces`; a corner's local id is local[canon[vidx]]) and caps
+// (cap_loops, local ids, outward) as triangles, tested for crossings (core/shells.h).
 std::string shell_defect(const Solid& s, const std::vector<Face>& faces, const std::vector<int>& local_faces,
                          const std::vector<std::vector<int>>& cap_loops, const std::vector<int>& canon,
                          const std::vector<int>& local) {
@@ -234,12 +234,8 @@ std::string shell_defect(const Solid& s, const std::vector<Face>& faces, const s
     const Face& f = faces[local_faces[k]];
     return "face " + std::to_string(f.face_id) + (f.part ? " part " + std::to_string(f.part) : std::string());
   };
-  // Six times the enclosed volume: Σ p·N over every ring (holes, clockwise, subtract) and cap.
-  std::vector<FT> terms;
-  for (int f : local_faces) {
-    terms.push_back(faces[f].normal * (faces[f].vertices[0] - CGAL::ORIGIN));
-    for (const auto& h : faces[f].holes) terms.push_back(newell_normal(h) * (h[0] - CGAL::ORIGIN));
-  }
+  // Six times the enclosed volume: the faces' (scene.cpp), then Σ p·N over the caps.
+  std::vector<FT> terms{enclosed_volume6(faces, local_faces)};
   for (std::size_t c = 0; c < cap_loops.size(); ++c)
     terms.push_back(s.caps[c] * (s.vertices[cap_loops[c][0]] - CGAL::ORIGIN));
   const CGAL::Sign volume = CGAL::sign(pairwise_sum(std::move(terms)));
@@ -261,19 +257,20 @@ std::string shell_defect(const Solid& s, const std::vector<Face>& faces, const s
     };
     corners(f.vidx);
     for (const auto& h : f.hole_vidx) corners(h);
-    std::vector<std::array<int, 3>> given = f.triangles;
-    if (given.empty() && f.convex && !f.has_holes())
-      for (int i = 1; i + 1 < static_cast<int>(f.vertices.size()); ++i) given.push_back({0, i, i + 1});
     t.clear();
-    if (f.has_holes() ? given.empty() : !shell_triangles(chart, std::move(given), t))
-      return face_name(static_cast<int>(k)) + " could not be triangulated to test the surface";
-    for (const auto& tri : (f.has_holes() ? f.triangles : t))
-      tris.push_back({{ids[tri[0]], ids[tri[1]], ids[tri[2]]}, static_cast<int>(k)});
+    if (f.has_holes()) {
+      t = f.triangles;  // the constrained triangulation of its rings (scene.cpp), or none
+    } else {
+      std::vector<std::array<int, 3>> given = f.triangles;
+      if (given.empty() && f.convex)
+        for (int i = 1; i + 1 < static_cast<int>(f.vertices.size()); ++i) given.push_back({0, i, i + 1});
+      shell_triangles(chart, std::move(given), t);
+    }
+    if (t.empty()) return face_name(static_cast<int>(k)) + " could not be triangulated to test the surface";
+    for (const auto& tri : t) tris.push_back({{ids[tri[0]], ids[tri[1]], ids[tri[2]]}, static_cast<int>(k)});
   }
   for (std::size_t c = 0; c < cap_loops.size(); ++c) {
-    const Vector3& n = s.caps[c];
-    const int axis = CGAL::abs(n.x()) >= CGAL::abs(n.y()) ? (CGAL::abs(n.x()) >= CGAL::abs(n.z()) ? 0 : 2)
-                                                           : (CGAL::abs(n.y()) >= CGAL::abs(n.z()) ? 1 : 2);
+    const int axis = dominant_axis_of(s.caps[c]);
     chart.clear();
     for (int v : cap_loops[c]) chart.emplace_back(s.vertices[v].cartesian((axis + 1) % 3), s.vertices[v].cartesian((axis + 2) % 3));
     t.clear();
