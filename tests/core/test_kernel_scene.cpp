@@ -179,6 +179,54 @@ BOOST_AUTO_TEST_CASE(split_regions_equals_whole_region_booleans) {
   BOOST_CHECK(area(in[2]) > 0);
 }
 
+// The same on shared boundaries, where the overlay's faces meet along edges of both regions:
+// a holed cell and its hole's island both cut by a piece along their common edges; a cell of two
+// squares meeting at a corner, each sharing an edge with a piece of `by`; a cell inside `by`'s
+// hole, its boundary on the hole's. Every piece keeps the polygon set's orientation (outer ring
+// counter-clockwise, holes clockwise).
+BOOST_AUTO_TEST_CASE(split_regions_on_shared_edges_and_corners) {
+  auto rect = [](FT x0, FT y0, FT x1, FT y1) {
+    Point2 p[] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return Polygon2(p, p + 4);
+  };
+  auto hole = [&](FT x0, FT y0, FT x1, FT y1) {
+    Polygon2 q = rect(x0, y0, x1, y1);
+    q.reverse_orientation();
+    return q;
+  };
+  std::vector<Region> cells(4);
+  PolygonWithHoles2 ring(rect(0, 0, 4, 4));
+  ring.add_hole(hole(1, 1, 3, 3));
+  cells[0].push_back(ring);
+  cells[1].push_back(PolygonWithHoles2(rect(1, 1, 3, 3)));  // the island in cells[0]'s hole
+  cells[2].push_back(PolygonWithHoles2(rect(5, 5, 6, 6)));  // two squares meeting at (6, 6)
+  cells[2].push_back(PolygonWithHoles2(rect(6, 6, 7, 7)));
+  cells[3].push_back(PolygonWithHoles2(rect(11, 1, 12, 2)));  // inside by's hole, on its boundary
+  Region by;
+  by.push_back(PolygonWithHoles2(rect(0, 0, 2, 4)));   // along cells[0]'s left edge and through the island
+  by.push_back(PolygonWithHoles2(rect(6, 5, 8, 6)));   // sharing an edge with each square of cells[2]
+  PolygonWithHoles2 framed(rect(10, 0, 14, 4));
+  framed.add_hole(hole(11, 1, 13, 3));
+  by.push_back(framed);
+  std::vector<Region> in, out;
+  split_regions(cells, by, in, out);
+  BOOST_REQUIRE_EQUAL(in.size(), 4u);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    BOOST_CHECK(symmetric_difference_area(in[k], intersection(cells[k], by)) == 0);
+    BOOST_CHECK(symmetric_difference_area(out[k], difference(cells[k], by)) == 0);
+    BOOST_CHECK(area(in[k]) + area(out[k]) == area(cells[k]));
+    for (const Region* r : {&in[k], &out[k]})
+      for (const auto& p : *r) {
+        BOOST_CHECK(p.outer_boundary().orientation() == CGAL::COUNTERCLOCKWISE);
+        for (auto h = p.holes_begin(); h != p.holes_end(); ++h) BOOST_CHECK(h->orientation() == CGAL::CLOCKWISE);
+      }
+  }
+  BOOST_CHECK(area(in[0]) == 6 && area(out[0]) == 6);  // the ring's left strip [0,2]x[0,4] minus the hole's half
+  BOOST_CHECK(area(in[1]) == 2 && area(out[1]) == 2);
+  BOOST_CHECK(area(in[2]) == 0 && area(out[2]) == 2);  // edges shared, no area in common
+  BOOST_CHECK(in[3].empty() && area(out[3]) == 1);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scene)

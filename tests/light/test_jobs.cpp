@@ -67,6 +67,14 @@ void check_same_map(const OcclusionMap& a, const OcclusionMap& b) {
       BOOST_CHECK(same_pieces(x.exposed, y.exposed));
       BOOST_CHECK(same_pieces(x.hidden, y.hidden));
       BOOST_CHECK(x.occluders == y.occluders);
+      // The face's own scale, shared by its three areas in one process, is that same number
+      // after the wire, not a copy: a copy is an exact leaf for the caller to build and for the
+      // worker to evaluate (CGAL::identical on two numbers compares their addresses, so the wire
+      // once sent every such field as a value).
+      for (const FaceOcclusion* f : {&x, &y}) {
+        BOOST_CHECK(f->exposed_area.scale_sq.identical(f->area.scale_sq));
+        BOOST_CHECK(f->hidden_area.scale_sq.identical(f->area.scale_sq));
+      }
     }
   }
   BOOST_CHECK_EQUAL(a.stats.receivers, b.stats.receivers);

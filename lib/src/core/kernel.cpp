@@ -34,6 +34,16 @@ static bool rational_sqrt(const mpq_class& q, mpq_class& root) {
   return true;
 }
 
+const FT& ft_zero() {
+  static const FT zero(0);
+  return zero;
+}
+
+const FT& ft_one() {
+  static const FT one(1);
+  return one;
+}
+
 double ExactArea::value() const {
   return CGAL::to_double(planar) * std::sqrt(CGAL::to_double(scale_sq));
 }

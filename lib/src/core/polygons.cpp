@@ -5,6 +5,9 @@
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_overlay_2.h>
+#include <CGAL/Surface_sweep_2/Arr_default_overlay_traits_base.h>
 
 namespace sciagraph {
 
@@ -54,57 +57,57 @@ Region intersection(const Region& a, const Region& b) {
   return out;
 }
 
-// Each piece of a cell meets `by` only through the pieces and holes of `by` whose boxes meet the
-// piece's box: a hole disjoint from the piece leaves it wholly inside or outside `by`'s piece, and
-// an island in a hole lies inside the hole's box. So every piece of every cell is split alone, by
-// the pieces of `by` whose boxes meet its box with only the holes whose boxes do (the same point
-// sets; those pieces stay disjoint, as an island is kept only where its hole is). Measured (the
-// SVG of a ground under 4,000 realistic sites and two suns): the ground's two cells, its lit
-// region of 351 pieces and 3,699 holes and its 3,700 shadow pieces, were each intersected with
-// and subtracted from the second sun's whole lit region (3,935 holes) — 80 % of the SVG writer.
+// One overlay per cell: the arrangement of the cell's pieces overlaid with that of `by`, each face
+// of the result labelled by whether it lies in the cell and in `by`; the faces in both are
+// cells[k] ∩ by, those in the cell only cells[k] − by. Every edge of the overlay is an edge of
+// the cell or of `by`, so the two faces beside it differ in one label or both: each labelled face
+// is a whole connected region, its outer ring counter-clockwise and its inner rings (holes)
+// clockwise, as the polygon set's own output. Measured (the SVG of a ground under 4,000
+// realistic sites and two suns, docs/benchmarks.md): the intersection and the difference of
+// each piece alone cost 4.2 s, 1.9 s of it the ground's lit piece with 3,699 holes against the
+// second sun's lit region with 3,935.
+namespace {
+using Arr = PolygonSet::Arrangement_2;
+using Labelled = CGAL::Arrangement_2<PolygonSet::Traits_2, CGAL::Arr_face_extended_dcel<PolygonSet::Traits_2, int>>;
+enum : int { kInCell = 1, kInBy = 2 };
+
+struct LabelFaces : CGAL::_Arr_default_overlay_traits_base<Arr, Arr, Labelled> {
+  void create_face(Face_handle_A a, Face_handle_B b, Face_handle_R r) const override {
+    r->set_data((a->contained() ? kInCell : 0) | (b->contained() ? kInBy : 0));
+  }
+};
+
+Polygon2 ccb_ring(Labelled::Ccb_halfedge_const_circulator first) {
+  std::vector<Point2> v;
+  auto c = first;
+  do v.push_back(c->source()->point());
+  while (++c != first);
+  return Polygon2(v.begin(), v.end());
+}
+}  // namespace
+
 void split_regions(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
                    std::vector<Region>& out) {
   in.assign(cells.size(), {});
   out.assign(cells.size(), {});
-  const PolygonSet B = disjoint_set(by);
-  std::vector<CGAL::Bbox_2> piece_box;
-  std::vector<std::vector<CGAL::Bbox_2>> hole_box(by.size());
-  for (std::size_t j = 0; j < by.size(); ++j) {
-    piece_box.push_back(by[j].outer_boundary().bbox());  // from the intervals: encloses the exact points
-    for (auto h = by[j].holes_begin(); h != by[j].holes_end(); ++h) hole_box[j].push_back(h->bbox());
+  if (by.empty()) {
+    out = cells;
+    return;
   }
-  Region near;
-  for (std::size_t k = 0; k < cells.size(); ++k)
-    for (const PolygonWithHoles2& piece : cells[k]) {
-      const CGAL::Bbox_2 box = piece.outer_boundary().bbox();
-      near.clear();
-      bool whole = true;  // every piece and hole of `by` kept: its set is B
-      for (std::size_t j = 0; j < by.size(); ++j) {
-        if (!CGAL::do_overlap(piece_box[j], box)) {
-          whole = false;
-          continue;
-        }
-        PolygonWithHoles2 q(by[j].outer_boundary());
-        std::size_t h = 0;
-        for (auto hole = by[j].holes_begin(); hole != by[j].holes_end(); ++hole, ++h) {
-          if (CGAL::do_overlap(hole_box[j][h], box)) q.add_hole(*hole);
-          else whole = false;
-        }
-        near.push_back(std::move(q));
-      }
-      if (near.empty()) {  // disjoint from `by`
-        out[k].push_back(piece);
-        continue;
-      }
-      const PolygonSet local = whole ? PolygonSet() : disjoint_set(near);
-      const PolygonSet& by_here = whole ? B : local;
-      PolygonSet c = disjoint_set({piece});
-      PolygonSet i = c;
-      i.intersection(by_here);
-      i.polygons_with_holes(std::back_inserter(in[k]));
-      c.difference(by_here);
-      c.polygons_with_holes(std::back_inserter(out[k]));
+  const PolygonSet B = disjoint_set(by);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (cells[k].empty()) continue;
+    const PolygonSet C = disjoint_set(cells[k]);
+    Labelled R;
+    LabelFaces label;
+    CGAL::overlay(C.arrangement(), B.arrangement(), R, label);
+    for (auto f = R.faces_begin(); f != R.faces_end(); ++f) {
+      if (f->is_unbounded() || !(f->data() & kInCell)) continue;
+      std::vector<Polygon2> holes;
+      for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) holes.push_back(ccb_ring(*h));
+      ((f->data() & kInBy) ? in[k] : out[k]).emplace_back(ccb_ring(f->outer_ccb()), holes.begin(), holes.end());
     }
+  }
 }
 
 Region difference(const Region& a, const Region& b) {

@@ -27,12 +27,12 @@ std::vector<int> classify_faces(const Scene& scene, const Light& light, const Oc
     const bool two = scene.meshes[f.mesh_id].material.two_sided;
     if (!opt.receivers.empty() && !opt.receivers[i]) {
       out.state = FaceState::Skipped;
-      out.exposed_area = out.hidden_area = ExactArea{0, out.area.scale_sq};
+      out.exposed_area = out.hidden_area = ExactArea{ft_zero(), out.area.scale_sq};
     } else if (s == CGAL::ZERO || (s == CGAL::NEGATIVE && !two)) {
       out.state = s == CGAL::ZERO ? FaceState::EdgeOn : FaceState::TurnedAway;
       out.hidden.push_back(f.region());
       out.hidden_area = out.area;
-      out.exposed_area = ExactArea{0, out.area.scale_sq};
+      out.exposed_area = ExactArea{ft_zero(), out.area.scale_sq};
       map.stats.attached++;
     } else {
       receivers.push_back(i);

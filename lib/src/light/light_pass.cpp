@@ -98,7 +98,7 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   if (casts.empty()) {
     out.exposed.push_back(R.region());
     out.exposed_area = out.area;
-    out.hidden_area = ExactArea{0, out.area.scale_sq};
+    out.hidden_area = ExactArea{ft_zero(), out.area.scale_sq};
     c.no_candidates = 1;
   } else {
     detail::shadow_booleans(R.region(), casts, out.exposed, out.hidden, in.opt.fast_booleans);

@@ -110,13 +110,13 @@ class Encoder {
   // A number: one of the face's own area fields (`face`, as before the work), or its value
   // (`value` when given: the same number, computed faster).
   void number(const FT& x, const ExactArea& face, const mpq_class* value = nullptr) {
-    if (CGAL::identical(x, face.planar)) return u8(kFacePlanar);
-    if (CGAL::identical(x, face.scale_sq)) return u8(kFaceScale);
+    if (x.identical(face.planar)) return u8(kFacePlanar);
+    if (x.identical(face.scale_sq)) return u8(kFaceScale);
     u8(kValue);
     rational(value ? *value : CGAL::exact(x));
   }
   void area(const ExactArea& a, const ExactArea& face, const std::vector<PolygonWithHoles2>* pieces = nullptr) {
-    if (pieces && !CGAL::identical(a.planar, face.planar) && !CGAL::identical(a.planar, face.scale_sq)) {
+    if (pieces && !a.planar.identical(face.planar) && !a.planar.identical(face.scale_sq)) {
       const mpq_class v = exact_area(*pieces);
 #ifdef SCIAGRAPH_PARANOID
       if (v != CGAL::exact(a.planar)) throw std::logic_error("light pass worker: an area is not its pieces' area");
@@ -380,10 +380,11 @@ void send_error(int fd, Encoder& e, const char* what) {
         FaceOcclusion& f = a.faces[static_cast<std::size_t>(i)];
         const ExactArea face = f.area;
         const ReceiverCounts c = a.work(i, f);
-        const double c0 = cpu_seconds();
+        const auto t0 = Clock::now();  // not the CPU clock: a system call, twice per receiver
         encode(e, i, c, f, face);
-        f = FaceOcclusion();  // sent: this copy is not needed any more
-        encode_s += cpu_seconds() - c0;
+        // Sent, and left as it is: destroying it (its lazy DAGs, back to the scene's nodes) cost
+        // the worker 10 % of its time and wrote to pages of the parent's heap (each a copy).
+        encode_s += std::chrono::duration<double>(Clock::now() - t0).count();
         // Send often enough for the parent's progress.
         const auto now = Clock::now();
         if (e.out.size() > (1u << 16) || now - last > std::chrono::milliseconds(20)) {

@@ -50,7 +50,7 @@ int worker_count(int jobs, long long receivers, long long work, long long min_wo
 
 struct WorkerRun {
   ReceiverCounts counts;     ///< summed over every receiver
-  double seconds_encode = 0; ///< CPU seconds, summed over the workers: results into bytes
+  double seconds_encode = 0; ///< seconds, summed over the workers (each timing its own): results into bytes
   double seconds_decode = 0; ///< CPU seconds in this process: the bytes back into results
 };
 

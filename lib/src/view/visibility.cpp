@@ -57,7 +57,7 @@ std::vector<char> clip_to_window(const Scene& scene, const std::vector<Plane3>& 
   for (std::size_t i = 0; i < scene.faces.size(); ++i) {
     const Face& f = scene.faces[i];
     FaceVisibility& fv = vm.faces[i];
-    fv.visible_area = ExactArea{0, f.area_scale_sq()};
+    fv.visible_area = ExactArea{ft_zero(), f.area_scale_sq()};
     const FaceOcclusion& vs = vm.from_eye.faces[i];
     if (vs.state != FaceState::Facing || vs.exposed.empty()) continue;
     bool whole = false;

@@ -44,10 +44,18 @@ double to_double(const FT& x);
 /// The double nearest to the exact value (ties: either neighbour); forces the exact value.
 double nearest_double(const FT& x);
 
-/// Exact area of a planar region in 3D: planar · sqrt(scale_sq).
+/// The numbers 0 and 1, each one node shared by every copy: FT(0) and FT(1) allocate a node
+/// each time. (A default FT is Epeck's shared 0 too, but its interval is not set until its exact
+/// value is asked for: to_double of it reads an uninitialized interval.)
+const FT& ft_zero();
+const FT& ft_one();
+
+/// Exact area of a planar region in 3D: planar · sqrt(scale_sq). The defaults are shared nodes,
+/// not allocated per object: a light pass makes three per face, and a forked worker that
+/// replaced allocated ones wrote to (so copied) a page of the parent's heap for each.
 struct ExactArea {
-  FT planar = 0;    ///< area in the face's 2D chart, exact
-  FT scale_sq = 1;  ///< |n|² / n_axis² of the face, exact, >= 1
+  FT planar = ft_zero();     ///< area in the face's 2D chart, exact
+  FT scale_sq = ft_one();    ///< |n|² / n_axis² of the face, exact, >= 1
 
   double value() const;          ///< the 3D area as a double (from the interval enclosures)
   /// True when the 3D area is rational (scale_sq is a square of a rational); then `out` = it.

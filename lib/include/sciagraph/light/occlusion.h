@@ -64,7 +64,7 @@ struct OcclusionStats {
   long long hull_casts = 0;       ///< convex solids cast as one hull
   double seconds_broad = 0, seconds_exact = 0, seconds_total = 0;
   int jobs = 1;                   ///< processes that did the exact work (1: this one, no fork)
-  double seconds_encode = 0;      ///< CPU s, workers summed: exact results into bytes (jobs > 1)
+  double seconds_encode = 0;      ///< s, workers summed: exact results into bytes (jobs > 1)
   double seconds_decode = 0;      ///< CPU s, this process: the bytes back into exact results
 };
 
