@@ -21,3 +21,7 @@ target_include_directories(trace_rays PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(trace_rays PRIVATE SCIAGRAPH_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(trace_rays PRIVATE sciagraph::sciagraph Threads::Threads ${SCIAGRAPH_MALLOC_LIB})
 
+
+# What a page first written costs (fresh, huge pages, copy-on-write after a fork): the price of
+# the light pass's forked workers on a given machine (docs/pipeline.md 8a).
+add_executable(page_cost page_cost.cpp)

@@ -26,9 +26,12 @@ Region intersection(const Region& a, const Region& b);
 Region difference(const Region& a, const Region& b);
 /// in[k] = cells[k] ∩ by and out[k] = cells[k] − by, exactly, for every k. The pieces of each
 /// region must have pairwise disjoint interiors (a map's lit or shadow pieces, cells of an earlier
-/// split): they are inserted into the polygon sets as they are, without a join's sweep, and `by`'s
-/// set is built once for all cells. (The SVG of a ground under 4,000 buildings and two lights
-/// spent 14.6 s in per-cell joins, intersections and differences; docs/benchmarks.md.)
+/// split): they are inserted into the polygon sets as they are, without a join's sweep, `by`'s
+/// set is built once for all cells, and each cell is split by one overlay whose faces are
+/// labelled in/out of the cell and of `by` (both results from one sweep). Pieces come out as the
+/// polygon set's do: outer ring counter-clockwise, holes clockwise. (The SVG of a ground under
+/// 4,000 buildings and two lights spent 14.6 s in per-cell joins, intersections and differences,
+/// then 4.2 s in an intersection and a difference per piece; docs/benchmarks.md.)
 void split_regions(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
                    std::vector<Region>& out);
 
