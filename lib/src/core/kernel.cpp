@@ -153,23 +153,39 @@ void twice_area_terms(const Polygon2& p, std::vector<mpq_class>& terms) {
   if (count > 0) terms.push_back(detail::to_rational(sum, ex + ey));
 }
 
+// Half the sum of the terms, summed pairwise as pairwise_sum: terms with unrelated denominators
+// (crossing points) keep the partial sums balanced instead of one growing sum.
+FT half_sum_leaf(std::vector<mpq_class>& terms) {
+  if (terms.empty()) return ft_zero();
+  for (std::size_t width = 1; width < terms.size(); width *= 2)
+    for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] += terms[i + width];
+  if (terms[0] == 0) return ft_zero();
+  terms[0] /= 2;
+  return FT(terms[0]);
+}
+
 }  // namespace
 
-ExactArea exact_area_of(const std::vector<PolygonWithHoles2>& ps, const FT& scale_sq) {
+FT area_leaf(const Polygon2& p) {
+  std::vector<mpq_class> terms;
+  twice_area_terms(p, terms);
+  return half_sum_leaf(terms);
+}
+
+FT area_leaf(const std::vector<PolygonWithHoles2>& ps) {
   std::vector<mpq_class> terms;
   for (const auto& p : ps) {
     twice_area_terms(p.outer_boundary(), terms);
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) twice_area_terms(*h, terms);  // clockwise
   }
-  // Summed pairwise, as pairwise_sum: terms with unrelated denominators (crossing points) keep
-  // the partial sums balanced instead of one growing sum.
-  for (std::size_t width = 1; width < terms.size(); width *= 2)
-    for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] += terms[i + width];
-  const mpq_class twice = terms.empty() ? mpq_class(0) : terms[0];
+  return half_sum_leaf(terms);
+}
+
+ExactArea exact_area_of(const std::vector<PolygonWithHoles2>& ps, const FT& scale_sq) {
   // scale_sq as a leaf too: value()'s double then comes from the tightest intervals, the same
   // whatever was evaluated before (a lazy scale_sq's interval tightens once its exact value is
   // known, and moved the last digit of irrational areas in summary.json between runs).
-  return ExactArea{FT(mpq_class(twice / 2)), FT(CGAL::exact(scale_sq))};
+  return ExactArea{area_leaf(ps), FT(CGAL::exact(scale_sq))};
 }
 
 double nearest_double(const FT& x) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <type_traits>
 #include <stdexcept>
 
 namespace sciagraph {
@@ -99,7 +100,18 @@ void chart_axes(const Vector3& n, int k, int& ua, int& ub) {
   if (CGAL::is_negative(n.cartesian(k))) std::swap(ua, ub);
 }
 
-Point2 to_chart(const Point3& p, int ua, int ub) { return Point2(p.cartesian(ua), p.cartesian(ub)); }
+static_assert(std::is_nothrow_move_constructible_v<Face>, "a Face moves without copying (MovablePolygon2)");
+
+// A vertex read as doubles (known_double: its interval is one double, which is its exact value)
+// gives a chart point built from the two doubles, one node; otherwise a point of the two lazy
+// coordinates (three nodes and a DAG below them). Measured (perf, reading a one-mesh OBJ city of
+// 10,000 boxes): the lazy form was 10 % of reading.
+Point2 to_chart(const Point3& p, int ua, int ub) {
+  const auto& a = CGAL::approx(p);
+  double u, v;
+  if (detail::known_double(a.cartesian(ua), u) && detail::known_double(a.cartesian(ub), v)) return Point2(u, v);
+  return Point2(p.cartesian(ua), p.cartesian(ub));
+}
 
 // Exact ear clipping of a simple counter-clockwise polygon; returns index triples. O(n²) and
 // more: beyond kEarClipMax vertices the constrained triangulation (core/convex_cells.h) is used
@@ -183,9 +195,13 @@ bool Transform::is_identity() const {
   return A == I && t == Vec3d{0, 0, 0};
 }
 
+// An exact leaf from the normal's exact coordinates, not a lazy DAG: the light pass asks every
+// face for it once per light (Face::area).
 FT Face::area_scale_sq() const {
-  const FT nk = normal.cartesian(axis);
-  return normal.squared_length() / (nk * nk);
+  const auto& n = CGAL::exact(normal);
+  const auto& nk = n.cartesian(axis);
+  if (n.cartesian((axis + 1) % 3) == 0 && n.cartesian((axis + 2) % 3) == 0) return ft_one();
+  return FT((n.x() * n.x() + n.y() * n.y() + n.z() * n.z()) / (nk * nk));
 }
 
 Point3 Face::lift(const Point2& p) const {
@@ -201,8 +217,8 @@ Point3 Face::lift(const Point2& p) const {
 Point2 Face::chart(const Point3& p) const { return to_chart(p, ua, ub); }
 
 ExactArea Face::area() const {
-  if (hole_polygons.empty()) return ExactArea{sciagraph::area(polygon), area_scale_sq()};
-  return ExactArea{sciagraph::area(region()), area_scale_sq()};
+  if (hole_polygons.empty()) return ExactArea{area_leaf(polygon), area_scale_sq()};
+  return ExactArea{area_leaf({region()}), area_scale_sq()};
 }
 
 const Point3& Face::corner(int k) const {
@@ -743,7 +759,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   mesh.vertices = exact_vertices(raw, xf);
 
   std::vector<Face> faces;
-  faces.reserve(raw.faces.size());  // Face's move may throw: a reallocation copies every face
+  faces.reserve(raw.faces.size());
   for (std::size_t fi = 0; fi < raw.faces.size(); ++fi) {
     const int i = static_cast<int>(fi);
     add_input_face({raw, i, mesh.first_face_id + i, mesh_id, raw.source + ": " + where(raw, i)}, mesh.vertices,
@@ -769,6 +785,7 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   mesh.face_count = static_cast<int>(faces.size());
   orient_faces(raw, material, faces, scene);
   detail::add_solids(scene, mesh, mesh_id, faces);
+  scene.faces.reserve(scene.faces.size() + faces.size());
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;

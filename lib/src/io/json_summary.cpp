@@ -150,23 +150,27 @@ void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
   }
 }
 
-// Per face of a map, its lit and shadow areas with `planar` as exact leaves (exact_area_of: the
-// same values as FaceOcclusion::exposed_area / hidden_area). Measured (perf, summary.json of a
-// one-mesh OBJ city of 4,000 boxes): the exact evaluation of the pass's lazy area DAGs was 75 %
-// of this writer.
+// Per face of a map, its area, lit and shadow areas with their exact values known: value()'s
+// double then comes from the tightest intervals, the same however the map was made (one process
+// or workers). The light pass makes them exact leaves (kernel.h area_leaf), so this costs nothing
+// there; a map whose areas are lazy DAGs has them evaluated here.
 struct ExactAreas {
-  std::vector<ExactArea> area, lit, shadow;
+  const std::vector<ExactArea>* area = nullptr;  ///< the faces' own, one vector for every map
+  std::vector<ExactArea> lit, shadow;
 };
-ExactAreas exact_areas(const Scene& scene, const OcclusionMap& map) {
+ExactArea tight(const ExactArea& a) {
+  CGAL::exact(a.planar);
+  CGAL::exact(a.scale_sq);
+  return a;
+}
+ExactAreas exact_areas(const std::vector<ExactArea>& face_areas, const OcclusionMap& map) {
   ExactAreas a;
-  a.area.reserve(map.faces.size());
+  a.area = &face_areas;
   a.lit.reserve(map.faces.size());
   a.shadow.reserve(map.faces.size());
-  for (std::size_t i = 0; i < map.faces.size(); ++i) {
-    const FaceOcclusion& fs = map.faces[i];
-    a.area.push_back(exact_area_of({scene.faces[i].region()}, fs.area.scale_sq));
-    a.lit.push_back(exact_area_of(fs.exposed, fs.area.scale_sq));
-    a.shadow.push_back(exact_area_of(fs.hidden, fs.area.scale_sq));
+  for (const FaceOcclusion& fs : map.faces) {
+    a.lit.push_back(tight(fs.exposed_area));
+    a.shadow.push_back(tight(fs.hidden_area));
   }
   return a;
 }
@@ -175,7 +179,7 @@ ExactAreas exact_areas(const Scene& scene, const OcclusionMap& map) {
 Json light_totals(const OcclusionMap& map, const ExactAreas& ea, Rationals& q) {
   Total area, lit, shadow;
   for (std::size_t i = 0; i < map.faces.size(); ++i) {
-    area.add(ea.area[i], q);
+    area.add((*ea.area)[i], q);
     lit.add(ea.lit[i], q);
     shadow.add(ea.shadow[i], q);
   }
@@ -217,8 +221,8 @@ Json face_json(const Scene& scene, std::size_t i, const std::vector<OcclusionMap
     Json p;
     p["light"] = map.light;
     p["state"] = to_string(fs.state);
-    p["area"] = ea[m].area[i].value();
-    p["area_exact"] = q.text(ea[m].area[i]);
+    p["area"] = (*ea[m].area)[i].value();
+    p["area_exact"] = q.text((*ea[m].area)[i]);
     p["lit_area"] = ea[m].lit[i].value();  // from the exact leaf: the nearest double, or next to it
     p["lit_area_exact"] = q.text(ea[m].lit[i]);
     p["shadow_area"] = ea[m].shadow[i].value();
@@ -240,8 +244,11 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
   Json root;
   frame_json(scene, root);
   root["scene"] = scene_json(scene);
+  std::vector<ExactArea> face_areas;  // the faces' own, from the scene (Face::area: exact leaves)
+  face_areas.reserve(scene.faces.size());
+  for (const Face& f : scene.faces) face_areas.push_back(f.area());
   std::vector<ExactAreas> ea;
-  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(scene, map));
+  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(face_areas, map));
   Rationals q;
   Json lights = Json::array();
   for (std::size_t m = 0; m < maps.size(); ++m) {

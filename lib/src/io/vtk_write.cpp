@@ -50,12 +50,23 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
 // Every interval operation runs with the FPU rounding toward +∞ that Interval_nt<false> assumes
 // (Protect_FPU_rounding); the doubles are taken from the intervals after it, rounding to nearest.
 LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
-  const auto& pl = CGAL::exact(f.plane);
-  a_[0] = CGAL::to_interval(pl.a());
-  a_[1] = CGAL::to_interval(pl.b());
-  a_[2] = CGAL::to_interval(pl.c());
-  d_ = CGAL::to_interval(pl.d());
-  scale_ = std::sqrt(CGAL::to_double(CGAL::exact(f.area_scale_sq())));
+  // The tightest intervals around the plane's exact coefficients. When each approximation is
+  // one double it is that exact value, and the plane is not evaluated (perf, the .vtp of a
+  // one-mesh OBJ city of 10,000 boxes: evaluating every face's plane was 17 % of the writer).
+  const auto& ap = CGAL::approx(f.plane);
+  if (ap.a().is_point() && ap.b().is_point() && ap.c().is_point() && ap.d().is_point()) {
+    a_[0] = ap.a();
+    a_[1] = ap.b();
+    a_[2] = ap.c();
+    d_ = ap.d();
+  } else {
+    const auto& pl = CGAL::exact(f.plane);
+    a_[0] = CGAL::to_interval(pl.a());
+    a_[1] = CGAL::to_interval(pl.b());
+    a_[2] = CGAL::to_interval(pl.c());
+    d_ = CGAL::to_interval(pl.d());
+  }
+  scale_ = std::sqrt(CGAL::to_double(f.area_scale_sq()));  // an exact leaf: the tightest interval
 }
 
 namespace {

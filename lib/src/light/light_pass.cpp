@@ -102,8 +102,10 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
     c.no_candidates = 1;
   } else {
     detail::shadow_booleans(R.region(), casts, out.exposed, out.hidden, in.opt.fast_booleans);
-    out.hidden_area = ExactArea{area(out.hidden), out.area.scale_sq};
-    out.exposed_area = ExactArea{area(out.exposed), out.area.scale_sq};
+    // Exact leaves (kernel.h area_leaf): every writer of summary.json, the workers' wire and
+    // the checks read these values exactly.
+    out.hidden_area = ExactArea{area_leaf(out.hidden), out.area.scale_sq};
+    out.exposed_area = ExactArea{area_leaf(out.exposed), out.area.scale_sq};
     c.booleans = 1;
   }
   std::sort(occ.begin(), occ.end());

@@ -65,28 +65,6 @@ using PointRep = CGAL::Lazy_rep_0<ApproxPoint, ExactPoint, Kernel::E2A>;
 
 enum : std::uint8_t { kValue = 0, kFacePlanar = 1, kFaceScale = 2 };
 
-// The exact value of area(ps) (kernel.h), from the exact coordinates directly: evaluating the
-// lazy pairwise sum instead costs 3× more (a GMP operation and an interval update per node).
-mpq_class exact_area(const std::vector<PolygonWithHoles2>& ps) {
-  mpq_class twice = 0, t;
-  auto ring = [&](const Polygon2& r) {  // holes are clockwise: they subtract
-    const std::size_t n = r.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const ExactPoint& p = CGAL::exact(r.vertex(k));
-      const ExactPoint& q = CGAL::exact(r.vertex((k + 1) % n));
-      mpq_mul(t.get_mpq_t(), p.x().get_mpq_t(), q.y().get_mpq_t());
-      twice += t;
-      mpq_mul(t.get_mpq_t(), q.x().get_mpq_t(), p.y().get_mpq_t());
-      twice -= t;
-    }
-  };
-  for (const auto& p : ps) {
-    ring(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) ring(*h);
-  }
-  return twice / 2;
-}
-
 // ------------------------------------------------------------------------------- encoding
 
 class Encoder {
@@ -107,24 +85,16 @@ class Encoder {
     mpz(mpq_numref(q.get_mpq_t()));
     mpz(mpq_denref(q.get_mpq_t()));
   }
-  // A number: one of the face's own area fields (`face`, as before the work), or its value
-  // (`value` when given: the same number, computed faster).
-  void number(const FT& x, const ExactArea& face, const mpq_class* value = nullptr) {
+  // A number: one of the face's own area fields (`face`, as before the work), or its value (the
+  // pass's areas are exact leaves: kernel.h area_leaf).
+  void number(const FT& x, const ExactArea& face) {
     if (x.identical(face.planar)) return u8(kFacePlanar);
     if (x.identical(face.scale_sq)) return u8(kFaceScale);
     u8(kValue);
-    rational(value ? *value : CGAL::exact(x));
+    rational(CGAL::exact(x));
   }
-  void area(const ExactArea& a, const ExactArea& face, const std::vector<PolygonWithHoles2>* pieces = nullptr) {
-    if (pieces && !a.planar.identical(face.planar) && !a.planar.identical(face.scale_sq)) {
-      const mpq_class v = exact_area(*pieces);
-#ifdef SCIAGRAPH_PARANOID
-      if (v != CGAL::exact(a.planar)) throw std::logic_error("light pass worker: an area is not its pieces' area");
-#endif
-      number(a.planar, face, &v);
-    } else {
-      number(a.planar, face);
-    }
+  void area(const ExactArea& a, const ExactArea& face) {
+    number(a.planar, face);
     number(a.scale_sq, face);
   }
   void ring(const Polygon2& p) {
@@ -171,8 +141,8 @@ void encode(Encoder& e, int i, const ReceiverCounts& c, const FaceOcclusion& f, 
   e.raw(c.hulls);
   e.u8(static_cast<std::uint8_t>(f.state));
   e.area(f.area, face);
-  e.area(f.exposed_area, face, &f.exposed);
-  e.area(f.hidden_area, face, &f.hidden);
+  e.area(f.exposed_area, face);
+  e.area(f.hidden_area, face);
   e.pieces(f.exposed);
   e.pieces(f.hidden);
   e.u32(f.occluders.size());

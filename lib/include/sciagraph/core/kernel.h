@@ -74,6 +74,14 @@ FT area(const Polygon2& p);
 FT area(const PolygonWithHoles2& p);
 /// Exact sum of the areas of a set of polygons with holes.
 FT area(const std::vector<PolygonWithHoles2>& ps);
+/// The value of area(p) / area(ps) as one exact leaf: the shoelace summed in rationals from the
+/// vertices' exact coordinates (in 128-bit integers between vertices that are doubles), without
+/// area()'s lazy DAG. The light pass's areas are these: a DAG of about four nodes per vertex was
+/// built for every face and piece, and a writer that printed them evaluated each node (perf, a
+/// one-mesh OBJ city of 10,000 boxes: the faces' DAGs were 4 % of the command, the writer's
+/// second evaluation from the pieces 6 %).
+FT area_leaf(const Polygon2& p);
+FT area_leaf(const std::vector<PolygonWithHoles2>& ps);
 /// ExactArea{area(ps), scale_sq} with `planar` an exact leaf: the signed chart area summed in
 /// rationals from the vertices' exact coordinates, without area()'s lazy DAG (whose exact
 /// evaluation, a rational and an MPFR interval per node, is the cost of printing exact areas).

@@ -132,6 +132,25 @@ struct Transform {
   bool is_identity() const;
 };
 
+/// A Polygon2 that moves: CGAL's Polygon_2 declares a copy constructor and so has no move, and a
+/// Face holding one could not move without throwing, so every reallocation of Scene::faces
+/// copied each face (perf, reading a one-mesh OBJ city of 10,000 boxes: 20 % of reading).
+struct MovablePolygon2 : Polygon2 {
+  MovablePolygon2() = default;
+  MovablePolygon2(const Polygon2& p) : Polygon2(p) {}  // NOLINT: implicit, as a Polygon2
+  MovablePolygon2(const MovablePolygon2&) = default;
+  MovablePolygon2(MovablePolygon2&& p) noexcept { container().swap(p.container()); }
+  MovablePolygon2& operator=(const MovablePolygon2&) = default;
+  MovablePolygon2& operator=(MovablePolygon2&& p) noexcept {
+    container().swap(p.container());
+    return *this;
+  }
+  MovablePolygon2& operator=(const Polygon2& p) {
+    Polygon2::operator=(p);
+    return *this;
+  }
+};
+
 struct Face {
   std::vector<Point3> vertices;  ///< planar, counter-clockwise seen from the front
   Vector3 normal;                ///< exact Newell normal (not unit; twice the area vector)
@@ -139,7 +158,7 @@ struct Face {
   int axis = 2;                  ///< dominant axis of `normal`, dropped for the 2D chart
   int ua = 0, ub = 1;            ///< chart axes: chart(p) = (p[ua], p[ub]), counter-clockwise
   std::vector<int> vidx;         ///< indices of `vertices` in Mesh::vertices
-  Polygon2 polygon;              ///< the face in its chart, counter-clockwise
+  MovablePolygon2 polygon;       ///< the face in its chart, counter-clockwise
   bool convex = false;
   std::vector<std::array<int, 3>> triangles;  ///< exact triangulation when the face is not convex
                                               ///< (or has holes), else empty: indices of corners
