@@ -785,7 +785,6 @@ int add_mesh(Scene& scene, const RawMesh& raw, const Material& material, const T
   mesh.face_count = static_cast<int>(faces.size());
   orient_faces(raw, material, faces, scene);
   detail::add_solids(scene, mesh, mesh_id, faces);
-  scene.faces.reserve(scene.faces.size() + faces.size());
   for (auto& f : faces) scene.faces.push_back(std::move(f));
   scene.meshes.push_back(std::move(mesh));
   return mesh_id;

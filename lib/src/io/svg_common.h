@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cctype>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,11 +31,14 @@
 
 namespace sciagraph::io::svg_common {
 
+// std::to_chars rounds as printf("%.3f") does, from the exact binary value, without the
+// formatted-output machinery (perf, the SVG of a one-mesh OBJ city of 10,000 boxes: snprintf was a
+// fifth of the writer).
 inline std::string num(double x) {
   if (std::abs(x) < 5e-4) return "0";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  std::string s(buf);
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, 3);
+  std::string s(buf, r.ptr);
   if (s.find('.') != std::string::npos) {
     while (s.back() == '0') s.pop_back();
     if (s.back() == '.') s.pop_back();

@@ -13,6 +13,7 @@
 #include "sciagraph/core/polygons.h"
 #include "sciagraph/render/drawing.h"
 #include "sciagraph/render/shading.h"
+#include "io/lift_frame.h"
 #include "io/svg_common.h"
 #include "render/map_checks.h"
 
@@ -102,12 +103,17 @@ void open_document(std::ostringstream& o, const Page& p, const SvgOptions& opt) 
 struct PagePaths {
   const Page& page;
   const Face& f;
+  // Lifted in interval arithmetic from the approximations (io/lift_frame.h), not as an exact
+  // Point3 per vertex (perf, the SVG of a one-mesh OBJ city of 10,000 boxes: those lazy
+  // constructions were a quarter of the writer). Printed at three decimals either way.
+  const detail::LiftFrame frame{f, false};
 
   void ring(std::ostringstream& d, const Polygon2& r) const {
     bool first = true;
     for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v) {
-      const Point3 p = f.lift(*v);
-      const auto q = drawing::project(page.proj, to_double(p.x()), to_double(p.y()), to_double(p.z()));
+      const auto& a = CGAL::approx(*v);
+      const std::array<double, 3> p = frame.lift(a.x(), a.y());
+      const auto q = drawing::project(page.proj, p[0], p[1], p[2]);
       d << (first ? "M" : " L") << num(page.ft.x(q[0])) << ' ' << num(page.ft.y(q[1]));
       first = false;
     }
@@ -137,7 +143,8 @@ struct PagePaths {
     auto loop = [&](const std::vector<Point3>& ring) {
       bool first = true;
       for (const auto& p : ring) {
-        const auto q = drawing::project(page.proj, to_double(p.x()), to_double(p.y()), to_double(p.z()));
+        const auto& a = CGAL::approx(p);  // p.x() would make a lazy node per coordinate
+        const auto q = drawing::project(page.proj, CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z()));
         d << (first ? (d.tellp() > 0 ? " M" : "M") : " L") << num(page.ft.x(q[0])) << ' ' << num(page.ft.y(q[1]));
         first = false;
       }

@@ -49,12 +49,12 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
 // the same exact map must give the same doubles (sun_hours.vtp of a merge and of one run).
 // Every interval operation runs with the FPU rounding toward +∞ that Interval_nt<false> assumes
 // (Protect_FPU_rounding); the doubles are taken from the intervals after it, rounding to nearest.
-LiftFrame::LiftFrame(const Face& f) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
+LiftFrame::LiftFrame(const Face& f, bool tight) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
   // The tightest intervals around the plane's exact coefficients. When each approximation is
   // one double it is that exact value, and the plane is not evaluated (perf, the .vtp of a
   // one-mesh OBJ city of 10,000 boxes: evaluating every face's plane was 17 % of the writer).
   const auto& ap = CGAL::approx(f.plane);
-  if (ap.a().is_point() && ap.b().is_point() && ap.c().is_point() && ap.d().is_point()) {
+  if (!tight || (ap.a().is_point() && ap.b().is_point() && ap.c().is_point() && ap.d().is_point())) {
     a_[0] = ap.a();
     a_[1] = ap.b();
     a_[2] = ap.c();
@@ -76,10 +76,17 @@ using I = CGAL::Interval_nt<false>;
 /// Coordinate i of p as the tightest interval around its exact value (see LiftFrame's comment).
 /// A lazy approximation that is a single double is that value (it encloses the exact one): a
 /// scene vertex's chart coordinate, read as a double, is not evaluated exactly.
+// Evaluating the exact value replaces the approximation by the tightest interval around it
+// (CGAL's Lazy_rep::set_at), so that interval is read back instead of converting the rational
+// again through MPFR (perf, the .vtp of a one-mesh OBJ city of 10,000 boxes: the second
+// conversion was a third of SharedCorners::add); one that is wider than one step between doubles
+// is converted.
 I exact_interval(const Point2& p, int i) {
   const I a = i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
   if (a.is_point()) return a;
   const auto& e = CGAL::exact(p);  // no lazy node per coordinate (p.x() would make one)
+  const I t = i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
+  if (t.sup() <= std::nextafter(t.inf(), HUGE_VAL)) return t;
   return CGAL::to_interval(i == 0 ? e.x() : e.y());
 }
 

@@ -3,9 +3,8 @@
 // writer or throwing InputError.
 #pragma once
 
+#include "io/lift_frame.h"
 #include "sciagraph/core/scene.h"
-
-#include <CGAL/Interval_nt.h>
 
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -26,26 +25,6 @@ namespace sciagraph::detail {
 /// noise; then vtkXMLPolyDataWriter (appended, raw, zlib at level 1).
 /// \throws InputError(path, "", "cannot write").
 void write_vtp(const std::string& path, vtkPolyData* pd);
-
-/// Face f's plane and chart in interval arithmetic, for lifting chart points to 3D doubles
-/// without building exact constructions (a writer's last step: doubles are its output).
-class LiftFrame {
- public:
-  explicit LiftFrame(const Face& f);
-  /// The 3D point of f's plane above chart point p, as doubles (inside the interval enclosure
-  /// of Face::lift(p), which is exact), from the tightest intervals around p's exact value —
-  /// evaluated if p is still lazy — so that the same exact point gives the same doubles however
-  /// it was computed (a merged sun-hours map and one run's; zeros without sign).
-  std::array<double, 3> lift(const Point2& p) const;
-  /// The same from p's coordinate intervals (u, v) = (the tightest around p.x(), p.y()).
-  std::array<double, 3> lift(const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) const;
-  double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) as a double
-
- private:
-  int axis_, ua_, ub_;
-  CGAL::Interval_nt<false> a_[3], d_;
-  double scale_;
-};
 
 /// The cells of one polygon with holes (its outer ring, or hole_free_cells' triangles, which share
 /// their corners) as polygon cells of `points` and `polys`. A ring of >= 3 vertices is one cell,
