@@ -43,7 +43,7 @@ Vec3d parse_triple(const std::string& s, const std::string& opt) {
 void add_jobs_option(CLI::App* sub, int& jobs) {
   sub->add_option("-j,--jobs", jobs,
                   "processes for the light pass's exact work and for writing the outputs side by side "
-                  "(0 = every core; small scenes use one for the pass)")
+                  "(0 = every core for the pass, small scenes use one, and one process for the outputs)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
 }

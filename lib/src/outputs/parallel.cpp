@@ -3,7 +3,6 @@
 
 #include "sciagraph/core/error.h"
 
-#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,19 +16,12 @@
 #include <iostream>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
 #include <tuple>
 #include <utility>
 
 namespace sciagraph::outputs {
 
 namespace {
-
-int cores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1u, std::thread::hardware_concurrency());
-}
 
 bool single_threaded() {
   std::ifstream in("/proc/self/status");
@@ -98,7 +90,14 @@ struct Child {
 
 int write_outputs(const std::vector<OutputTask>& tasks, int jobs) {
   const int n = static_cast<int>(tasks.size());
-  int procs = std::min(jobs > 0 ? jobs : cores(), n);
+  // jobs = 0 (every core, the default): one process. Measured on this kind of machine (a VM
+  // whose first write to a page costs 10-15 us: bench/page_cost), the forked writers lost every
+  // time, because each process then pays a fault for every page it writes (reference counts and
+  // exact values in the scene's and maps' nodes) — a one-mesh OBJ city of 1,000 boxes 0.14 s in
+  // one process vs 0.19 s in two, 10,000 boxes 1.14 vs 1.44 s, the 4,000-site city under two
+  // suns 4.7 vs 4.9 s, a sun study's files 0.031 vs 0.055 s (docs/benchmarks.md, session 14).
+  // An explicit jobs > 1 still writes side by side.
+  int procs = std::min(jobs > 0 ? jobs : 1, n);
   if (procs > 1 && !single_threaded()) procs = 1;
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);

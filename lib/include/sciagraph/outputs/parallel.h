@@ -28,7 +28,8 @@ namespace sciagraph::outputs {
 /// such tasks to a runner, and this is the command line's).
 using io::OutputTask;
 
-/// Runs the tasks in up to `jobs` processes (0 = every core). Returns the processes used.
+/// Runs the tasks in up to `jobs` processes (0 = one: forked writers were measured slower on
+/// every scene tried, see parallel.cpp). Returns the processes used.
 int write_outputs(const std::vector<OutputTask>& tasks, int jobs);
 
 /// Create the output directory (and its parents). \throws InputError naming it when that fails.
