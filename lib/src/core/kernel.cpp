@@ -34,6 +34,16 @@ static bool rational_sqrt(const mpq_class& q, mpq_class& root) {
   return true;
 }
 
+namespace {
+// CGAL's default FT is one shared node (Lazy::zero()) whose interval is not set until its exact
+// value is first asked for. Until then every number computed from a default FT carries a
+// meaningless interval, and a filtered comparison can answer from it without the exact values:
+// a std::map<int, FT> accumulator compared its 3 with another 3 as different (test
+// depth_order_dag, once nothing else in the process happened to evaluate the shared zero).
+// Asking once, when the library is loaded, sets it to [0, 0] for the whole process.
+const bool default_ft_interval_set = (CGAL::exact(FT()), true);
+}  // namespace
+
 const FT& ft_zero() {
   static const FT zero(0);
   return zero;

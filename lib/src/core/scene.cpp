@@ -300,11 +300,33 @@ void attach_materials_and_uv(const RawMesh& raw, int first_face_id, int material
 
 // raw's vertices converted exactly and mapped by xf (the identity skips the arithmetic).
 // \throws InputError naming the first non-finite vertex.
+// An exact coordinate as a leaf: the double itself when the value is one (then it is a "known
+// double", dyadic.h, for the integer fast paths of reading and the pass), else the rational.
+FT coordinate_leaf(const mpq_class& q) {
+  const double d = q.get_d();
+  if (std::isfinite(d) && mpq_class(d) == q) return FT(d);
+  return FT(q);
+}
+
+// a + b when that sum is a double (TwoSum's error is zero), the usual case of a city model
+// moved to an origin near it (Sterbenz: close values subtract exactly); else the rational sum.
+FT exact_sum(double a, double b) {
+  const double s = a + b;
+  const double bb = s - a;
+  if (std::isfinite(s) && (a - (s - bb)) + (b - bb) == 0) return FT(s);
+  return coordinate_leaf(mpq_class(a) + mpq_class(b));
+}
+
+// The transformed vertices, each coordinate computed in rationals directly and kept as a leaf
+// (not a lazy DAG of products and sums: perf, reading the 3DBAG tile, whose coordinates are
+// moved to an origin, the DAGs' evaluation was 10 % of reading and every later use of a
+// coordinate went through the rational path).
 std::vector<Point3> exact_vertices(const RawMesh& raw, const Transform& xf) {
   const bool identity = xf.is_identity();
-  FT A[9], t[3];
-  for (int i = 0; i < 9; ++i) A[i] = FT(xf.A[i]);
-  for (int i = 0; i < 3; ++i) t[i] = FT(xf.t[i]);
+  const bool translation = xf.A == Transform{}.A;
+  mpq_class A[9], t[3], sum, term;
+  for (int i = 0; i < 9; ++i) A[i] = xf.A[i];
+  for (int i = 0; i < 3; ++i) t[i] = xf.t[i];
   std::vector<Point3> out;
   out.reserve(raw.vertices.size());
   for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
@@ -316,8 +338,19 @@ std::vector<Point3> exact_vertices(const RawMesh& raw, const Transform& xf) {
       continue;
     }
     FT x[3];
-    for (int r = 0; r < 3; ++r)
-      x[r] = FT(CGAL::exact(A[3 * r] * FT(v[0]) + A[3 * r + 1] * FT(v[1]) + A[3 * r + 2] * FT(v[2]) + t[r]));
+    for (int r = 0; r < 3; ++r) {
+      if (translation) {
+        x[r] = exact_sum(v[r], xf.t[r]);
+        continue;
+      }
+      sum = t[r];
+      for (int c = 0; c < 3; ++c)
+        if (xf.A[3 * r + c] != 0) {
+          term = v[c];
+          sum += A[3 * r + c] * term;
+        }
+      x[r] = coordinate_leaf(sum);
+    }
     out.emplace_back(x[0], x[1], x[2]);
   }
   return out;
