@@ -8,3 +8,6 @@ endif()
 install(TARGETS sciagraph_cli RUNTIME DESTINATION bin)
 
 target_link_libraries(sciagraph_cli PRIVATE ${SCIAGRAPH_MALLOC_LIB})
+if(SCIAGRAPH_MALLOC_LIB)
+  target_compile_definitions(sciagraph_cli PRIVATE SCIAGRAPH_HUGE_HEAP)
+endif()

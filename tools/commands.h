@@ -8,6 +8,9 @@
 
 namespace sciagraph::tools {
 
+/// The heap on transparent huge pages (tools/huge_heap.cpp); nothing without tcmalloc.
+void use_huge_heap();
+
 /// Registers `sciagraph shadows`; the returned function runs it after parsing.
 std::function<int()> add_shadows_command(CLI::App& app);
 /// Registers `sciagraph view`; the returned function runs it after parsing.

@@ -5,6 +5,7 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+  sciagraph::tools::use_huge_heap();
   CLI::App app{"sciagraph — exact shadows and visibility for polyhedral scenes"};
   app.require_subcommand(1);
   auto run_shadows = sciagraph::tools::add_shadows_command(app);
