@@ -137,6 +137,20 @@ BOOST_AUTO_TEST_CASE(newell_normals_of_double_vertices_are_the_rational_sums) {
   BOOST_CHECK_EQUAL(faces, 72);
 }
 
+// split_regions(cells, by, in, out), checked cell by cell against the whole-region Booleans:
+// in = cell ∩ by and out = cell − by (symmetric differences of area 0), in + out = cell.
+void split_like_booleans(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
+                         std::vector<Region>& out) {
+  split_regions(cells, by, in, out);
+  BOOST_REQUIRE_EQUAL(in.size(), cells.size());
+  BOOST_REQUIRE_EQUAL(out.size(), cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    BOOST_CHECK(symmetric_difference_area(in[k], intersection(cells[k], by)) == 0);
+    BOOST_CHECK(symmetric_difference_area(out[k], difference(cells[k], by)) == 0);
+    BOOST_CHECK(area(in[k]) + area(out[k]) == area(cells[k]));
+  }
+}
+
 // split_regions splits each piece of each cell by the pieces and holes of `by` near it (by
 // boxes). Against intersection() and difference() of the whole regions: cells of many small
 // pieces and one large holed piece; `by` a large piece with a hole per grid square, islands in
@@ -168,13 +182,7 @@ BOOST_AUTO_TEST_CASE(split_regions_equals_whole_region_booleans) {
   frame.add_hole(hole(0, 35, 10));
   cells[2].push_back(frame);
   std::vector<Region> in, out;
-  split_regions(cells, by, in, out);
-  BOOST_REQUIRE_EQUAL(in.size(), 3u);
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    BOOST_CHECK(symmetric_difference_area(in[k], intersection(cells[k], by)) == 0);
-    BOOST_CHECK(symmetric_difference_area(out[k], difference(cells[k], by)) == 0);
-    BOOST_CHECK(area(in[k]) + area(out[k]) == area(cells[k]));
-  }
+  split_like_booleans(cells, by, in, out);
   BOOST_CHECK(area(in[0]) > 0 && area(out[0]) > 0 && area(in[1]) > 0 && area(out[1]) > 0);
   BOOST_CHECK(area(in[2]) > 0);
 }
@@ -209,12 +217,8 @@ BOOST_AUTO_TEST_CASE(split_regions_on_shared_edges_and_corners) {
   framed.add_hole(hole(11, 1, 13, 3));
   by.push_back(framed);
   std::vector<Region> in, out;
-  split_regions(cells, by, in, out);
-  BOOST_REQUIRE_EQUAL(in.size(), 4u);
+  split_like_booleans(cells, by, in, out);
   for (std::size_t k = 0; k < cells.size(); ++k) {
-    BOOST_CHECK(symmetric_difference_area(in[k], intersection(cells[k], by)) == 0);
-    BOOST_CHECK(symmetric_difference_area(out[k], difference(cells[k], by)) == 0);
-    BOOST_CHECK(area(in[k]) + area(out[k]) == area(cells[k]));
     for (const Region* r : {&in[k], &out[k]})
       for (const auto& p : *r) {
         BOOST_CHECK(p.outer_boundary().orientation() == CGAL::COUNTERCLOCKWISE);

@@ -298,8 +298,6 @@ void attach_materials_and_uv(const RawMesh& raw, int first_face_id, int material
   }
 }
 
-// raw's vertices converted exactly and mapped by xf (the identity skips the arithmetic).
-// \throws InputError naming the first non-finite vertex.
 // An exact coordinate as a leaf: the double itself when the value is one (then it is a "known
 // double", dyadic.h, for the integer fast paths of reading and the pass), else the rational.
 FT coordinate_leaf(const mpq_class& q) {
@@ -317,10 +315,11 @@ FT exact_sum(double a, double b) {
   return coordinate_leaf(mpq_class(a) + mpq_class(b));
 }
 
-// The transformed vertices, each coordinate computed in rationals directly and kept as a leaf
-// (not a lazy DAG of products and sums: perf, reading the 3DBAG tile, whose coordinates are
-// moved to an origin, the DAGs' evaluation was 10 % of reading and every later use of a
-// coordinate went through the rational path).
+// raw's vertices converted exactly and mapped by xf (the identity skips the arithmetic), each
+// coordinate computed in rationals directly and kept as a leaf (not a lazy DAG of products and
+// sums: perf, reading the 3DBAG tile, whose coordinates are moved to an origin, the DAGs'
+// evaluation was 10 % of reading and every later use of a coordinate went through the rational
+// path). \throws InputError naming the first non-finite vertex.
 std::vector<Point3> exact_vertices(const RawMesh& raw, const Transform& xf) {
   const bool identity = xf.is_identity();
   const bool translation = xf.A == Transform{}.A;

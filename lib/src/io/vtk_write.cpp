@@ -75,19 +75,16 @@ using I = CGAL::Interval_nt<false>;
 
 /// Coordinate i of p as the tightest interval around its exact value (see LiftFrame's comment).
 /// A lazy approximation that is a single double is that value (it encloses the exact one): a
-/// scene vertex's chart coordinate, read as a double, is not evaluated exactly.
-// Evaluating the exact value replaces the approximation by the tightest interval around it
-// (CGAL's Lazy_rep::set_at), so that interval is read back instead of converting the rational
-// again through MPFR (perf, the .vtp of a one-mesh OBJ city of 10,000 boxes: the second
-// conversion was a third of SharedCorners::add); one that is wider than one step between doubles
-// is converted.
+/// scene vertex's chart coordinate, read as a double, is not evaluated exactly. Otherwise the
+/// exact value is evaluated, which replaces the approximation by the tightest interval around it
+/// (CGAL's Lazy_rep::set_at), and that interval is read back: converting the rational again
+/// through MPFR was a third of SharedCorners::add (perf, the .vtp of a one-mesh OBJ city of
+/// 10,000 boxes).
 I exact_interval(const Point2& p, int i) {
   const I a = i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
   if (a.is_point()) return a;
-  const auto& e = CGAL::exact(p);  // no lazy node per coordinate (p.x() would make one)
-  const I t = i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
-  if (t.sup() <= std::nextafter(t.inf(), HUGE_VAL)) return t;
-  return CGAL::to_interval(i == 0 ? e.x() : e.y());
+  CGAL::exact(p);  // the point, not p.x(): no lazy node per coordinate
+  return i == 0 ? CGAL::approx(p).x() : CGAL::approx(p).y();
 }
 
 }  // namespace
