@@ -104,6 +104,11 @@ if(TARGET sciagraph_cli)
            COMMAND sh -c "rm -rf '${cli_out}/e' && mkdir -p '${cli_out}/e/shadows.svg' && out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' -q --jobs 2 -o '${cli_out}/e' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'error: [^ ]*/e/shadows.svg: cannot write' && test -s '${cli_out}/e/shadows.png' -a -s '${cli_out}/e/shadows.vtp' -a -s '${cli_out}/e/summary.json'")
   add_test(NAME cli:formats-unknown
            COMMAND sh -c "rm -rf '${cli_out}/u'; out=$($<TARGET_FILE:sciagraph_cli> shadows '${lecture}' --formats svg,gif -o '${cli_out}/u' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -e '--formats svg,gif: unknown format .gif. (expected svg, png, vtp, json)' && test ! -e '${cli_out}/u'")
+  # --sun reads its decimals exactly (0.4 is 2/5), and summary.json says so; the run is on a
+  # CityJSON file, which the command reads on its integer grid (io/load.h grid_units).
+  set(dh ${PROJECT_SOURCE_DIR}/data/cityjson/DH_01_subs.city.json)
+  add_test(NAME cli:sun-exact-decimals
+           COMMAND sh -c "rm -rf '${cli_out}/d' && $<TARGET_FILE:sciagraph_cli> shadows '${dh}' -q --sun 0.4,-0.7,0.6 --formats json -o '${cli_out}/d' && grep -A4 direction_exact '${cli_out}/d/summary.json' | tr -d ' \\n' | grep -q '\\[\"2/5\",\"-7/10\",\"3/5\"\\]'")
   # Shading settings: the scene file's "shading" gives It and d0 (a copy of the lecture scene with
   # ambient 0.3 draws the same PNGs as --ambient 0.3), and --ambient changes the pictures.
   add_test(NAME cli:shading-settings

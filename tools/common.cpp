@@ -1,5 +1,7 @@
 #include "common.h"
 
+#include <gmpxx.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 namespace sciagraph::tools {
@@ -40,6 +43,38 @@ Vec3d parse_triple(const std::string& s, const std::string& opt) {
   return v;
 }
 
+namespace {
+
+// The exact rational of a decimal as written ("-0.7" is -7/10, "1e-3" is 1/1000); false when
+// `t` is not a plain decimal (nan, inf, hexadecimal: parse_triple reports those).
+bool exact_decimal(const std::string& t, FT& out) {
+  static const std::regex re(R"(^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d{1,4}))?$)");
+  std::smatch m;
+  if (!std::regex_match(t, m, re) || m[2].length() + m[3].length() == 0) return false;
+  mpz_class v(m[2].str() + m[3].str(), 10);
+  const long e = (m[4].matched ? std::stol(m[4]) : 0) - static_cast<long>(m[3].length());
+  mpz_class ten;
+  mpz_ui_pow_ui(ten.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+  mpq_class q = e < 0 ? mpq_class(v, ten) : mpq_class(v * ten);
+  q.canonicalize();
+  out = FT(m[1].str() == "-" ? mpq_class(-q) : q);
+  return true;
+}
+
+}  // namespace
+
+Light sun_from_text(const std::string& s, const std::string& name) {
+  Light l = sun_from_direction(parse_triple(s, "--sun"), name);  // checks: three finite numbers, not all zero
+  std::stringstream ss(s);
+  std::string item;
+  FT c[3];
+  for (int k = 0; k < 3 && std::getline(ss, item, ','); ++k)
+    if (!exact_decimal(item, c[k])) return l;
+  if (CGAL::is_zero(c[0]) && CGAL::is_zero(c[1]) && CGAL::is_zero(c[2])) return l;
+  l.direction = Vector3(c[0], c[1], c[2]);
+  return l;
+}
+
 void add_jobs_option(CLI::App* sub, int& jobs) {
   sub->add_option("-j,--jobs", jobs,
                   "processes for the light pass's exact work and for writing the outputs side by side "
@@ -57,8 +92,9 @@ void add_input_options(CLI::App* sub, InputArgs& a) {
   sub->add_option("--ground-attribute", a.ground, "GeoJSON: the feature property holding the ground level (default 0)");
 }
 
-io::SceneFile load_input(const std::string& path, const InputArgs& a) {
+io::SceneFile load_input(const std::string& path, const InputArgs& a, bool grid_units) {
   io::LoadOptions opt;
+  opt.grid_units = grid_units;
   opt.lod = a.lod;
   opt.types = a.types;
   opt.height = a.height;
@@ -83,7 +119,7 @@ std::vector<char> receiver_mask(const Scene& scene, const std::vector<std::strin
 }
 
 void add_light_options(CLI::App* sub, LightArgs& a) {
-  sub->add_option("--sun", a.suns, "direction toward the sun X,Y,Z (repeatable)");
+  sub->add_option("--sun", a.suns, "direction toward the sun X,Y,Z, decimals read exactly (repeatable)");
   sub->add_option("--sun-angles", a.sun_angles, "sun azimuth,altitude in degrees (repeatable)");
   sub->add_option("--point", a.points, "point light position X,Y,Z (repeatable)");
 }
@@ -123,7 +159,7 @@ std::string surfaces_note(const Scene& scene) {
 void add_lights(Scene& scene, const LightArgs& a) {
   int n = 0;
   for (const auto& s : a.suns)
-    scene.lights.push_back(sun_from_direction(parse_triple(s, "--sun"), "sun" + std::to_string(n++)));
+    scene.lights.push_back(sun_from_text(s, "sun" + std::to_string(n++)));
   for (const auto& s : a.sun_angles) {
     if (std::count(s.begin(), s.end(), ',') != 1)
       throw InputError("", "--sun-angles " + s, "expected two comma-separated numbers: azimuth,altitude in degrees");

@@ -38,7 +38,8 @@ void add_input_options(CLI::App* sub, InputArgs& args);
 int finish(int code);
 
 /// Any input (io/load.h load_input): a scene file, a mesh, a CityJSON or GeoJSON file.
-io::SceneFile load_input(const std::string& path, const InputArgs& args = {});
+/// `grid_units`: io::LoadOptions::grid_units (a CityJSON file alone keeps its integer grid).
+io::SceneFile load_input(const std::string& path, const InputArgs& args = {}, bool grid_units = false);
 
 /// --receivers SELECTOR (repeatable, comma-separated): core/select.h. Empty when none given.
 /// \throws InputError on an unknown selector or one that matches no face.
@@ -50,6 +51,9 @@ struct LightArgs {
   std::vector<std::string> suns, sun_angles, points;
 };
 void add_light_options(CLI::App* sub, LightArgs& args);
+/// A sun toward X,Y,Z as written: each decimal read exactly (0.4 is 2/5, not the double next
+/// to it; what the exact pass computes with), the checks of sun_from_direction.
+Light sun_from_text(const std::string& xyz, const std::string& name);
 /// Appends the lights of the options to the scene: suns "sun0", "sun1", … (directions, then
 /// angles), then point lights "point0", … (intensity 1).
 void add_lights(Scene& scene, const LightArgs& args);

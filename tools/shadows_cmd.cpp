@@ -35,7 +35,13 @@ struct ShadowsArgs {
 int run(const ShadowsArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const Formats formats = parse_formats(a.formats);
-  io::SceneFile sf = load_input(a.input, a.in);
+  // A CityJSON file alone keeps its integer grid as the scene's coordinates (io/load.h
+  // grid_units: every exact step on small integers) unless an option gives positions in scene
+  // coordinates: a point light, a receivers box. The outputs are in real units either way.
+  const bool positions = !a.lights.points.empty() ||
+                         std::any_of(a.receivers.begin(), a.receivers.end(),
+                                     [](const std::string& s) { return s.find("box:") != std::string::npos; });
+  io::SceneFile sf = load_input(a.input, a.in, !positions);
   const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Scene& scene = sf.scene;
   add_lights(scene, a.lights);
@@ -107,7 +113,7 @@ std::function<int()> add_shadows_command(CLI::App& app) {
   add_receiver_options(sub, args->receivers);
   sub->add_option("-o,--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--view", args->view, "SVG view: plan front back left right oblique");
-  sub->add_option("--scale", args->scale, "SVG pixels per scene unit (0 = fit)");
+  sub->add_option("--scale", args->scale, "SVG pixels per unit of length of the input (0 = fit)");
   sub->add_option("--png-width", args->png_width,
                   "PNG width in pixels, drawing fitted (default: the SVG's width and scale)")
       ->check(CLI::Range(1, 1 << 16));

@@ -9,6 +9,7 @@
 #include "sciagraph/io/load.h"
 #include "sciagraph/io/svg.h"
 #include "sciagraph/io/vtk.h"
+#include "sciagraph/render/raster.h"
 #include "sciagraph/light/occlusion.h"
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/depth_order.h"
@@ -26,6 +27,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkPoints.h>
 #include <vtkStringArray.h>
 
 #include <fstream>
@@ -188,6 +190,143 @@ BOOST_AUTO_TEST_CASE(summary_vtp_svg_carry_the_attributes) {
   BOOST_CHECK_EQUAL(test::attr(g, "data-object"), roof_mesh.name);
   BOOST_CHECK_EQUAL(test::attr(g, "data-object-type"), "BuildingPart");
   BOOST_CHECK_EQUAL(test::attr(g, "data-semantic"), "RoofSurface");
+}
+
+// LoadOptions::grid_units: a CityJSON file alone keeps its integer vertices (Scene::unit = the
+// transform's scale, Scene::origin = its translation). The scene is the same set of real points,
+// and every output of the light pass is in real units: each face's state, occluders and exact
+// areas (× unit²) equal those of the scene read in real units, summary.json is the same document
+// but for the origin, and the .vtp, SVG and PNG agree up to the doubles' rounding.
+BOOST_AUTO_TEST_CASE(grid_units_give_the_same_light_pass_and_outputs) {
+  int compared = 0;
+  for (const char* name : {"DH_01_subs.city.json", "twobuildings.city.json", "plateau_tokyo_minato_2bldg.city.json",
+                           "edge_hole_semantics.city.json"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const std::string path = kDir + name;
+      const io::CityModel model = io::read_cityjson(path);
+      io::LoadOptions go;
+      go.grid_units = true;
+      Scene g = io::load_input(path, go).scene;
+      Scene m = io::load_input(path).scene;
+      BOOST_CHECK_EQUAL(m.unit, 1.0);
+      BOOST_CHECK_EQUAL(g.unit, model.scale[0]);
+      for (int k = 0; k < 3; ++k) BOOST_CHECK_EQUAL(g.origin[k], model.translate[k]);
+      BOOST_REQUIRE_EQUAL(g.faces.size(), m.faces.size());
+      BOOST_CHECK_EQUAL(g.diagnostics.size(), m.diagnostics.size());
+
+      // The same real points, exactly: unit · grid + origin_grid == meter + origin_meter.
+      const FT u(g.unit);
+      int bad_points = 0, big = 0;
+      for (std::size_t i = 0; i < g.faces.size(); ++i) {
+        BOOST_REQUIRE_EQUAL(g.faces[i].vertices.size(), m.faces[i].vertices.size());
+        for (std::size_t v = 0; v < g.faces[i].vertices.size(); ++v) {
+          const Point3& a = g.faces[i].vertices[v];
+          const Point3& b = m.faces[i].vertices[v];
+          for (int k = 0; k < 3; ++k) {
+            bad_points += a[k] * u + FT(g.origin[k]) != b[k] + FT(m.origin[k]);
+            big += std::fabs(to_double(a[k])) > 1e4;  // grid coordinates are in file units (mm)
+          }
+        }
+      }
+      BOOST_CHECK_EQUAL(bad_points, 0);
+      BOOST_CHECK_GT(big, 0);
+
+      for (Scene* s : {&g, &m}) {
+        s->lights.push_back(sun_from_direction({0.4, -0.7, 0.6}, "sun0"));
+        s->lights.push_back(sun_from_direction({-0.3, 0.2, 0.5}, "sun1"));
+      }
+      const std::vector<OcclusionMap> gm = compute_all_shadows(g), mm = compute_all_shadows(m);
+      const FT u2 = u * u;
+      int differ = 0, shadowed = 0;
+      for (std::size_t l = 0; l < gm.size(); ++l)
+        for (std::size_t i = 0; i < g.faces.size(); ++i) {
+          const FaceOcclusion &a = gm[l].faces[i], &b = mm[l].faces[i];
+          differ += a.state != b.state || a.occluders != b.occluders || a.exposed.size() != b.exposed.size() ||
+                    a.hidden.size() != b.hidden.size() || a.exposed_area.planar * u2 != b.exposed_area.planar ||
+                    a.hidden_area.planar * u2 != b.hidden_area.planar ||
+                    a.exposed_area.scale_sq != b.exposed_area.scale_sq;
+          shadowed += !b.hidden.empty();
+        }
+      BOOST_CHECK_EQUAL(differ, 0);
+      BOOST_CHECK_GT(shadowed, 0);
+
+      // summary.json: the same document but for the origin.
+      test::TempDir tmp("city_grid_units");
+      io::write_summary_json(tmp.file("g.json"), g, gm);
+      io::write_summary_json(tmp.file("m.json"), m, mm);
+      nlohmann::json jg = nlohmann::json::parse(test::slurp(tmp.file("g.json")));
+      nlohmann::json jm = nlohmann::json::parse(test::slurp(tmp.file("m.json")));
+      BOOST_CHECK_EQUAL(jg["origin"][0].get<double>(), model.translate[0]);
+      for (auto* j : {&jg, &jm}) {
+        j->erase("origin");
+        j->erase("origin_exact");
+        for (auto& l : (*j)["lights"]) l.erase("stats");  // timings
+      }
+      BOOST_CHECK(jg == jm);
+      BOOST_CHECK(jm["faces"].size() == m.faces.size());
+
+      // shadows.vtp: the same cells; points + origin the same real points up to rounding (the
+      // doubles of coordinates below 10^7: 1e-6 is thousands of ulps, a thousandth of a mm).
+      io::write_shadows_vtp(tmp.file("g.vtp"), g, gm);
+      io::write_shadows_vtp(tmp.file("m.vtp"), m, mm);
+      const auto pg = test::read_vtp(tmp.file("g.vtp")), pm = test::read_vtp(tmp.file("m.vtp"));
+      BOOST_REQUIRE_EQUAL(pg->GetNumberOfCells(), pm->GetNumberOfCells());
+      BOOST_REQUIRE_EQUAL(pg->GetNumberOfPoints(), pm->GetNumberOfPoints());
+      double worst = 0, worst_area = 0;
+      for (vtkIdType p = 0; p < pg->GetNumberOfPoints(); ++p) {
+        double a[3], b[3];
+        pg->GetPoints()->GetPoint(p, a);
+        pm->GetPoints()->GetPoint(p, b);
+        for (int k = 0; k < 3; ++k)
+          worst = std::max(worst, std::fabs((a[k] + g.origin[k]) - (b[k] + m.origin[k])));
+      }
+      auto* ag = vtkDoubleArray::SafeDownCast(pg->GetCellData()->GetArray("area"));
+      auto* am = vtkDoubleArray::SafeDownCast(pm->GetCellData()->GetArray("area"));
+      BOOST_REQUIRE(ag && am);
+      for (vtkIdType c = 0; c < pg->GetNumberOfCells(); ++c)
+        worst_area = std::max(worst_area, std::fabs(ag->GetValue(c) - am->GetValue(c)) / (1 + std::fabs(am->GetValue(c))));
+      BOOST_CHECK_LT(worst, 1e-6);
+      // Cell areas in interval arithmetic from chart coordinates up to ~10^3 m (10^6 mm on the
+      // grid): products near 10^6 m² carry ~10^-10 m² of rounding, so 1e-9 (absolute below 1 m²).
+      BOOST_CHECK_LT(worst_area, 1e-9);
+
+      // shadows.svg: the same scale bar (real units), pixels per real unit, and drawing to the
+      // printed precision; the PNG the same pixels.
+      io::SvgOptions so;
+      io::write_shadows_svg(tmp.file("g.svg"), g, gm, so);
+      io::write_shadows_svg(tmp.file("m.svg"), m, mm, so);
+      const std::string sg = test::slurp(tmp.file("g.svg")), sm = test::slurp(tmp.file("m.svg"));
+      BOOST_CHECK_EQUAL(test::attr(test::element(sg, "scale-bar"), "data-length"),
+                        test::attr(test::element(sm, "scale-bar"), "data-length"));
+      BOOST_CHECK_CLOSE(std::stod(test::attr(sg.substr(sg.find("<svg")), "data-scale")),
+                        std::stod(test::attr(sm.substr(sm.find("<svg")), "data-scale")), 1e-6);
+      const std::vector<std::string> dg = test::all_matches(sg, " d=\"([^\"]*)\""), dm = test::all_matches(sm, " d=\"([^\"]*)\"");
+      BOOST_REQUIRE_EQUAL(dg.size(), dm.size());
+      double worst_px = 0;
+      for (std::size_t k = 0; k < dg.size(); ++k) {
+        const auto a = test::path_points(dg[k]), b = test::path_points(dm[k]);
+        BOOST_REQUIRE_EQUAL(a.size(), b.size());
+        for (std::size_t q = 0; q < a.size(); ++q)
+          worst_px = std::max({worst_px, std::fabs(a[q][0] - b[q][0]), std::fabs(a[q][1] - b[q][1])});
+      }
+      BOOST_CHECK_LE(worst_px, 0.0011);  // printed at 3 decimals: one unit in the last place
+      RasterOptions ro;
+      ro.width = 300;
+      const Image ig = rasterize_shadows(g, gm, ro), im = rasterize_shadows(m, mm, ro);
+      BOOST_CHECK_EQUAL(ig.width, im.width);
+      BOOST_CHECK_EQUAL(ig.height, im.height);
+      BOOST_CHECK(ig.rgb == im.rgb);
+      ++compared;
+    }
+  }
+  BOOST_CHECK_EQUAL(compared, 4);
+
+  // Not taken: a non-uniform scale (edge_composite_solid: 0.5, 0.5, 0.25), no transform
+  // (Helsinki), and a scene file's entries.
+  io::LoadOptions go;
+  go.grid_units = true;
+  BOOST_CHECK_EQUAL(io::load_input(kDir + "edge_composite_solid.city.json", go).scene.unit, 1.0);
+  BOOST_CHECK_EQUAL(io::load_input(kDir + "helsinki_88bldg_lod1_lod2.city.json", go).scene.unit, 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(view_vtp_and_svg_carry_the_attributes) {

@@ -209,6 +209,46 @@ BOOST_AUTO_TEST_CASE(rigid_motions_and_reordering_change_no_area) {
   }
 }
 
+// The pass casts along the primitive integer vector of a sun's direction (light_pass.cpp): the
+// direction (2/5, -7/10, 3/5), that times 10 (4, -7, 6) and times 1/7 give one map, exactly, and
+// the oracle (which walks toward the light along the direction as given) agrees with it; the
+// double nearest 0.4 etc. (a dyadic direction: 53-bit integers inside the pass) too.
+BOOST_AUTO_TEST_CASE(a_suns_direction_scaled_by_a_positive_factor_gives_the_same_map) {
+  Scene s;
+  add_mesh(s, ground(-20, -20, 40, 40));
+  add_mesh(s, box(0, 0, 0, 4, 3, 5));
+  add_mesh(s, box(6, 1, 0, 9, 8, 2.5));
+  add_mesh(s, box(2, 5, 0, 5, 7, 9));
+  const auto exact_sun = [](FT x, FT y, FT z) {
+    Light l = sun_from_direction({1, 0, 0});
+    l.direction = Vector3(x, y, z);
+    return l;
+  };
+  s.lights.push_back(exact_sun(q(2, 5), q(-7, 10), q(3, 5)));
+  s.lights.push_back(exact_sun(4, -7, 6));
+  s.lights.push_back(exact_sun(q(4, 7), -1, q(6, 7)));
+  s.lights.push_back(sun_from_direction({0.4, -0.7, 0.6}));
+  const std::vector<OcclusionMap> m = compute_all_shadows(s);
+  int shadowed = 0;
+  for (int l : {1, 2})
+    for (std::size_t i = 0; i < s.faces.size(); ++i) {
+      const FaceOcclusion &a = m[0].faces[i], &b = m[l].faces[i];
+      BOOST_CHECK(a.state == b.state);
+      BOOST_CHECK(a.occluders == b.occluders);
+      BOOST_CHECK(a.hidden_area.planar == b.hidden_area.planar);
+      BOOST_CHECK(a.exposed_area.planar == b.exposed_area.planar);
+      BOOST_REQUIRE_EQUAL(a.hidden.size(), b.hidden.size());
+      for (std::size_t k = 0; k < a.hidden.size(); ++k)
+        BOOST_CHECK(same_cycle(a.hidden[k].outer_boundary(), std::vector<Point2>(b.hidden[k].outer_boundary().begin(),
+                                                                                 b.hidden[k].outer_boundary().end())));
+      shadowed += !a.hidden.empty();
+    }
+  BOOST_CHECK_GT(shadowed, 3);
+  check_map(s, m[0], 6, 1);
+  check_map(s, m[3], 6, 2);
+  BOOST_CHECK(m[3].faces[0].hidden_area.planar != m[0].faces[0].hidden_area.planar);  // another direction
+}
+
 BOOST_AUTO_TEST_CASE(fast_booleans_equal_the_generic_polygon_set_path) {
   for (unsigned seed : {4u, 5u}) {
     Scene s = random_city(25, seed, 70);

@@ -119,8 +119,9 @@ Json scene_json(const Scene& scene) {
           {"semantics", scene.semantics}};
 }
 
-// Where the scene came from and its frame, into `root`: real = scene + origin, exactly (the
-// origin's doubles and their exact decimal expansions), and the CRS as read.
+// Where the scene came from and its frame, into `root`: real = written + origin, exactly (the
+// origin's doubles and their exact decimal expansions; lengths and areas are written in real
+// units whatever Scene::unit is), and the CRS as read.
 void frame_json(const Scene& scene, Json& root) {
   root["sources"] = attrs::sources(scene);
   root["origin"] = Json::array({scene.origin[0], scene.origin[1], scene.origin[2]});
@@ -132,6 +133,7 @@ void frame_json(const Scene& scene, Json& root) {
 // The light of `map` (name, type, direction or position, double and exact) into `l`; nulls when
 // the map names no light of the scene.
 void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
+  const FT unit(scene.unit);
   l["light"] = map.light;
   if (map.light < 0 || map.light >= static_cast<int>(scene.lights.size())) {
     l["name"] = nullptr;
@@ -145,8 +147,9 @@ void light_identity(const Scene& scene, const OcclusionMap& map, Json& l) {
     l["direction"] = vec3(L.direction.x(), L.direction.y(), L.direction.z());
     l["direction_exact"] = vec3_exact(L.direction.x(), L.direction.y(), L.direction.z());
   } else {
-    l["position"] = vec3(L.position.x(), L.position.y(), L.position.z());
-    l["position_exact"] = vec3_exact(L.position.x(), L.position.y(), L.position.z());
+    const FT x = L.position.x() * unit, y = L.position.y() * unit, z = L.position.z() * unit;  // real lengths
+    l["position"] = vec3(x, y, z);
+    l["position_exact"] = vec3_exact(x, y, z);
   }
 }
 
@@ -158,19 +161,23 @@ struct ExactAreas {
   const std::vector<ExactArea>* area = nullptr;  ///< the faces' own, one vector for every map
   std::vector<ExactArea> lit, shadow;
 };
-ExactArea tight(const ExactArea& a) {
-  CGAL::exact(a.planar);
+// a in real units (× Scene::unit², exactly: a new leaf), its exact values evaluated.
+ExactArea tight(const ExactArea& a, const mpq_class& unit_sq) {
   CGAL::exact(a.scale_sq);
-  return a;
+  if (unit_sq == 1) {
+    CGAL::exact(a.planar);
+    return a;
+  }
+  return ExactArea{FT(CGAL::exact(a.planar) * unit_sq), a.scale_sq};
 }
-ExactAreas exact_areas(const std::vector<ExactArea>& face_areas, const OcclusionMap& map) {
+ExactAreas exact_areas(const std::vector<ExactArea>& face_areas, const OcclusionMap& map, const mpq_class& unit_sq) {
   ExactAreas a;
   a.area = &face_areas;
   a.lit.reserve(map.faces.size());
   a.shadow.reserve(map.faces.size());
   for (const FaceOcclusion& fs : map.faces) {
-    a.lit.push_back(tight(fs.exposed_area));
-    a.shadow.push_back(tight(fs.hidden_area));
+    a.lit.push_back(tight(fs.exposed_area, unit_sq));
+    a.shadow.push_back(tight(fs.hidden_area, unit_sq));
   }
   return a;
 }
@@ -244,11 +251,13 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
   Json root;
   frame_json(scene, root);
   root["scene"] = scene_json(scene);
+  // Areas in real units: the scene's are × unit² (Scene::unit, exactly).
+  const mpq_class unit_sq = mpq_class(scene.unit) * mpq_class(scene.unit);
   std::vector<ExactArea> face_areas;  // the faces' own, from the scene (Face::area: exact leaves)
   face_areas.reserve(scene.faces.size());
-  for (const Face& f : scene.faces) face_areas.push_back(f.area());
+  for (const Face& f : scene.faces) face_areas.push_back(tight(f.area(), unit_sq));
   std::vector<ExactAreas> ea;
-  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(face_areas, map));
+  for (const OcclusionMap& map : maps) ea.push_back(exact_areas(face_areas, map, unit_sq));
   Rationals q;
   Json lights = Json::array();
   for (std::size_t m = 0; m < maps.size(); ++m) {

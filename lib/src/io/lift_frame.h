@@ -18,7 +18,9 @@ class LiftFrame {
   /// `tight`: from the tightest intervals around the plane's exact coefficients (evaluated when
   /// their approximations are not single doubles), so that the doubles do not depend on what was
   /// evaluated before; else from the approximations as they are (drawings at a few decimals).
-  explicit LiftFrame(const Face& f, bool tight = true);
+  /// `unit`: Scene::unit, by which the lifted points are scaled (real lengths) and scale() by its
+  /// square (real areas).
+  explicit LiftFrame(const Face& f, bool tight = true, double unit = 1);
   /// The 3D point of f's plane above chart point p, as doubles (inside the interval enclosure
   /// of Face::lift(p), which is exact), from the tightest intervals around p's exact value —
   /// evaluated if p is still lazy — so that the same exact point gives the same doubles however
@@ -26,12 +28,12 @@ class LiftFrame {
   std::array<double, 3> lift(const Point2& p) const;
   /// The same from p's coordinate intervals (u, v) = (the tightest around p.x(), p.y()).
   std::array<double, 3> lift(const CGAL::Interval_nt<false>& u, const CGAL::Interval_nt<false>& v) const;
-  double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) as a double
+  double scale() const { return scale_; }  ///< sqrt(|n|² / n_axis²) · unit² as a double
 
  private:
   int axis_, ua_, ub_;
   CGAL::Interval_nt<false> a_[3], d_;
-  double scale_;
+  double scale_, unit_;
 };
 
 }  // namespace sciagraph::detail

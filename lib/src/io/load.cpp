@@ -37,6 +37,11 @@ struct CityInput {
   Vec3d origin{0, 0, 0};  // the offset that makes the frame's translation exact (the model's real origin)
   std::vector<Diagnostic> diagnostics;
   std::function<FrameMap(const Vec3d&)> frame;  // local -> real − offset
+  // CityJSON with one scale on every axis: local + grid_shift = the file's integers, and
+  // real = grid_unit · (local + grid_shift) + grid_origin exactly (LoadOptions::grid_units).
+  bool grid = false;
+  double grid_unit = 1;
+  Vec3d grid_shift{0, 0, 0}, grid_origin{0, 0, 0};
 };
 
 CityInput read_city(const std::string& path, const LoadOptions& opt) {
@@ -58,6 +63,11 @@ CityInput read_city(const std::string& path, const LoadOptions& opt) {
   model->vertices.clear();  // the meshes have their own copies
   model->surfaces.clear();
   in.frame = [model](const Vec3d& offset) { return local_to_real(*model, offset); };
+  const auto& sc = model->scale;
+  in.grid = model->has_transform && sc[0] == sc[1] && sc[1] == sc[2] && sc[0] > 0;
+  in.grid_unit = sc[0];
+  in.grid_shift = model->origin;
+  in.grid_origin = model->translate;
   return in;
 }
 
@@ -108,6 +118,22 @@ int add_city_file(Scene& scene, const std::string& path, const LoadOptions& opt,
   CityInput in = city ? read_city(path, opt) : read_footprints(path, opt);
   const std::size_t first_diag = scene.diagnostics.size();
 
+  // Alone in the scene with one scale on every axis: the file's integer grid as coordinates.
+  if (opt.grid_units && in.grid && scene.meshes.empty() && xf.is_identity()) {
+    Transform t;
+    t.t = in.grid_shift;  // local + shift = the file's integers (exact: integers below 2^53)
+    scene.origin = in.grid_origin;
+    scene.unit = in.grid_unit;
+    scene.crs = in.crs;
+    for (RawMesh& raw : in.meshes) {
+      raw.lenient = true;
+      add_mesh(scene, raw, material, t);
+    }
+    scene.diagnostics.insert(scene.diagnostics.begin() + static_cast<long>(first_diag), in.diagnostics.begin(),
+                             in.diagnostics.end());
+    return static_cast<int>(in.meshes.size());
+  }
+
   // The origin: this model's own, or the scene's when a city model is there already.
   const bool first = !has_city_mesh(scene);
   const Vec3d offset = first ? in.origin : scene.origin;
@@ -154,7 +180,12 @@ SceneFile load_input(const std::string& path, const LoadOptions& opt) {
     case InputKind::Mesh: add_mesh(sf.scene, read_mesh(path)); break;
     case InputKind::CityJSON:
     case InputKind::GeoJSON: add_city_file(sf.scene, path, opt); break;
-    case InputKind::Scene: sf = read_scene(path, opt); break;
+    case InputKind::Scene: {
+      LoadOptions entries = opt;
+      entries.grid_units = false;  // a scene file's lights, cameras and meshes are in real units
+      sf = read_scene(path, entries);
+      break;
+    }
   }
   return sf;
 }

@@ -89,8 +89,9 @@ inline std::string light_caption(const Scene& scene, int l) {
     s += " (sun, toward " + short_num(to_double(L.direction.x())) + ", " +
          short_num(to_double(L.direction.y())) + ", " + short_num(to_double(L.direction.z())) + ")";
   } else {
-    s += " (point light at " + short_num(to_double(L.position.x())) + ", " +
-         short_num(to_double(L.position.y())) + ", " + short_num(to_double(L.position.z())) + ")";
+    const double u = scene.unit;  // real lengths
+    s += " (point light at " + short_num(to_double(L.position.x()) * u) + ", " +
+         short_num(to_double(L.position.y()) * u) + ", " + short_num(to_double(L.position.z()) * u) + ")";
   }
   return s;
 }

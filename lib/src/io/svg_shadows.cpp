@@ -52,7 +52,8 @@ double round_length(double x) {
 struct Page {
   drawing::Projection proj{};
   drawing::Layout lay;
-  drawing::Fit ft;
+  drawing::Fit ft;    // pixels per scene unit
+  double unit = 1;    // Scene::unit: ft.scale / unit pixels per real unit (the scale bar, data-scale)
   std::string title, info;
   std::vector<std::string> light_lines;  // one caption per map
   double total_w = 0, total_h = 0, bar_y = 0, legend_y = 0;
@@ -64,7 +65,8 @@ Page page_layout(const Scene& scene, const std::vector<OcclusionMap>& maps, cons
   Page p;
   p.proj = drawing::parse_projection(opt.view);
   p.lay = drawing::layout(scene, p.proj);
-  p.ft = drawing::fit(p.lay, opt.scale, opt.width);
+  p.unit = scene.unit;
+  p.ft = drawing::fit(p.lay, opt.scale * scene.unit, opt.width);  // opt.scale: pixels per real unit
   const int nl = static_cast<int>(maps.size());
   p.title = opt.title.empty() ? "sciagraph shadow map" : opt.title;
   p.info = std::string(drawing::projection_caption(p.proj)) + " \u00b7 " + std::to_string(p.lay.order.size()) +
@@ -87,7 +89,7 @@ void open_document(std::ostringstream& o, const Page& p, const SvgOptions& opt) 
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(p.total_w) << "\" height=\""
     << num(p.total_h) << "\" viewBox=\"0 0 " << num(p.total_w) << ' ' << num(p.total_h) << "\" data-view=\""
-    << xml_escape(opt.view) << "\" data-scale=\"" << short_num(p.ft.scale) << "\">\n";
+    << xml_escape(opt.view) << "\" data-scale=\"" << short_num(p.ft.scale / p.unit) << "\">\n";
   o << "<title>" << xml_escape(p.title) << "</title>\n";
   o << "<desc>sciagraph shadow map, view " << xml_escape(opt.view)
     << ". Faces back to front, flat-shaded as shadows.png; per face, the lit and shadow pieces of the "
@@ -266,7 +268,7 @@ void face_group(std::ostringstream& o, const Page& page, const Scene& scene, con
 // Scale bar below the drawing: a round length near a fifth of the drawing's width, half black,
 // half white, labelled 0 and the length.
 void scale_bar(std::ostringstream& o, const Page& p) {
-  const double scale = p.ft.scale;
+  const double scale = p.ft.scale / p.unit;  // pixels per real unit
   const double target = std::max(p.ft.draw_w, 100.0) / 5.0 / scale;
   const double len = round_length(target);
   const double px = len * scale;

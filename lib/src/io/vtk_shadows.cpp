@@ -76,7 +76,7 @@ vtkSmartPointer<vtkPolyData> shadows_polydata(const Scene& scene, const std::vec
     for (std::size_t i = 0; i < scene.faces.size(); ++i) {
       const Face& f = scene.faces[i];
       const FaceOcclusion& fs = map.faces[i];
-      const detail::LiftFrame frame(f);
+      const detail::LiftFrame frame(f, true, scene.unit);  // real lengths and areas
       for (int kind = 0; kind < 2; ++kind) {
         for (const PolygonWithHoles2& p : kind == 0 ? fs.exposed : fs.hidden) {
           parts.clear();
@@ -108,7 +108,7 @@ vtkSmartPointer<vtkPolyData> shadows_polydata(const Scene& scene, const std::vec
                       : maps[k].light >= 0 && maps[k].light < static_cast<int>(scene.lights.size())
                           ? &scene.lights[static_cast<std::size_t>(maps[k].light)]
                           : nullptr);
-  detail::add_light_directions(pd, of_maps);
+  detail::add_light_directions(pd, of_maps, scene.unit);
   detail::add_attribute_tables(pd, scene);
   return pd;
 }

@@ -69,7 +69,7 @@ vtkSmartPointer<vtkPolyData> view_polydata(const Scene& scene, const VisibleMap&
   for (int li = 0; li < 2; ++li)
   for (const VisibleRegion& r : *lists[li]) {
     const Face& f = scene.faces[r.face];
-    const detail::LiftFrame frame(f);
+    const detail::LiftFrame frame(f, true, scene.unit);
     cells.clear();
     detail::hole_free_cells(r.chart, cells);
     detail::SharedCorners corners(points, polys, frame);
@@ -111,7 +111,7 @@ vtkSmartPointer<vtkPolyData> view_polydata(const Scene& scene, const VisibleMap&
     of_maps.push_back(m.light >= 0 && m.light < static_cast<int>(scene.lights.size())
                           ? &scene.lights[static_cast<std::size_t>(m.light)]
                           : nullptr);
-  detail::add_light_directions(pd, of_maps);
+  detail::add_light_directions(pd, of_maps, scene.unit);
   detail::add_attribute_tables(pd, scene);
   return pd;
 }

@@ -49,7 +49,7 @@ void write_vtp(const std::string& path, vtkPolyData* pd) {
 // the same exact map must give the same doubles (sun_hours.vtp of a merge and of one run).
 // Every interval operation runs with the FPU rounding toward +∞ that Interval_nt<false> assumes
 // (Protect_FPU_rounding); the doubles are taken from the intervals after it, rounding to nearest.
-LiftFrame::LiftFrame(const Face& f, bool tight) : axis_(f.axis), ua_(f.ua), ub_(f.ub) {
+LiftFrame::LiftFrame(const Face& f, bool tight, double unit) : axis_(f.axis), ua_(f.ua), ub_(f.ub), unit_(unit) {
   // The tightest intervals around the plane's exact coefficients. When each approximation is
   // one double it is that exact value, and the plane is not evaluated (perf, the .vtp of a
   // one-mesh OBJ city of 10,000 boxes: evaluating every face's plane was 17 % of the writer).
@@ -66,7 +66,7 @@ LiftFrame::LiftFrame(const Face& f, bool tight) : axis_(f.axis), ua_(f.ua), ub_(
     a_[2] = CGAL::to_interval(pl.c());
     d_ = CGAL::to_interval(pl.d());
   }
-  scale_ = std::sqrt(CGAL::to_double(f.area_scale_sq()));  // an exact leaf: the tightest interval
+  scale_ = std::sqrt(CGAL::to_double(f.area_scale_sq())) * unit * unit;  // an exact leaf: the tightest interval
 }
 
 namespace {
@@ -98,6 +98,8 @@ std::array<double, 3> LiftFrame::lift(const I& u, const I& v) const {
   {
     CGAL::Protect_FPU_rounding<true> upward;
     x[axis_] = -(a_[ua_] * u + a_[ub_] * v + d_) / a_[axis_];
+    if (unit_ != 1)
+      for (I& c : x) c *= unit_;
   }
   // + 0.0: an exact 0 comes out as -0.0 or 0.0 depending on the signs of the terms' intervals
   // (the plane z = 0: -(0·u + 0·v + 0)/c); -0.0 + 0.0 is 0.0.
@@ -161,7 +163,7 @@ void FaceArrays::add_to(vtkPolyData* pd) const {
   if (!tessellated_mesh_.empty()) cd->AddArray(tessellated);
 }
 
-void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& lights) {
+void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& lights, double unit) {
   vtkNew<vtkDoubleArray> a;
   a->SetName("light_directions");
   a->SetNumberOfComponents(4);
@@ -171,7 +173,7 @@ void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& ligh
       for (int i = 0; i < 3; ++i) t[i] = CGAL::to_double(l->direction[i]);
       t[3] = 0;
     } else if (l) {
-      for (int i = 0; i < 3; ++i) t[i] = CGAL::to_double(l->position[i]);
+      for (int i = 0; i < 3; ++i) t[i] = CGAL::to_double(l->position[i]) * unit;
       t[3] = 1;
     }
     a->InsertNextTuple(t);

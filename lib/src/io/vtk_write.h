@@ -66,12 +66,13 @@ struct FaceArrays {
 };
 
 /// Field data `light_directions`: per entry 4 doubles x, y, z, w — a sun: its direction toward
-/// the sun and w = 0; a point light: its position and w = 1; null (no light known): 0, 0, 0, −1.
-void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& lights);
+/// the sun and w = 0; a point light: its position (× `unit`, Scene::unit) and w = 1; null (no
+/// light known): 0, 0, 0, −1.
+void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& lights, double unit = 1);
 
 /// Field data joining the cells back to the city model: object_ids, object_types, object_parents
 /// (each object's parent ids joined by ","), semantic_names, origin (3 doubles: real = point +
-/// origin), origin_exact (the origin's exact decimals), crs (one string, "" when unknown).
+/// origin; points are written in real lengths, LiftFrame's unit), origin_exact (the origin's exact decimals), crs (one string, "" when unknown).
 void add_attribute_tables(vtkPolyData* pd, const Scene& scene);
 
 }  // namespace sciagraph::detail

@@ -6,6 +6,8 @@
 #include "light/receiver.h"
 #include "light/workers.h"
 
+#include <gmpxx.h>
+
 #ifndef SCIAGRAPH_NO_THREADS
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -202,6 +204,36 @@ void occlude_receivers(const PassInputs& in, const std::vector<int>& receivers,
   st.hull_casts = hulls;
 }
 
+// A sun whose direction is the primitive integer vector along the given one (the same ray
+// direction exactly: a positive rational multiple). The casts' ratios d_u / (n · d) are then
+// quotients of integers, not of 53-bit dyadics: --sun 0.4,-0.7,0.6 read exactly is (4, -7, 6),
+// and as doubles (3602879701896397, -6305039478318694, 5404319552844595) (measured: the 3DBAG
+// tile's pass, docs/benchmarks.md). A direction whose integers would pass 2^62 is kept.
+Light integral_direction(const Light& light) {
+  if (!light.is_sun()) return light;
+  mpq_class q[3];
+  mpz_class den = 1, g = 0;
+  for (int k = 0; k < 3; ++k) {
+    q[k] = CGAL::exact(light.direction.cartesian(k));
+    mpz_lcm(den.get_mpz_t(), den.get_mpz_t(), q[k].get_den_mpz_t());
+  }
+  mpz_class n[3];
+  for (int k = 0; k < 3; ++k) {
+    n[k] = q[k].get_num() * (den / q[k].get_den());
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), n[k].get_mpz_t());
+  }
+  if (g == 0) return light;  // zero (rejected where lights are made)
+  Light l = light;
+  FT c[3];
+  for (int k = 0; k < 3; ++k) {
+    n[k] /= g;
+    if (mpz_sizeinbase(n[k].get_mpz_t(), 2) > 62) return light;
+    c[k] = FT(mpq_class(n[k]));
+  }
+  l.direction = Vector3(c[0], c[1], c[2]);
+  return l;
+}
+
 }  // namespace
 
 OcclusionMap compute_shadows(const Scene& scene, int light_index, const OcclusionOptions& opt) {
@@ -210,8 +242,9 @@ OcclusionMap compute_shadows(const Scene& scene, int light_index, const Occlusio
   return map;
 }
 
-OcclusionMap compute_occlusion(const Scene& scene, const Light& light, const OcclusionOptions& opt) {
+OcclusionMap compute_occlusion(const Scene& scene, const Light& given, const OcclusionOptions& opt) {
   const auto t0 = Clock::now();
+  const Light light = integral_direction(given);
   OcclusionMap map;
   map.light = -1;
   map.faces.resize(scene.faces.size());

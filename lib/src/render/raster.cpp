@@ -240,7 +240,7 @@ Image rasterize_shadows(const Scene& scene, const std::vector<OcclusionMap>& map
   detail::check_map_lights("rasterize_shadows", scene, maps);
 
   const drawing::Layout lay = drawing::layout(scene, proj);
-  const drawing::Fit ft = drawing::fit(lay, opt.scale, opt.width);
+  const drawing::Fit ft = drawing::fit(lay, opt.scale * scene.unit, opt.width);  // opt.scale: per real unit
   Image img = drawing_image(ft, opt.background);
   const int W = img.width, H = img.height;
   std::vector<Run> face_runs;

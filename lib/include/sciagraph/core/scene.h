@@ -343,9 +343,15 @@ struct Scene {
   int dropped_faces = 0;      ///< zero-area faces dropped
   int triangulated_faces = 0; ///< non-planar faces triangulated
   std::vector<std::string> semantics;  ///< semantic surface types named by Face::semantic
-  /// Real coordinates = scene coordinates + origin (city models read relative to an exact local
-  /// origin, io/cityjson.h); written to the outputs so that results map back. 0 for plain meshes.
+  /// Real coordinates = unit · scene coordinates + origin, exactly (city models read relative to
+  /// an exact local origin, io/cityjson.h); written to the outputs so that results map back.
+  /// 0 for plain meshes.
   Vec3d origin{0, 0, 0};
+  /// The real length of one scene unit: 1, or a CityJSON transform's scale when the scene keeps
+  /// its integer grid as coordinates (io/load.h LoadOptions::grid_units; every vertex is then a
+  /// small integer, which the exact kernel's fast paths take). Writers that honour it give real
+  /// lengths (×unit) and areas (×unit²); only callers whose every consumer does ask for it.
+  double unit = 1.0;
   std::string crs;  ///< coordinate reference system as read ("" = unknown)
   /// Algebraic surfaces (the ray tracer's curved objects); each also tessellated as a mesh.
   std::vector<AlgebraicSurface> surfaces;

@@ -10,7 +10,8 @@
 // semantic surface type (Face::semantic), the holes and the surface's JSON path (for add_mesh's
 // messages: `file: CityObjects["id"].geometry[0].boundaries[0][3]: …`); they are lenient (a
 // self-intersecting ring is dropped with a diagnostic, not an error). Coordinates are relative to
-// an exact real origin, real = scene + Scene::origin, exactly: the first city model of a scene
+// an exact real origin, real = scene + Scene::origin, exactly (or unit · scene + origin with
+// LoadOptions::grid_units): the first city model of a scene
 // sets Scene::origin (CityJSON: real_origin(model), GeoJSON: its origin) and Scene::crs, a later
 // one is placed relative to that origin (its translation rounded to doubles if not exact, with a
 // diagnostic; a different CRS is reported too). The reader's diagnostics precede add_mesh's for
@@ -36,6 +37,13 @@ struct LoadOptions {
   std::string ground;             ///< GeoJSON: the property holding its ground level ("" = 0)
   bool ground_plane = true;       ///< GeoJSON: a ground quad under the footprints' extent
   double margin = 0;              ///< GeoJSON: the ground quad's margin around the extent (>= 0)
+  /// CityJSON read alone (load_input of a city file, not a scene file's entry) whose transform
+  /// scales the three axes alike: the scene keeps the file's integer vertices as coordinates,
+  /// Scene::unit = the scale and Scene::origin = the translation (real = unit · scene + origin,
+  /// the same rationals as without it). Every exact step then works on small integers (the 3DBAG
+  /// tile's light pass: docs/benchmarks.md). Only for callers whose every consumer of the scene's
+  /// lengths honours Scene::unit (`sciagraph shadows` and its writers); off by default.
+  bool grid_units = false;
 };
 
 enum class InputKind { Scene, Mesh, CityJSON, GeoJSON };

@@ -71,7 +71,7 @@ namespace sciagraph::io {
 
 struct SvgOptions {
   std::string view = "plan";  ///< drawing projection: plan | front | back | left | right | oblique
-  double scale = 0;           ///< pixels per scene unit; 0 = fit into width
+  double scale = 0;           ///< pixels per real unit (Scene::unit scene units); 0 = fit into width
   int width = 1000;
   std::string title;          ///< shown in the legend
   double ambient = 1.0;       ///< It (>= 0), as RasterOptions::ambient

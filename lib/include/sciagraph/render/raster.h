@@ -60,7 +60,7 @@ struct Image {
 struct RasterOptions {
   std::string view = "plan";  ///< drawing projection: plan | front | back | left | right | oblique (render/drawing.h)
   int width = 1000;           ///< fit the drawing into this width (px) when scale = 0
-  double scale = 0;           ///< pixels per scene unit; 0 = fit into width
+  double scale = 0;           ///< pixels per real unit (Scene::unit scene units); 0 = fit into width
   double ambient = 1.0;       ///< It, ambient intensity (>= 0)
   double d0 = 1.0;            ///< point-light attenuation offset: divide by d + d0 (>= 0)
   std::array<std::uint8_t, 3> background{255, 255, 255};
