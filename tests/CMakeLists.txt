@@ -109,6 +109,10 @@ if(TARGET sciagraph_cli)
   set(dh ${PROJECT_SOURCE_DIR}/data/cityjson/DH_01_subs.city.json)
   add_test(NAME cli:sun-exact-decimals
            COMMAND sh -c "rm -rf '${cli_out}/d' && $<TARGET_FILE:sciagraph_cli> shadows '${dh}' -q --sun 0.4,-0.7,0.6 --formats json -o '${cli_out}/d' && grep -A4 direction_exact '${cli_out}/d/summary.json' | tr -d ' \\n' | grep -q '\\[\"2/5\",\"-7/10\",\"3/5\"\\]'")
+  # bench reads a CityJSON file on its integer grid too, and writes its areas in real units: the
+  # exact method's shadow total in bench.csv (9 significant digits) is summary.json's.
+  add_test(NAME cli:bench-city-real-areas
+           COMMAND sh -c "rm -rf '${cli_out}/b' && $<TARGET_FILE:sciagraph_cli> bench '${dh}' --sun 0.4,-0.7,0.6 --method exact -o '${cli_out}/b/bench' && $<TARGET_FILE:sciagraph_cli> shadows '${dh}' -q --sun 0.4,-0.7,0.6 --formats json -o '${cli_out}/b/shadows' && python3 -c \"import csv, json, sys; b = float(next(csv.DictReader(open(sys.argv[1])))['shadow_exact']); s = json.load(open(sys.argv[2]))['lights'][0]['totals']['shadow_area']; print(b, s); sys.exit(0 if s > 1 and abs(b - s) <= 1e-8 * s else 1)\" '${cli_out}/b/bench/bench.csv' '${cli_out}/b/shadows/summary.json'")
   # Shading settings: the scene file's "shading" gives It and d0 (a copy of the lecture scene with
   # ambient 0.3 draws the same PNGs as --ambient 0.3), and --ambient changes the pictures.
   add_test(NAME cli:shading-settings

@@ -159,7 +159,9 @@ std::vector<NamedScene> bench_scenes(const BenchArgs& a) {
     }
   }
   for (const auto& f : files) {
-    io::SceneFile sf = load_input(f, a.in);
+    // A CityJSON file on its integer grid, as `sciagraph shadows` reads it (io/load.h grid_units;
+    // the areas written below are scaled back to real units), unless --point gives a position.
+    io::SceneFile sf = load_input(f, a.in, a.lights.points.empty());
     add_lights(sf.scene, a.lights);
     if (sf.scene.lights.empty())
       throw InputError(f, "lights", "the scene has no light to benchmark: give --sun X,Y,Z, --sun-angles AZ,ALT or "
@@ -238,6 +240,8 @@ int run_sweep(const BenchArgs& a, std::vector<AccuracyRow>& rows) {
       write_plot_svg(svg, mine,
                      ns.name + " (" + std::to_string(ns.scene.faces.size()) + " faces), " + light +
                          ": run time against error");
+      const double unit_sq = ns.scene.unit * ns.scene.unit;  // areas in real units (bench.csv)
+      for (AccuracyRow& r : mine) r.shadow_exact *= unit_sq, r.shadow_estimated *= unit_sq;
       rows.insert(rows.end(), mine.begin(), mine.end());
     }
   }
