@@ -83,7 +83,13 @@ Receiver::Receiver(const Face& face, const Light& light, bool back, bool interva
     : R_(face), L_(light), sun_(light.is_sun()), back_(back), pretest_(interval_pretest), P_(back ? face.plane.opposite() : face.plane) {
   if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
   box_ = face.polygon.bbox();
-  auto leaf = [](const FT& x) { return FT(CGAL::exact(x)); };
+  // A coefficient whose interval is one double is that double (the interval encloses the exact
+  // value): a leaf of it without evaluating the DAG — integer scenes' planes and n · d (perf, a
+  // one-mesh OBJ city of 10,000 boxes: the evaluations were half of this constructor).
+  auto leaf = [](const FT& x) {
+    const auto& a = CGAL::approx(x);
+    return a.is_point() ? FT(a.inf()) : FT(CGAL::exact(x));
+  };
   const Plane3& pl = face.plane;
   pa_ = leaf(pl.a());
   pb_ = leaf(pl.b());
@@ -115,15 +121,17 @@ Receiver::Receiver(const Face& face, const Light& light, bool back, bool interva
     return IntervalPoint{a.x(), a.y(), q ? q->rep().id() : 0};
   };
   if (face.convex) {
-    convex_parts_.push_back(face.polygon);
+    convex_parts_.push_back(&face.polygon);  // not copied: a copy increfs every point (a page fault each in a worker)
     const bool same = face.polygon.size() == face.vertices.size();  // chart(vertices[k]) = polygon[k]
     std::vector<IntervalPoint> ip;
     for (std::size_t k = 0; k < face.polygon.size(); ++k) ip.push_back(ipoint(face.polygon[k], same ? &face.vertices[k] : nullptr));
     interval_parts_.push_back(std::move(ip));
   } else {
+    triangles_.reserve(face.triangles.size());  // no reallocation: convex_parts_ points into it
     for (const auto& t : face.triangles) {
       Point2 p[3] = {face.chart_corner(t[0]), face.chart_corner(t[1]), face.chart_corner(t[2])};
-      convex_parts_.emplace_back(p, p + 3);
+      triangles_.emplace_back(p, p + 3);
+      convex_parts_.push_back(&triangles_.back());
       interval_parts_.push_back({ipoint(p[0], &face.corner(t[0])), ipoint(p[1], &face.corner(t[1])),
                                  ipoint(p[2], &face.corner(t[2]))});
     }
@@ -228,8 +236,8 @@ bool Receiver::certainly_apart(const std::vector<Point3>& pts, const std::vector
 
 bool Receiver::overlaps(const Polygon2& cast) const {
   if (boxes_strictly_apart(bbox(cast), box_)) return false;
-  for (const auto& part : convex_parts_)
-    if (convex_interiors_meet(cast, part)) return true;
+  for (const Polygon2* part : convex_parts_)
+    if (convex_interiors_meet(cast, *part)) return true;
   return false;
 }
 

@@ -39,6 +39,8 @@ class Receiver {
   /// `interval_pretest`: decide the casts' overlap test in interval arithmetic where it can
   /// (OcclusionOptions::interval_overlaps).
   Receiver(const Face& face, const Light& light, bool back, bool interval_pretest = true);
+  Receiver(const Receiver&) = delete;  // convex_parts_ may point into triangles_
+  Receiver& operator=(const Receiver&) = delete;
   bool back() const { return back_; }
 
   /// Append the cast of face F (index j; `facing`: its facing sign, phases.h) to `casts` and j to
@@ -103,7 +105,8 @@ class Receiver {
   CGAL::Interval_nt<false> height_interval(const CGAL::Point_3<CGAL::Simple_cartesian<CGAL::Interval_nt<false>>>& q) const {
     return ipa_ * q.x() + ipb_ * q.y() + ipc_ * q.z() + ipd_;
   }
-  std::vector<Polygon2> convex_parts_;  // R itself, or its triangles
+  std::vector<Polygon2> triangles_;            // a non-convex R's triangles
+  std::vector<const Polygon2*> convex_parts_;  // R's polygon itself, or its triangles
   std::vector<std::vector<IntervalPoint>> interval_parts_;  // the same, as interval points with ids
   mutable std::vector<Plane3> pyramid_;
   mutable std::unordered_map<std::ptrdiff_t, Point2> projected_;  // project_vertex's cache
