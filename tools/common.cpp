@@ -1,13 +1,12 @@
 #include "common.h"
 
-#include <gmpxx.h>
-
 #include <cstdio>
 #include <cstdlib>
 
 #include "sciagraph/core/error.h"
 #include "sciagraph/core/select.h"
 #include "sciagraph/io/load.h"
+#include "sciagraph/study/standards.h"
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/camera_overrides.h"
 
@@ -18,7 +17,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <regex>
 #include <sstream>
 
 namespace sciagraph::tools {
@@ -43,33 +41,13 @@ Vec3d parse_triple(const std::string& s, const std::string& opt) {
   return v;
 }
 
-namespace {
-
-// The exact rational of a decimal as written ("-0.7" is -7/10, "1e-3" is 1/1000); false when
-// `t` is not a plain decimal (nan, inf, hexadecimal: parse_triple reports those).
-bool exact_decimal(const std::string& t, FT& out) {
-  static const std::regex re(R"(^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d{1,4}))?$)");
-  std::smatch m;
-  if (!std::regex_match(t, m, re) || m[2].length() + m[3].length() == 0) return false;
-  mpz_class v(m[2].str() + m[3].str(), 10);
-  const long e = (m[4].matched ? std::stol(m[4]) : 0) - static_cast<long>(m[3].length());
-  mpz_class ten;
-  mpz_ui_pow_ui(ten.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
-  mpq_class q = e < 0 ? mpq_class(v, ten) : mpq_class(v * ten);
-  q.canonicalize();
-  out = FT(m[1].str() == "-" ? mpq_class(-q) : q);
-  return true;
-}
-
-}  // namespace
-
 Light sun_from_text(const std::string& s, const std::string& name) {
   Light l = sun_from_direction(parse_triple(s, "--sun"), name);  // checks: three finite numbers, not all zero
   std::stringstream ss(s);
   std::string item;
   FT c[3];
   for (int k = 0; k < 3 && std::getline(ss, item, ','); ++k)
-    if (!exact_decimal(item, c[k])) return l;
+    if (!study::rational_of_decimal(item, c[k])) return l;
   if (CGAL::is_zero(c[0]) && CGAL::is_zero(c[1]) && CGAL::is_zero(c[2])) return l;
   l.direction = Vector3(c[0], c[1], c[2]);
   return l;

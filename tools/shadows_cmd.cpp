@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "common.h"
 
+#include "sciagraph/core/select.h"
 #include "sciagraph/io/scene_json.h"
 #include "sciagraph/outputs/pass_files.h"
 #include "sciagraph/light/occlusion.h"
@@ -38,9 +39,9 @@ int run(const ShadowsArgs& a) {
   // A CityJSON file alone keeps its integer grid as the scene's coordinates (io/load.h
   // grid_units: every exact step on small integers) unless an option gives positions in scene
   // coordinates: a point light, a receivers box. The outputs are in real units either way.
-  const bool positions = !a.lights.points.empty() ||
-                         std::any_of(a.receivers.begin(), a.receivers.end(),
-                                     [](const std::string& s) { return s.find("box:") != std::string::npos; });
+  bool positions = !a.lights.points.empty();
+  for (const auto& s : a.receivers)
+    for (const FaceSelector& f : parse_face_selectors(s, "--receivers")) positions |= f.kind == FaceSelector::Kind::Box;
   io::SceneFile sf = load_input(a.input, a.in, !positions);
   const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Scene& scene = sf.scene;

@@ -118,47 +118,40 @@ int add_city_file(Scene& scene, const std::string& path, const LoadOptions& opt,
   CityInput in = city ? read_city(path, opt) : read_footprints(path, opt);
   const std::size_t first_diag = scene.diagnostics.size();
 
-  // Alone in the scene with one scale on every axis: the file's integer grid as coordinates.
+  std::vector<Diagnostic> notes = in.diagnostics;
+  Transform t;  // local -> scene coordinates
+  bool mirror = false;
   if (opt.grid_units && in.grid && scene.meshes.empty() && xf.is_identity()) {
-    Transform t;
+    // Alone in the scene with one scale on every axis: the file's integer grid as coordinates.
     t.t = in.grid_shift;  // local + shift = the file's integers (exact: integers below 2^53)
     scene.origin = in.grid_origin;
     scene.unit = in.grid_unit;
     scene.crs = in.crs;
-    for (RawMesh& raw : in.meshes) {
-      raw.lenient = true;
-      add_mesh(scene, raw, material, t);
+  } else {
+    // The origin: this model's own, or the scene's when a city model is there already.
+    const bool first = !has_city_mesh(scene);
+    const Vec3d offset = first ? in.origin : scene.origin;
+    const FrameMap frame = in.frame(offset);
+    if (!frame.exact)
+      notes.push_back({path, std::string(first ? "the translation to the model's real origin"
+                                               : "the translation to the scene's origin (set by an earlier city model)") +
+                                 " is not a double: rounded to the nearest"});
+    if (first) {
+      scene.origin = offset;
+      scene.crs = in.crs;
+    } else if (in.crs != scene.crs) {
+      notes.push_back({path, "CRS \"" + in.crs + "\" differs from the scene's \"" + scene.crs +
+                                 "\" (coordinates are combined as they are)"});
     }
-    scene.diagnostics.insert(scene.diagnostics.begin() + static_cast<long>(first_diag), in.diagnostics.begin(),
-                             in.diagnostics.end());
-    return static_cast<int>(in.meshes.size());
-  }
 
-  // The origin: this model's own, or the scene's when a city model is there already.
-  const bool first = !has_city_mesh(scene);
-  const Vec3d offset = first ? in.origin : scene.origin;
-  const FrameMap frame = in.frame(offset);
-  std::vector<Diagnostic> notes = in.diagnostics;
-  if (!frame.exact)
-    notes.push_back({path, std::string(first ? "the translation to the model's real origin"
-                                             : "the translation to the scene's origin (set by an earlier city model)") +
-                               " is not a double: rounded to the nearest"});
-  if (first) {
-    scene.origin = offset;
-    scene.crs = in.crs;
-  } else if (in.crs != scene.crs) {
-    notes.push_back({path, "CRS \"" + in.crs + "\" differs from the scene's \"" + scene.crs +
-                               "\" (coordinates are combined as they are)"});
-  }
-
-  // The frame, then xf, as one affine map.
-  Transform t = frame.transform;
-  bool mirror = false;
-  if (!xf.is_identity()) {
-    const Vec3d scale{frame.transform.A[0], frame.transform.A[4], frame.transform.A[8]};
-    if (!frame::compose_affine(xf.A, xf.t, scale, frame.transform.t, t.A, t.t))
-      notes.push_back({path, "transform composed with the model's frame: entries rounded to the nearest doubles"});
-    mirror = frame::determinant_sign(xf.A) < 0;
+    // The frame, then xf, as one affine map.
+    t = frame.transform;
+    if (!xf.is_identity()) {
+      const Vec3d scale{frame.transform.A[0], frame.transform.A[4], frame.transform.A[8]};
+      if (!frame::compose_affine(xf.A, xf.t, scale, frame.transform.t, t.A, t.t))
+        notes.push_back({path, "transform composed with the model's frame: entries rounded to the nearest doubles"});
+      mirror = frame::determinant_sign(xf.A) < 0;
+    }
   }
 
   for (RawMesh& raw : in.meshes) {

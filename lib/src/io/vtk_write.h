@@ -72,7 +72,8 @@ void add_light_directions(vtkPolyData* pd, const std::vector<const Light*>& ligh
 
 /// Field data joining the cells back to the city model: object_ids, object_types, object_parents
 /// (each object's parent ids joined by ","), semantic_names, origin (3 doubles: real = point +
-/// origin; points are written in real lengths, LiftFrame's unit), origin_exact (the origin's exact decimals), crs (one string, "" when unknown).
+/// origin; points are written in real lengths, LiftFrame's unit), origin_exact (the origin's
+/// exact decimals), crs (one string, "" when unknown).
 void add_attribute_tables(vtkPolyData* pd, const Scene& scene);
 
 }  // namespace sciagraph::detail

@@ -5,6 +5,8 @@
 
 #include "study/study_json.h"
 
+#include <gmpxx.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -196,18 +198,23 @@ std::string trim(const std::string& s) {
 
 FT decimal_rational(double x) {
   // The shortest text that reads back as x is the decimal the user wrote (or an equal one).
-  const std::string t = detail::fmt(x);
-  static const std::regex re(R"(^(-?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$)");
+  FT v;
+  return rational_of_decimal(detail::fmt(x), v) ? v : exact(x);
+}
+
+bool rational_of_decimal(const std::string& text, FT& out) {
+  static const std::regex re(R"(^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d{1,4}))?$)");
   std::smatch m;
-  if (!std::regex_match(t, m, re)) return exact(x);
-  const std::string digits = m[2].str() + m[3].str();
-  long long e = (m[4].matched ? std::stoll(m[4]) : 0) - static_cast<long long>(m[3].length());
-  FT v = 0;
-  for (char c : digits) v = v * 10 + (c - '0');
-  FT ten = 1;
-  for (long long i = 0; i < (e < 0 ? -e : e); ++i) ten = ten * 10;
-  v = e < 0 ? v / ten : v * ten;
-  return m[1].length() ? -v : v;
+  if (!std::regex_match(text, m, re) || m[2].length() + m[3].length() == 0) return false;
+  const mpz_class digits(m[2].str() + m[3].str(), 10);
+  const long e = (m[4].matched ? std::stol(m[4]) : 0) - static_cast<long>(m[3].length());
+  mpz_class ten;
+  mpz_ui_pow_ui(ten.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+  mpq_class q = e < 0 ? mpq_class(digits, ten) : mpq_class(digits * ten);
+  q.canonicalize();
+  if (m[1].str() == "-") q = -q;
+  out = FT(q);
+  return true;
 }
 
 std::array<std::array<int, 24>, 12> read_probability_csv(const std::string& path) {

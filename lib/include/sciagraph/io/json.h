@@ -1,7 +1,8 @@
 // io/json.h — summary.json of a light pass (nlohmann-json).
 //
 // Top level: the input files (sources), the origin (real = written + origin: doubles and their
-// exact decimals; lengths and areas are written in real units, × Scene::unit and unit²) and the CRS. Per face (face_id, part, mesh_id, mesh; the city attributes object,
+// exact decimals; lengths and areas are written in real units, × Scene::unit and unit²) and the
+// CRS. Per face (face_id, part, mesh_id, mesh; the city attributes object,
 // object_type, parents, semantic, null or empty for plain meshes) and light: state, area,
 // exposed_area, hidden_area as doubles and
 // as exact strings ("p/q", or "p/q*sqrt(r/s)" where the 3D area is irrational), the occluders

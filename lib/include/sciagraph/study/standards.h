@@ -95,6 +95,10 @@ std::array<std::array<int, 24>, 12> read_probability_csv(const std::string& path
 /// An exact rational of the decimal a double was written as (its shortest round-trip text:
 /// 0.1 → 1/10, not the binary double).
 FT decimal_rational(double x);
+/// The exact rational of a decimal as written: an optional sign, digits with an optional point,
+/// an optional exponent of up to 4 digits ("-0.7" is -7/10, "1e-3" is 1/1000). False when `text`
+/// is not such a decimal (nan, inf, hexadecimal).
+bool rational_of_decimal(const std::string& text, FT& out);
 
 struct En17037Point {
   std::string name;
