@@ -87,6 +87,15 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
   return hulls;
 }
 
+std::size_t vertex_count(const std::vector<PolygonWithHoles2>& ps) {
+  std::size_t n = 0;
+  for (const auto& p : ps) {
+    n += p.outer_boundary().size();
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) n += h->size();
+  }
+  return n;
+}
+
 // The exact work of receiver i: its casts, then the Boolean step (or wholly exposed).
 ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<int>& cand, FaceOcclusion& out) {
   const Face& R = in.scene.faces[i];
@@ -105,9 +114,14 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   } else {
     detail::shadow_booleans(R.region(), casts, out.exposed, out.hidden, in.opt.fast_booleans);
     // Exact leaves (kernel.h area_leaf): every writer of summary.json, the workers' wire and
-    // the checks read these values exactly.
-    out.hidden_area = ExactArea{area_leaf(out.hidden), out.area.scale_sq};
-    out.exposed_area = ExactArea{area_leaf(out.exposed), out.area.scale_sq};
+    // the checks read these values exactly. The pieces partition the face, so the side with more
+    // vertices gets the face's area minus the other's: one shoelace instead of two (a ground's
+    // lit piece has a hole per building, the same vertices as its shadows).
+    const bool lit_first = vertex_count(out.exposed) <= vertex_count(out.hidden);
+    const FT measured = area_leaf(lit_first ? out.exposed : out.hidden);
+    const FT rest(CGAL::exact(out.area.planar) - CGAL::exact(measured));
+    out.hidden_area = ExactArea{lit_first ? rest : measured, out.area.scale_sq};
+    out.exposed_area = ExactArea{lit_first ? measured : rest, out.area.scale_sq};
     c.booleans = 1;
   }
   std::sort(occ.begin(), occ.end());
