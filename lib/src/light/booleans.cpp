@@ -328,15 +328,29 @@ void clustered_booleans(const Polygon2& R, const std::vector<Polygon2>& clipped,
 
 }  // namespace
 
-void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2>& casts,
-                     std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
-                     bool fast) {
-  const Polygon2& R = region.outer_boundary();
+Polygon2 own_ring(const Polygon2& p) {
+  std::vector<Point2> v;
+  v.reserve(p.size());
+  for (const Point2& q : p.container()) {
+    const auto& a = CGAL::approx(q);
+    if (a.x().is_point() && a.y().is_point()) v.emplace_back(a.x().inf(), a.y().inf());
+    else v.push_back(q);
+  }
+  return Polygon2(v.begin(), v.end());
+}
+
+void shadow_booleans(const Polygon2& region_outer, const std::vector<Polygon2>& holes,
+                     const std::vector<Polygon2>& casts, std::vector<PolygonWithHoles2>& lit,
+                     std::vector<PolygonWithHoles2>& shadow, bool fast) {
+  const Polygon2& R = region_outer;
+  // The region with its holes is built only where a result or a Boolean needs it: a copy of the
+  // face's rings increfs every point (in a worker a copy-on-write fault per page, receiver.h).
+  auto region = [&] { return PolygonWithHoles2(region_outer, holes.begin(), holes.end()); };
   validate(R, "receiver");
   for (const auto& c : casts) {
     validate(c, "cast");
     if (contains_convex(c, R)) {  // one cast covers the receiver: wholly in shadow
-      shadow.push_back(region);
+      shadow.push_back(region());
       return;
     }
   }
@@ -349,7 +363,10 @@ void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2
   // generated cities 1,000 boxes / 1,000 realistic sites 0.48 / 0.93 s either way
   // (docs/benchmarks.md).
   constexpr std::size_t kClipFirstMin = 64;
-  if (fast && !region.has_holes() && (casts.size() == 1 || casts.size() > kClipFirstMin) && R.is_convex()) {
+  if (fast && holes.empty() && (casts.size() == 1 || casts.size() > kClipFirstMin) && R.is_convex()) {
+    // The receiver's own copy: the crossing points and the lit pieces built on it hold its
+    // points, each an incref of the scene's otherwise (own_ring).
+    const Polygon2 R = own_ring(region_outer);
     // Clip every cast to the receiver first (exact, no arrangement): then shadow = their union
     // and lit = receiver − shadow, one Boolean each (none for the union of a single cast).
     std::vector<Polygon2> clipped;
@@ -378,10 +395,10 @@ void shadow_booleans(const PolygonWithHoles2& region, const std::vector<Polygon2
     }
   } else {
     S.join(casts.begin(), casts.end());
-    S.intersection(region);
+    S.intersection(region());
     S.polygons_with_holes(std::back_inserter(shadow));
   }
-  PolygonSet Lit(region);
+  PolygonSet Lit(region());
   Lit.difference(S);
   Lit.polygons_with_holes(std::back_inserter(lit));
 }

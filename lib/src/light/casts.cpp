@@ -80,29 +80,49 @@ bool convex_polygons_meet(const Polygon2& a, const Polygon2& b) {
 }
 
 Receiver::Receiver(const Face& face, const Light& light, bool back, bool interval_pretest)
-    : R_(face), L_(light), sun_(light.is_sun()), back_(back), pretest_(interval_pretest), P_(back ? face.plane.opposite() : face.plane) {
-  if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
-  box_ = face.polygon.bbox();
+    : R_(face), L_(light), sun_(light.is_sun()), back_(back), pretest_(interval_pretest) {
+  // No handle of the scene is copied here or in the casts below (pl.a(), q.x(), a copy of the
+  // plane or of a vertex each make a node that holds the scene's node: an incref, a write to
+  // the scene's page — in a forked worker a copy-on-write fault, ~12 µs, per page; perf on the
+  // 4,000-site city counted 29,000 such faults between the two processes). Values are read from
+  // the scene's approximations and exact values into leaves of this receiver's own.
   // A coefficient whose interval is one double is that double (the interval encloses the exact
   // value): a leaf of it without evaluating the DAG — integer scenes' planes and n · d (perf, a
   // one-mesh OBJ city of 10,000 boxes: the evaluations were half of this constructor).
-  auto leaf = [](const FT& x) {
-    const auto& a = CGAL::approx(x);
-    return a.is_point() ? FT(a.inf()) : FT(CGAL::exact(x));
+  auto leaf = [](const CGAL::Interval_nt<false>& a, auto&& exact) {
+    return a.is_point() ? FT(a.inf()) : FT(exact());
   };
+  const auto& apl = CGAL::approx(face.plane);
   const Plane3& pl = face.plane;
-  pa_ = leaf(pl.a());
-  pb_ = leaf(pl.b());
-  pc_ = leaf(pl.c());
-  pd_ = leaf(pl.d());
+  pa_ = leaf(apl.a(), [&] { return CGAL::exact(pl).a(); });
+  pb_ = leaf(apl.b(), [&] { return CGAL::exact(pl).b(); });
+  pc_ = leaf(apl.c(), [&] { return CGAL::exact(pl).c(); });
+  pd_ = leaf(apl.d(), [&] { return CGAL::exact(pl).d(); });
+  P_ = back ? Plane3(-pa_, -pb_, -pc_, -pd_) : Plane3(pa_, pb_, pc_, pd_);
+  if (!sun_) Q_ = Plane3(light.position, -P_.orthogonal_vector());
+  box_ = face.polygon.bbox();
   if (sun_) {
-    const FT nd = leaf(face.normal * light.direction);
-    ra_ = leaf(light.direction.cartesian(face.ua) / nd);
-    rb_ = leaf(light.direction.cartesian(face.ub) / nd);
+    CGAL::Interval_nt<false> ind = 0;
+    {
+      CGAL::Protect_FPU_rounding<true> upward;
+      const auto& an = CGAL::approx(face.normal);
+      const auto& ad = CGAL::approx(light.direction);
+      ind = an.x() * ad.x() + an.y() * ad.y() + an.z() * ad.z();
+    }
+    const FT nd = leaf(ind, [&] {
+      const auto& en = CGAL::exact(face.normal);
+      const auto& ed = CGAL::exact(light.direction);
+      return mpq_class(en.x() * ed.x() + en.y() * ed.y() + en.z() * ed.z());
+    });
+    const auto& ed = CGAL::exact(light.direction);  // the light's own node: one page
+    const mpq_class& end = CGAL::exact(nd);
+    ra_ = FT(mpq_class(ed.cartesian(face.ua) / end));
+    rb_ = FT(mpq_class(ed.cartesian(face.ub) / end));
   } else {
-    la_ = leaf(light.position.cartesian(face.ua));
-    lb_ = leaf(light.position.cartesian(face.ub));
-    hl_ = leaf(height(light.position));
+    la_ = FT(CGAL::exact(light.position.cartesian(face.ua)));
+    lb_ = FT(CGAL::exact(light.position.cartesian(face.ub)));
+    const FT hl = height(light.position);
+    hl_ = FT(CGAL::exact(hl));
   }
   ipa_ = CGAL::to_interval(pa_);
   ipb_ = CGAL::to_interval(pb_);
@@ -191,10 +211,19 @@ int Receiver::overlaps_interval(const std::vector<IntervalPoint>& c) const {
   return undecided ? 0 : -1;
 }
 
+Receiver::Coords Receiver::coords(const Point3& q) {
+  const auto& a = CGAL::approx(q);
+  if (a.x().is_point() && a.y().is_point() && a.z().is_point())
+    return {FT(a.x().inf()), FT(a.y().inf()), FT(a.z().inf())};
+  return {q.x(), q.y(), q.z()};  // a constructed point: its lazy coordinates, not evaluated here
+}
+
 Point2 Receiver::project(const Point3& q) const {
   // Parallel: q − h(q)/(n·d) · d.  Central: L + h(L)/(h(L) − h(q)) · (q − L).  Chart coordinates.
-  const FT hq = height(q);
-  const FT qa = q.cartesian(R_.ua), qb = q.cartesian(R_.ub);
+  const Coords c = coords(q);
+  const FT hq = height(c);
+  const FT& qa = c[R_.ua];
+  const FT& qb = c[R_.ub];
   if (sun_) return Point2(qa - hq * ra_, qb - hq * rb_);
   const FT s = hl_ / (hl_ - hq);
   return Point2(la_ + s * (qa - la_), lb_ + s * (qb - lb_));
@@ -269,9 +298,10 @@ Point2 Receiver::crossing_chart(const Point3& a, const Point3& b) const {
   // ground's plane, a box's edges) is that coordinate of the scene vertex itself, a leaf: the
   // expression's interval would force exact evaluations at every tie with it (1,000- and
   // 10,000-box cities, docs/benchmarks.md). The same value either way.
-  const FT ha = height(a), hb = height(b);
+  const Coords ca = coords(a), cb = coords(b);
+  const FT ha = height(ca), hb = height(cb);
   const FT t = ha / (ha - hb);
-  const FT au = a.cartesian(R_.ua), av = a.cartesian(R_.ub), bu = b.cartesian(R_.ua), bv = b.cartesian(R_.ub);
+  const FT &au = ca[R_.ua], &av = ca[R_.ub], &bu = cb[R_.ua], &bv = cb[R_.ub];
   return Point2(au == bu ? au : au + t * (bu - au), av == bv ? av : av + t * (bv - av));
 }
 
@@ -284,12 +314,19 @@ Point2 Receiver::project_vertex(const Point3& q) const {
   return projected_.emplace(key, project(q)).first->second;
 }
 
-void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign orient, std::vector<Polygon2>& casts,
-                          bool& any) const {
+void Receiver::cast_piece(const std::vector<const Point3*>& given, bool clip_q, CGAL::Sign orient,
+                          std::vector<Polygon2>& casts, bool& any) const {
   if (orient == CGAL::ZERO) return;  // edge-on to the light (or a degenerate triangle): no area
+  // The scene's vertices by pointer: a copy of a handle is an incref, a write to the scene's page
+  // (receiver.h; in a worker a copy-on-write fault). The pyramid clip makes points of its own.
+  std::vector<Point3> clipped;
+  std::vector<const Point3*> own;
+  const std::vector<const Point3*>* at = &given;
   if (clip_q) {
     // Parts at or above the light's level: keep only what lies in the pyramid over the receiver,
     // where the light's level is reached at the light alone (see docs/pipeline.md).
+    std::vector<Point3> piece;
+    for (const Point3* p : given) piece.push_back(*p);
     for (const auto& pl : pyramid()) {
       piece = clip(piece, pl);
       if (piece.size() < 3) return;
@@ -303,14 +340,18 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
         if (Q_.oriented_side(p) != CGAL::ON_POSITIVE_SIDE) return;  // touches the light: no area
       if (piece.size() < 3) return;
     }
+    clipped = std::move(piece);
+    for (const Point3& p : clipped) own.push_back(&p);
+    at = &own;
   }
+  const std::vector<const Point3*>& piece = *at;
   // The occluding part: the piece on the light's side of P (Sutherland–Hodgman, core/clip.h's
   // rule), each point marked when it lies on P — there its projection is its own chart point, a
   // leaf, where the projection's expression would need an exact evaluation at every tie with the
   // receiver's own corners (neighbouring faces of real models share them).
   const std::size_t n = piece.size();
   std::vector<CGAL::Oriented_side> s(n);
-  for (std::size_t k = 0; k < n; ++k) s[k] = P_.oriented_side(piece[k]);
+  for (std::size_t k = 0; k < n; ++k) s[k] = P_.oriented_side(*piece[k]);
   auto crosses = [&](std::size_t i, std::size_t k) {
     return (s[i] == CGAL::ON_POSITIVE_SIDE && s[k] == CGAL::ON_NEGATIVE_SIDE) ||
            (s[i] == CGAL::ON_NEGATIVE_SIDE && s[k] == CGAL::ON_POSITIVE_SIDE);
@@ -326,14 +367,14 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
     ip.reserve(n + 2);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = (i + 1) % n;
-      const auto& a = CGAL::approx(piece[i]);
-      if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) ip.push_back({a.cartesian(R_.ua), a.cartesian(R_.ub), piece[i].rep().id()});
+      const auto& a = CGAL::approx(*piece[i]);
+      if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) ip.push_back({a.cartesian(R_.ua), a.cartesian(R_.ub), piece[i]->rep().id()});
       else if (s[i] == CGAL::ON_POSITIVE_SIDE) {
-        const auto [u, v] = project_interval(piece[i]);
+        const auto [u, v] = project_interval(*piece[i]);
         ip.push_back({u, v, 0});
       }
       if (crosses(i, k)) {
-        const auto& b = CGAL::approx(piece[k]);
+        const auto& b = CGAL::approx(*piece[k]);
         const I ha = height_interval(a), hb = height_interval(b);
         const I t = ha / (ha - hb);
         ip.push_back({a.cartesian(R_.ua) + t * (b.cartesian(R_.ua) - a.cartesian(R_.ua)),
@@ -349,10 +390,10 @@ void Receiver::cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign ori
   proj.reserve(n + 2);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = (i + 1) % n;
-    const Point3& a = piece[i];
+    const Point3& a = *piece[i];
     if (s[i] == CGAL::ON_ORIENTED_BOUNDARY) proj.push_back(R_.chart(a));
     else if (s[i] == CGAL::ON_POSITIVE_SIDE) proj.push_back(clip_q ? project(a) : project_vertex(a));
-    if (crosses(i, k)) proj.push_back(crossing_chart(a, piece[k]));  // on P: its own projection
+    if (crosses(i, k)) proj.push_back(crossing_chart(a, *piece[k]));  // on P: its own projection
   }
   if (proj.size() < 3) return;
   // The projection is injective on the piece's plane (the occluder is not edge-on: orient != 0)
@@ -394,12 +435,15 @@ void Receiver::cast_face(int j, const Face& F, CGAL::Sign facing, std::vector<Po
   // chart when both face the light the same way.
   const CGAL::Sign orient = back_ ? -facing : facing;
   bool any = false;
+  std::vector<const Point3*> piece;
   if (F.convex) {
-    cast_piece(F.vertices, q_nonpos, orient, casts, any);
+    for (const Point3& p : F.vertices) piece.push_back(&p);
+    cast_piece(piece, q_nonpos, orient, casts, any);
   } else {
     for (const auto& t : F.triangles) {
       const CGAL::Orientation o = CGAL::orientation(F.chart_corner(t[0]), F.chart_corner(t[1]), F.chart_corner(t[2]));
-      cast_piece({F.corner(t[0]), F.corner(t[1]), F.corner(t[2])}, q_nonpos, orient * o, casts, any);
+      piece.assign({&F.corner(t[0]), &F.corner(t[1]), &F.corner(t[2])});
+      cast_piece(piece, q_nonpos, orient * o, casts, any);
     }
   }
   if (any) occ.push_back(j);
@@ -423,16 +467,16 @@ void Receiver::convex_solid_occluders(const Solid& S, const std::vector<CGAL::Si
   // projected in order, no hull; the interval pre-test first). The hull of its projected points
   // (before 2026-12-17) cost 10.6 % of a 10,000-box city's pass (perf), for the lists alone.
   std::vector<Polygon2> scratch;
+  std::vector<const Point3*> piece;
   const CGAL::Sign orient = back_ ? CGAL::NEGATIVE : CGAL::POSITIVE;  // front faces face the light
   for (std::size_t k = 0; k < S.faces.size(); ++k) {
     const int j = S.faces[k];
     if (sgn[j] != CGAL::POSITIVE) continue;
-    std::vector<Point3> piece;
-    piece.reserve(S.loops[k].size());
-    for (int v : S.loops[k]) piece.push_back(S.vertices[v]);
+    piece.clear();
+    for (int v : S.loops[k]) piece.push_back(&S.vertices[v]);
     bool any = false;
     scratch.clear();
-    cast_piece(std::move(piece), false, orient, scratch, any);
+    cast_piece(piece, false, orient, scratch, any);
     if (any) occ.push_back(j);
   }
 }

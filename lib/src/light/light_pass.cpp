@@ -87,6 +87,14 @@ long long cast_candidates(const PassInputs& in, int i, const detail::Receiver& r
   return hulls;
 }
 
+// The face's region on own_ring's copies (receiver.h): 3,000 copy-on-write faults on the
+// 4,000-site city, for receivers whose candidates all cast nothing.
+PolygonWithHoles2 own_region(const Face& f) {
+  PolygonWithHoles2 r(detail::own_ring(f.polygon));
+  for (const Polygon2& h : f.hole_polygons) r.add_hole(detail::own_ring(h));
+  return r;
+}
+
 std::size_t vertex_count(const std::vector<PolygonWithHoles2>& ps) {
   std::size_t n = 0;
   for (const auto& p : ps) {
@@ -107,12 +115,12 @@ ReceiverCounts occlude_receiver(const PassInputs& in, int i, const std::vector<i
   ReceiverCounts c;
   c.hulls = cast_candidates(in, i, rec, cand, casts, occ);
   if (casts.empty()) {
-    out.exposed.push_back(R.region());
+    out.exposed.push_back(own_region(R));
     out.exposed_area = out.area;
     out.hidden_area = ExactArea{ft_zero(), out.area.scale_sq};
     c.no_candidates = 1;
   } else {
-    detail::shadow_booleans(R.region(), casts, out.exposed, out.hidden, in.opt.fast_booleans);
+    detail::shadow_booleans(R.polygon, R.hole_polygons, casts, out.exposed, out.hidden, in.opt.fast_booleans);
     // Exact leaves (kernel.h area_leaf): every writer of summary.json, the workers' wire and
     // the checks read these values exactly. The pieces partition the face, so the side with more
     // vertices gets the face's area minus the other's: one shoelace instead of two (a ground's

@@ -15,6 +15,7 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <array>
 #include <unordered_map>
 #include <vector>
 
@@ -74,8 +75,8 @@ class Receiver {
   /// The cast of a convex piece of an occluder face, its points scene vertices (`clip_q`: to be
   /// clipped by the pyramid and Q first; `orient`: the sign of its projection's orientation in
   /// the receiver's chart).
-  void cast_piece(std::vector<Point3> piece, bool clip_q, CGAL::Sign orient, std::vector<Polygon2>& casts,
-                  bool& any) const;
+  void cast_piece(const std::vector<const Point3*>& piece, bool clip_q, CGAL::Sign orient,
+                  std::vector<Polygon2>& casts, bool& any) const;
   /// Where segment ab crosses P (a and b strictly on either side), in R's chart (on P: its own
   /// projection).
   Point2 crossing_chart(const Point3& a, const Point3& b) const;
@@ -100,7 +101,12 @@ class Receiver {
   FT ra_, rb_;       // sun: d[ua] / (n·d), d[ub] / (n·d)
   FT la_, lb_, hl_;  // point light: L[ua], L[ub], h(L)
   CGAL::Interval_nt<false> ipa_, ipb_, ipc_, ipd_, ira_, irb_, ila_, ilb_, ihl_;
-  FT height(const Point3& q) const { return pa_ * q.x() + pb_ * q.y() + pc_ * q.z() + pd_; }
+  /// A point's coordinates as leaves of this process's own (its doubles, or copies of its exact
+  /// values): no handle of q is copied (see the constructor).
+  using Coords = std::array<FT, 3>;
+  static Coords coords(const Point3& q);
+  FT height(const Coords& q) const { return pa_ * q[0] + pb_ * q[1] + pc_ * q[2] + pd_; }
+  FT height(const Point3& q) const { return height(coords(q)); }
   /// height in interval arithmetic, of a point's interval enclosure. \pre rounding toward +infinity.
   CGAL::Interval_nt<false> height_interval(const CGAL::Point_3<CGAL::Simple_cartesian<CGAL::Interval_nt<false>>>& q) const {
     return ipa_ * q.x() + ipb_ * q.y() + ipc_ * q.z() + ipd_;
@@ -112,13 +118,18 @@ class Receiver {
   mutable std::unordered_map<std::ptrdiff_t, Point2> projected_;  // project_vertex's cache
 };
 
-/// lit = R − ∪casts, shadow = R ∩ ∪casts; casts are convex, counter-clockwise, non-degenerate;
-/// R may have holes (a face with holes: then always the generic path).
+/// lit = R − ∪casts, shadow = R ∩ ∪casts, R the outer ring minus the holes (clockwise); casts are
+/// convex, counter-clockwise, non-degenerate; a receiver with holes always takes the generic path.
 /// `fast`: clip casts to a convex receiver and build R − S directly for a single cast; false:
 /// always the generic join / intersection / difference (the reference the tests compare with).
-void shadow_booleans(const PolygonWithHoles2& R, const std::vector<Polygon2>& casts,
+void shadow_booleans(const Polygon2& R, const std::vector<Polygon2>& holes, const std::vector<Polygon2>& casts,
                      std::vector<PolygonWithHoles2>& lit, std::vector<PolygonWithHoles2>& shadow,
                      bool fast = true);
+
+/// A copy of a ring whose points that are doubles are new leaves of those doubles (the same
+/// values); other points are shared. A copy of the scene's handles increfs every point, a write
+/// to the scene's page — in a forked worker a copy-on-write fault (casts.cpp, the Receiver).
+Polygon2 own_ring(const Polygon2& p);
 
 /// Exact: does convex polygon `cast` contain polygon `p` (closed)?
 bool covers(const Polygon2& cast, const Polygon2& p);

@@ -35,6 +35,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -338,6 +339,7 @@ void send_error(int fd, Encoder& e, const char* what) {
   fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
   Encoder e;
   double encode_s = 0;
+  auto* kept = new std::deque<FaceOcclusion>;  // never destroyed: the worker ends in _exit
   try {
     if (a.hook) a.hook(k, -1);
     const long long total = static_cast<long long>(a.receivers.size());
@@ -347,11 +349,16 @@ void send_error(int fd, Encoder& e, const char* what) {
       for (long long r = b; r < en; ++r) {
         const int i = a.receivers[static_cast<std::size_t>(r)];
         if (a.hook) a.hook(k, i);
-        FaceOcclusion& f = a.faces[static_cast<std::size_t>(i)];
-        const ExactArea face = f.area;
+        // The result goes to a FaceOcclusion of this worker's own memory, not into the parent's
+        // map (each of whose pages it wrote to was a copy-on-write fault: 2,000 of them on the
+        // 4,000-site city); only the face's area is copied in (its handles: kFacePlanar).
+        const FaceOcclusion& given = a.faces[static_cast<std::size_t>(i)];
+        FaceOcclusion& f = kept->emplace_back();
+        f.state = given.state;
+        f.area = given.area;
         const ReceiverCounts c = a.work(i, f);
         const auto t0 = Clock::now();  // not the CPU clock: a system call, twice per receiver
-        encode(e, i, c, f, face);
+        encode(e, i, c, f, given.area);
         // Sent, and left as it is: destroying it (its lazy DAGs, back to the scene's nodes) cost
         // the worker 10 % of its time and wrote to pages of the parent's heap (each a copy).
         encode_s += std::chrono::duration<double>(Clock::now() - t0).count();
