@@ -231,6 +231,70 @@ BOOST_AUTO_TEST_CASE(split_regions_on_shared_edges_and_corners) {
   BOOST_CHECK(in[3].empty() && area(out[3]) == 1);
 }
 
+// LightCells on a face under three lights, each cell checked against the whole-region Booleans
+// of the lights' lit and shadow regions (cell (a, b, c) = L0|S0 ∩ L1|S1 ∩ L2|S2, symmetric
+// difference of area 0); the cells partition the face (areas sum to it, exactly), come in
+// lit-first order, and add() returns the cells the new light reaches. Light 1 shares edges and
+// a corner with light 0's pieces; light 2 reaches all of the face (no overlay), then a fourth
+// light none of it, then a fifth splits the cells again.
+BOOST_AUTO_TEST_CASE(light_cells_equal_the_booleans_of_every_lights_regions) {
+  auto rect = [](FT x0, FT y0, FT x1, FT y1) {
+    Point2 p[] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return PolygonWithHoles2(Polygon2(p, p + 4));
+  };
+  const FT third = FT(1) / 3;
+  const Region face{rect(0, 0, 12, 12)};
+  auto complement = [&](const Region& lit) { return difference(face, lit); };
+  // light 0: lit everywhere but two shadows, one with a lit island (a holed shadow piece)
+  Region s0 = union_region({rect(1, 1, 5, 5), rect(7, 2, 10, 4)});
+  s0 = difference(s0, {rect(2, 2, 3, 3)});
+  const Region l0 = complement(s0);
+  // light 1: shadows along light 0's edges (x = 5, y = 1) and through the island, in thirds
+  const Region s1 = union_region({rect(5, 1, 8 + third, 6), rect(2 + third, 0, 4, 2 + 2 * third)});
+  const Region l1 = complement(s1);
+  const Region s5 = {rect(0, 6, 12, 12)};  // the fifth light: the upper half shadowed
+  const Region l5 = complement(s5);
+  LightCells cells(l0, s0);
+  BOOST_CHECK_EQUAL(cells.cells().size(), 2u);
+  std::vector<LightCells::Cell> reached = cells.add(l1, s1);
+  BOOST_CHECK_EQUAL(cells.cells().size(), 4u);
+  BOOST_CHECK_EQUAL(reached.size(), 2u);
+  cells.add(face, {});  // light 2 reaches everything
+  cells.add({}, face);  // light 3 nothing
+  reached = cells.add(l5, s5);
+  const std::vector<const Region*> lit{&l0, &l1, &face, nullptr, &l5}, shadow{&s0, &s1, nullptr, &face, &s5};
+  const std::vector<LightCells::Cell> all = cells.cells();
+  BOOST_CHECK_EQUAL(all.size(), 5u);  // light 5 splits only the cell of lights 0 and 1 (the others lie below y = 6)
+  FT sum = 0;
+  std::size_t painted = 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const LightCells::Cell& c = all[k];
+    BOOST_REQUIRE_EQUAL(c.lit.size(), 5u);
+    if (k > 0) BOOST_CHECK(std::lexicographical_compare(all[k - 1].lit.begin(), all[k - 1].lit.end(), c.lit.begin(), c.lit.end(), [](char x, char y) { return x > y; }));
+    Region want = face;
+    for (std::size_t l = 0; l < 5; ++l) {
+      const Region* r = c.lit[l] ? lit[l] : shadow[l];
+      BOOST_REQUIRE(r != nullptr);
+      want = intersection(want, *r);
+    }
+    BOOST_CHECK(area(c.region) > 0);
+    BOOST_CHECK(symmetric_difference_area(c.region, want) == 0);
+    for (const auto& p : c.region) {
+      BOOST_CHECK(p.outer_boundary().orientation() == CGAL::COUNTERCLOCKWISE);
+      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) BOOST_CHECK(h->orientation() == CGAL::CLOCKWISE);
+    }
+    sum += area(c.region);
+    if (c.lit[4]) {
+      BOOST_REQUIRE(painted < reached.size());
+      BOOST_CHECK(reached[painted].lit == c.lit);
+      BOOST_CHECK(symmetric_difference_area(reached[painted].region, c.region) == 0);
+      ++painted;
+    }
+  }
+  BOOST_CHECK(sum == 144);
+  BOOST_CHECK_EQUAL(painted, reached.size());
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scene)

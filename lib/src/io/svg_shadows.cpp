@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -158,50 +159,7 @@ struct PagePaths {
   }
 };
 
-// A cell of a face: where the lights 0..l considered so far reach it as `lit` says (lit.size() =
-// l + 1).
-struct Cell {
-  Region region;
-  std::vector<char> lit;
-};
-
-// The cells of the face after light l: each cell split by l's lit pieces (exact Booleans, skipped
-// when l lights all or none of the face, or when the cell is the whole face); `painted` gets the
-// cells light l reaches (they change colour), the result holds all cells, lit by l or not.
-std::vector<Cell> split_cells(const std::vector<Cell>& cells, const FaceOcclusion& fs, std::vector<Cell>& painted) {
-  std::vector<Cell> next;
-  painted.clear();
-  // The cells to split by l's lit pieces, all at once (core/polygons.h split_regions).
-  const bool split = !fs.exposed.empty() && !fs.hidden.empty() && cells.size() > 1;
-  std::vector<Region> ins, outs;
-  if (split) {
-    std::vector<Region> regions;
-    for (const Cell& c : cells) regions.push_back(c.region);
-    split_regions(regions, fs.exposed, ins, outs);
-  }
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const Cell& c = cells[k];
-    Region in, out;
-    if (fs.exposed.empty())
-      out = c.region;
-    else if (fs.hidden.empty())
-      in = c.region;
-    else if (split) {
-      in = std::move(ins[k]);
-      out = std::move(outs[k]);
-    } else
-      svg_common::split_region(c.region, fs.exposed, fs.hidden, /*whole=*/true, in, out);
-    std::vector<char> lit = c.lit;
-    lit.push_back(1);
-    if (!in.empty()) {
-      painted.push_back({in, lit});
-      next.push_back({std::move(in), lit});
-    }
-    lit.back() = 0;
-    if (!out.empty()) next.push_back({std::move(out), std::move(lit)});
-  }
-  return next;
-}
+using Cell = LightCells::Cell;
 
 // The attributes common to the paths of face i under map l (after the id and class).
 std::string piece_data(const Face& f, const OcclusionMap& m) {
@@ -250,15 +208,14 @@ void face_group(std::ostringstream& o, const Page& page, const Scene& scene, con
   if (maps.empty())
     o << "<path class=\"face-fill\"" << (f.has_holes() ? " fill-rule=\"evenodd\"" : "") << " d=\"" << paths.outline() << "\" fill=\"" << hex(shade.rgb({}))
       << "\" data-face-id=\"" << fid << "\" data-mesh-id=\"" << mid << "\"/>\n";
-  std::vector<Cell> cells, painted;
+  // The cells of the face by the lights that reach them (core/polygons.h LightCells): after light
+  // l, `painted` holds the cells it reaches.
+  std::unique_ptr<LightCells> cells;
+  std::vector<Cell> painted;
   for (int l = 0; l < static_cast<int>(maps.size()); ++l) {
     const FaceOcclusion& fs = maps[l].faces[i];
-    if (l == 0) {
-      if (!fs.exposed.empty()) cells.push_back({fs.exposed, {1}});
-      if (!fs.hidden.empty()) cells.push_back({fs.hidden, {0}});
-    } else {
-      cells = split_cells(cells, fs, painted);
-    }
+    if (l == 0) cells = std::make_unique<LightCells>(fs.exposed, fs.hidden);
+    else painted = cells->add(fs.exposed, fs.hidden);
     light_group(o, paths, i, l, maps[l], shade, painted);
   }
   o << "<path class=\"face-outline\" d=\"" << paths.outline() << "\" data-face-id=\"" << fid << "\"/>\n";

@@ -8,6 +8,7 @@
 
 #include "sciagraph/core/kernel.h"
 
+#include <memory>
 #include <vector>
 
 namespace sciagraph {
@@ -34,6 +35,37 @@ Region difference(const Region& a, const Region& b);
 /// then 4.2 s in an intersection and a difference per piece; docs/benchmarks.md.)
 void split_regions(const std::vector<Region>& cells, const Region& by, std::vector<Region>& in,
                    std::vector<Region>& out);
+
+/// The cells of one face under lights 0, 1, …: where each combination of the lights reaches it
+/// (the SVG's colours). Light 0's lit and shadow pieces are the first cells; each further light
+/// that reaches only part of the face splits every cell at once: the cells are the faces of one
+/// arrangement labelled by the lights that reach them, overlaid with the light's lit pieces —
+/// one sweep per light. (split_regions' one overlay per cell swept the ground's whole
+/// arrangement once per cell: 2.9 s of the 4.4 s of writing for 4,000 sites under two suns,
+/// docs/benchmarks.md.) Exact; pieces come out as the polygon set's: outer rings
+/// counter-clockwise, holes clockwise.
+class LightCells {
+ public:
+  struct Cell {
+    Region region;
+    std::vector<char> lit;  ///< lit[l]: light l reaches the cell
+  };
+  /// Light 0's lit and shadow pieces of the face (disjoint interiors, together the face).
+  LightCells(const Region& lit, const Region& shadow);
+  ~LightCells();
+  LightCells(const LightCells&) = delete;
+  LightCells& operator=(const LightCells&) = delete;
+  /// The next light's lit and shadow pieces of the same face; returns the cells it reaches, in
+  /// cells()'s order.
+  std::vector<Cell> add(const Region& lit, const Region& shadow);
+  /// Every cell with area, ordered light by light, lit before unlit (lexicographic on `lit`, 1
+  /// before 0).
+  std::vector<Cell> cells() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Exact symmetric-difference area of two regions (0 iff equal as regularized sets).
 FT symmetric_difference_area(const Region& a, const Region& b);
