@@ -8,15 +8,19 @@
 
 #include "sciagraph/core/error.h"
 #include "sciagraph/light/occlusion.h"
+#ifdef SCIAGRAPH_SHOW_HERE
 #include "sciagraph/show/show.h"
+#endif
 #include "sciagraph/view/camera.h"
 #include "sciagraph/view/visibility.h"
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -38,6 +42,28 @@ struct ShowArgs {
   std::vector<std::string> argv;  ///< the whole command line, to run it again under xvfb-run
 };
 
+#ifndef SCIAGRAPH_SHOW_HERE
+// The pictures need VTK's rendering modules: OpenGL, X, FreeType and, through InteractionStyle,
+// MPI — 40 shared libraries whose loading cost every other command about 25 ms at start
+// (docs/benchmarks.md, session 16). They are linked into sciagraph-show, next to this program,
+// which this command becomes (exec, the same arguments) once they have parsed.
+int run(const ShowArgs& a) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path helper = self.parent_path() / "sciagraph-show";
+  if (ec || ::access(helper.c_str(), X_OK) != 0)
+    throw InputError("", helper.string(), "cannot find sciagraph-show next to sciagraph (it draws the pictures; build or install both)");
+  std::vector<std::string> args = a.argv;
+  args[0] = helper.string();
+  std::vector<char*> c;
+  for (std::string& x : args) c.push_back(x.data());
+  c.push_back(nullptr);
+  std::cout.flush();
+  std::cerr.flush();
+  ::execv(helper.c_str(), c.data());
+  throw InputError("", helper.string(), std::string("cannot run it: ") + std::strerror(errno));
+}
+#else
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -223,6 +249,8 @@ int run(ShowArgs a) {
             << "\n";
   return 0;
 }
+
+#endif  // SCIAGRAPH_SHOW_HERE
 
 }  // namespace
 
