@@ -19,6 +19,41 @@ namespace sciagraph::detail {
 namespace {
 using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 
+// CGAL::orientation and == on points without the filter's exception: Epeck's interval predicate
+// throws (Uncertain_conversion_exception) when its intervals cannot decide, and the filter catches
+// it before the exact one — a throw and an unwind per tie, 6 % of a 10,000-box city's command
+// (perf: clip_convex and contact_edges, where cast corners lie on the receiver's edges). Here the
+// interval answer is read without conversions, and the exact points are compared when it is
+// undecided. The same answers.
+CGAL::Orientation orient(const Point2& a, const Point2& b, const Point2& c) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    using I = CGAL::Interval_nt<false>;
+    const auto& A = CGAL::approx(a);
+    const auto& B = CGAL::approx(b);
+    const auto& C = CGAL::approx(c);
+    const I d = (B.x() - A.x()) * (C.y() - A.y()) - (B.y() - A.y()) * (C.x() - A.x());
+    if (d.inf() > 0) return CGAL::LEFT_TURN;
+    if (d.sup() < 0) return CGAL::RIGHT_TURN;
+    if (d.inf() == 0 && d.sup() == 0) return CGAL::COLLINEAR;  // the enclosure of an exact 0
+  }
+  return CGAL::orientation(CGAL::exact(a), CGAL::exact(b), CGAL::exact(c));
+}
+
+bool same_point(const Point2& a, const Point2& b) {
+  if (a.rep().id() == b.rep().id()) return true;
+  const auto& A = CGAL::approx(a);
+  const auto& B = CGAL::approx(b);
+  auto apart = [](const CGAL::Interval_nt<false>& x, const CGAL::Interval_nt<false>& y) {
+    return x.sup() < y.inf() || y.sup() < x.inf();
+  };
+  if (apart(A.x(), B.x()) || apart(A.y(), B.y())) return false;
+  if (A.x().is_point() && A.y().is_point() && A.x().inf() == B.x().inf() && A.x().sup() == B.x().sup() &&
+      A.y().inf() == B.y().inf() && A.y().sup() == B.y().sup())
+    return true;  // both enclosures one and the same point
+  return CGAL::exact(a) == CGAL::exact(b);
+}
+
 bool contains_convex(const Polygon2& convex, const Polygon2& p) {
   for (const auto& v : p.container())
     if (convex.bounded_side(v) == CGAL::ON_UNBOUNDED_SIDE) return false;
@@ -56,7 +91,7 @@ std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r, CrossingCa
     std::vector<CGAL::Orientation> o(n);
     bool all_in = true;
     for (std::size_t i = 0; i < n; ++i) {
-      o[i] = CGAL::orientation(a, b, cur[i]);
+      o[i] = orient(a, b, cur[i]);
       all_in &= o[i] != CGAL::RIGHT_TURN;
     }
     if (all_in) continue;
@@ -86,7 +121,7 @@ std::vector<Point2> clip_convex(const Polygon2& s, const Polygon2& r, CrossingCa
     const Point2& p = cur[(i + cur.size() - 1) % cur.size()];
     const Point2& q = cur[i];
     const Point2& n = cur[(i + 1) % cur.size()];
-    if (CGAL::orientation(p, q, n) == CGAL::LEFT_TURN) out.push_back(q);
+    if (orient(p, q, n) == CGAL::LEFT_TURN) out.push_back(q);
   }
   if (out.size() < 3) out.clear();
   return out;
@@ -101,8 +136,8 @@ std::vector<int> contact_edges(const Polygon2& R, const std::vector<Point2>& S) 
     for (std::size_t e = 0; e < m; ++e) {
       const Point2& a = R[e];
       const Point2& b = R[(e + 1) % m];
-      if (S[i] == a) { on[i] = static_cast<int>(e); break; }
-      if (S[i] != b && CGAL::orientation(a, b, S[i]) == CGAL::COLLINEAR) { on[i] = static_cast<int>(e); break; }
+      if (same_point(S[i], a)) { on[i] = static_cast<int>(e); break; }
+      if (!same_point(S[i], b) && orient(a, b, S[i]) == CGAL::COLLINEAR) { on[i] = static_cast<int>(e); break; }
     }
   return on;
 }
@@ -192,7 +227,7 @@ bool strictly_inside_convex(const Polygon2& R, const Polygon2& p) {
   const std::size_t m = R.size();
   for (const auto& v : p.container())
     for (std::size_t e = 0; e < m; ++e)
-      if (CGAL::orientation(R[e], R[(e + 1) % m], v) != CGAL::LEFT_TURN) return false;
+      if (orient(R[e], R[(e + 1) % m], v) != CGAL::LEFT_TURN) return false;
   return true;
 }
 
