@@ -253,9 +253,12 @@ void write_summary_json(const std::string& path, const Scene& scene, const std::
   root["scene"] = scene_json(scene);
   // Areas in real units: the scene's are × unit² (Scene::unit, exactly).
   const mpq_class unit_sq = mpq_class(scene.unit) * mpq_class(scene.unit);
-  std::vector<ExactArea> face_areas;  // the faces' own, from the scene (Face::area: exact leaves)
+  // The faces' own areas (exact leaves): the pass's (FaceOcclusion::area, Face::area as the pass
+  // computed it), or Face::area without a map — not a second shoelace per face.
+  std::vector<ExactArea> face_areas;
   face_areas.reserve(scene.faces.size());
-  for (const Face& f : scene.faces) face_areas.push_back(tight(f.area(), unit_sq));
+  for (std::size_t i = 0; i < scene.faces.size(); ++i)
+    face_areas.push_back(tight(maps.empty() ? scene.faces[i].area() : maps[0].faces[i].area, unit_sq));
   std::vector<ExactAreas> ea;
   for (const OcclusionMap& map : maps) ea.push_back(exact_areas(face_areas, map, unit_sq));
   Rationals q;
