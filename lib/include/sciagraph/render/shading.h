@@ -70,7 +70,11 @@ inline Rgb diffuse(const Scene& scene, const Face& f, const Light& light, double
 inline std::uint8_t to_byte(double v) {
   if (!(v > 0)) return 0;  // also NaN
   if (v >= 1) return 255;
-  return static_cast<std::uint8_t>(std::lround(v * 255.0));
+  // std::lround's value (half away from zero) without its library call, which was 1.3 % of a
+  // 1,000-box city's command (perf; once per channel and pixel): x − trunc(x) is exact here.
+  const double x = v * 255.0;
+  const int i = static_cast<int>(x);
+  return static_cast<std::uint8_t>(x - i >= 0.5 ? i + 1 : i);
 }
 
 /// The shading of one face under a list of lights: ambient term, material colour and one
