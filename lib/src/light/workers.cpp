@@ -9,8 +9,10 @@
 // then the hidden pieces (u32 count; each: outer ring, u32 hole count, holes; a ring: u32 n, n
 // points); u32 n, n × i32 occluders. A number: a tag, then for kValue its rational; kFacePlanar
 // and kFaceScale stand for the face's own area fields, which the parent has (the same handle as
-// before the work: nothing to evaluate or send). A point: its interval box (4 × f64, the one
-// Epeck derives from the exact value) and two rationals. A rational: numerator then
+// before the work: nothing to evaluate or send). A point: kDoublePoint and two f64 when its
+// enclosure is one double each way (that is its exact value: no rationals, and no exact
+// evaluation when the approximation says so already), else kExactPoint, its interval box
+// (4 × f64, the one Epeck derives from the exact value) and two rationals. A rational: numerator then
 // denominator, each an i32 signed limb count (GMP's _mp_size) and its limbs as in memory — the
 // same machine and binary on both ends, so no byte order or limb size question, and no
 // canonicalization on the way back: GMP keeps every mpq_class in lowest terms, and those are
@@ -65,6 +67,7 @@ using ApproxPoint = Kernel::Approximate_kernel::Point_2;
 using PointRep = CGAL::Lazy_rep_0<ApproxPoint, ExactPoint, Kernel::E2A>;
 
 enum : std::uint8_t { kValue = 0, kFacePlanar = 1, kFaceScale = 2 };
+enum : std::uint8_t { kExactPoint = 0, kDoublePoint = 1 };
 
 // ------------------------------------------------------------------------------- encoding
 
@@ -100,9 +103,24 @@ class Encoder {
   }
   void ring(const Polygon2& p) {
     u32(p.size());
+    auto doubles = [](const ApproxPoint& a) { return a.x().is_point() && a.y().is_point(); };
     for (const Point2& v : p.vertices()) {
+      // A point whose enclosure is one double is that double: two doubles, no exact evaluation.
+      if (doubles(CGAL::approx(v))) {
+        u8(kDoublePoint);
+        raw(CGAL::approx(v).x().inf());
+        raw(CGAL::approx(v).y().inf());
+        continue;
+      }
       const ExactPoint& e = CGAL::exact(v);  // first: then the interval is the one of the exact value
       const ApproxPoint& a = CGAL::approx(v);
+      if (doubles(a)) {
+        u8(kDoublePoint);
+        raw(a.x().inf());
+        raw(a.y().inf());
+        continue;
+      }
+      u8(kExactPoint);
       raw(a.x().inf());
       raw(a.x().sup());
       raw(a.y().inf());
@@ -199,6 +217,12 @@ class Decoder {
     return a;
   }
   Point2 point() {
+    const std::uint8_t tag = u8();
+    if (tag == kDoublePoint) {
+      const double x = raw<double>(), y = raw<double>();
+      return Point2(x, y);  // a leaf of two doubles (its rationals made only if ever asked for)
+    }
+    if (tag != kExactPoint) throw std::runtime_error("light pass worker: an unknown point tag");
     const double xi = raw<double>(), xs = raw<double>(), yi = raw<double>(), ys = raw<double>();
     mpq_class x = rational(), y = rational();
     // A leaf holding the exact point and its interval box: no lazy DAG to evaluate, no interval
