@@ -13,7 +13,7 @@
 #include "sciagraph/core/polygons.h"
 #include "sciagraph/render/drawing.h"
 #include "sciagraph/render/shading.h"
-#include "io/lift_frame.h"
+#include "core/lift_frame.h"
 #include "io/svg_common.h"
 #include "render/map_checks.h"
 
@@ -106,7 +106,7 @@ void open_document(std::ostringstream& o, const Page& p, const SvgOptions& opt) 
 struct PagePaths {
   const Page& page;
   const Face& f;
-  // Lifted in interval arithmetic from the approximations (io/lift_frame.h), not as an exact
+  // Lifted in interval arithmetic from the approximations (core/lift_frame.h), not as an exact
   // Point3 per vertex (perf, the SVG of a one-mesh OBJ city of 10,000 boxes: those lazy
   // constructions were a quarter of the writer). Printed at three decimals either way.
   const detail::LiftFrame frame{f, false};

@@ -3,7 +3,7 @@
 // writer or throwing InputError.
 #pragma once
 
-#include "io/lift_frame.h"
+#include "core/lift_frame.h"
 #include "sciagraph/core/scene.h"
 
 #include <vtkIntArray.h>

@@ -16,6 +16,7 @@
 #include "sciagraph/view/visibility.h"
 #include "sciagraph/render/shading.h"
 #include "sciagraph/render/drawing.h"
+#include "core/lift_frame.h"
 #include "render/map_checks.h"
 
 #include <algorithm>
@@ -149,12 +150,18 @@ struct FacePixels {
   drawing::Projection proj;
   const drawing::Fit& ft;
   const Face& f;
+  // The chart points lifted in interval arithmetic from their approximations (core/lift_frame.h),
+  // the same operations as Face::lift's lazy construction, whose DAG per vertex was built only to
+  // be converted to doubles (perf: 2.5 % of a 1,000-box city's command).
+  detail::LiftFrame frame{f, false};
 
   Ring ring(const Polygon2& chart) const {
     Ring r;
     r.reserve(chart.size());
     for (auto v = chart.vertices_begin(); v != chart.vertices_end(); ++v) {
-      const auto q = drawing::project(proj, f.lift(*v));
+      const auto& a = CGAL::approx(*v);
+      const std::array<double, 3> p = frame.lift(a.x(), a.y());
+      const auto q = drawing::project(proj, p[0], p[1], p[2]);
       r.push_back({ft.x(q[0]), ft.y(q[1])});
     }
     return r;

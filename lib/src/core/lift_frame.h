@@ -1,6 +1,6 @@
-// io/lift_frame.h (private) — a face's plane and chart in interval arithmetic, for writers that
-// lift chart points to 3D doubles (the .vtp writers, the shadow SVG) without building an exact
-// construction per point. Defined in vtk_write.cpp.
+// core/lift_frame.h (private) — a face's plane and chart in interval arithmetic, for the outputs
+// that lift chart points to 3D doubles (the .vtp writers, the shadow SVG, the rasterizer) without
+// building an exact construction per point. Defined in lift_frame.cpp.
 #pragma once
 
 #include "sciagraph/core/scene.h"
@@ -13,6 +13,11 @@ namespace sciagraph::detail {
 
 /// Face f's plane and chart in interval arithmetic, for lifting chart points to 3D doubles
 /// without building exact constructions (a writer's last step: doubles are its output).
+/// Coordinate i (0: x, 1: y) of p as the tightest interval around its exact value: the
+/// approximation when it is one double (then that is the exact value), else after evaluating
+/// the point exactly.
+CGAL::Interval_nt<false> exact_interval(const Point2& p, int i);
+
 class LiftFrame {
  public:
   /// `tight`: from the tightest intervals around the plane's exact coefficients (evaluated when
