@@ -5,11 +5,20 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <utility>
+#include <vector>
 
 namespace sciagraph::tools {
 
 /// The heap on transparent huge pages (tools/huge_heap.cpp); nothing without tcmalloc.
 void use_huge_heap();
+
+/// A main's work after its subcommands are registered (tools/main.cpp, tools/show/main.cpp):
+/// parses the command line, runs the subcommand given (by name, in `commands`), and reports its
+/// errors — an InputError as "sciagraph: error: …" (exit 2), any other exception as "sciagraph:
+/// internal error: …" (exit 3), a parse error as CLI11 does. Defined in common.cpp.
+int run_command_line(CLI::App& app, int argc, char** argv,
+                     const std::vector<std::pair<const char*, std::function<int()>>>& commands);
 
 /// Registers `sciagraph shadows`; the returned function runs it after parsing.
 std::function<int()> add_shadows_command(CLI::App& app);

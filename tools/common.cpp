@@ -1,4 +1,5 @@
 #include "common.h"
+#include "commands.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -244,6 +245,26 @@ shade::RenderOptions render_options(const RenderArgs& a) {
   if (o.bits != 8 && o.bits != 16) throw InputError("", "--bits", "must be 8 or 16");
   if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InputError("", "--crease", "must be in [0, 180] degrees");
   return o;
+}
+
+int run_command_line(CLI::App& app, int argc, char** argv,
+                     const std::vector<std::pair<const char*, std::function<int()>>>& commands) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto& [name, run] : commands)
+      if (app.got_subcommand(name)) return run();
+  } catch (const InputError& e) {
+    std::cerr << "sciagraph: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sciagraph: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 1;
 }
 
 int finish(int code) {

@@ -105,14 +105,9 @@ class Encoder {
     u32(p.size());
     auto doubles = [](const ApproxPoint& a) { return a.x().is_point() && a.y().is_point(); };
     for (const Point2& v : p.vertices()) {
-      // A point whose enclosure is one double is that double: two doubles, no exact evaluation.
-      if (doubles(CGAL::approx(v))) {
-        u8(kDoublePoint);
-        raw(CGAL::approx(v).x().inf());
-        raw(CGAL::approx(v).y().inf());
-        continue;
-      }
-      const ExactPoint& e = CGAL::exact(v);  // first: then the interval is the one of the exact value
+      // A point whose enclosure is one double is that double: two doubles. Otherwise the exact
+      // point first, whose interval is then the tightest (and may turn out to be one double).
+      if (!doubles(CGAL::approx(v))) CGAL::exact(v);
       const ApproxPoint& a = CGAL::approx(v);
       if (doubles(a)) {
         u8(kDoublePoint);
@@ -120,6 +115,7 @@ class Encoder {
         raw(a.y().inf());
         continue;
       }
+      const ExactPoint& e = CGAL::exact(v);
       u8(kExactPoint);
       raw(a.x().inf());
       raw(a.x().sup());
